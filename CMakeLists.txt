@@ -1,0 +1,40 @@
+# Strider: Linear Genetic Programming of biped gait controllers, as an island model over MPI.
+cmake_minimum_required(VERSION 3.25)
+project(strider VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STRIDER_WERROR "Treat compiler warnings as errors" ON)
+option(STRIDER_BUILD_TESTS "Build the test suite" ON)
+option(STRIDER_BUILD_BENCH "Build the benchmarks" ON)
+
+# -ffp-contract=off: no fused multiply-add, so that a program computes the same
+# bits in the VRM, in its exported C function and on every machine.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(STRIDER_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(CLI11 REQUIRED)
+
+# One library per folder; the arrows in docs/design.md are the only includes allowed.
+add_subdirectory(src/lgp)
+add_subdirectory(src/app)
+
+if(STRIDER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(STRIDER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs Strider's Debian packages (only those missing), then configures and builds.
+# Usage: scripts/setup.sh [BUILD_DIR]    (default: build; STRIDER_BUILD_TYPE, default Release)
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${1:-"$root/build"}
+
+# Every package the project needs, from Debian 12's archive and nowhere else.
+packages=(
+  build-essential   # gcc, g++, make; cc also compiles exported C programs in tests
+  cmake
+  ninja-build
+  clang-format      # the format check that runs with the tests
+  libgtest-dev
+  libgmock-dev
+  libbenchmark-dev  # Google Benchmark, for bench/
+  libcli11-dev      # the strider command line
+  python3           # command-line tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${STRIDER_BUILD_TYPE:-Release}" >/dev/null
+cmake --build "$build_dir" -j "$(nproc)"
