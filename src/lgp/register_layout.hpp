@@ -1,0 +1,72 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// A register layout as data: which registers are I/O, calculation, constant,
+// sensor and output, the constants' values, and how a run starts.
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strider::lgp {
+
+// An inclusive range of the paper's 1-based register numbers; empty when last < first.
+struct RegisterRange {
+    int first = 1;
+    int last = 0;
+
+    constexpr int size() const { return last >= first ? last - first + 1 : 0; }
+    constexpr bool contains(int r) const { return r >= first && r <= last; }
+    friend bool operator==(const RegisterRange&, const RegisterRange&) = default;
+};
+
+// How calculation registers are loaded before each run of the program.
+enum class CalculationLoad {
+    zero,    // EvoDyn (§3.2.3): r15–r59 set to zero
+    copy_io, // ODE (§3.1.2–3): r27–r52 receive the joint angles held in r1–r26
+};
+
+struct RegisterLayout {
+    std::string name;
+    int count = 0;                       // registers r1 … r<count>
+    RegisterRange io;                    // fed by the robot (joint angles); read-only in a run
+    RegisterRange calculation;           // the only registers a program writes
+    RegisterRange constants;             // read-only, values below
+    std::vector<double> constant_values; // one per constant register, in order
+    RegisterRange sensors;               // read-only sensor inputs
+    RegisterRange outputs;               // read by the controller after a run
+    CalculationLoad calculation_load = CalculationLoad::zero;
+
+    bool writable(int r) const { return calculation.contains(r); }
+    // "I/O", "calculation", "constant", "sensor" or "unused", for messages and listings.
+    std::string_view role(int r) const;
+    // "r27–r52" style text for messages.
+    static std::string range_text(const RegisterRange& range);
+};
+
+// The paper's name of a register: register_name(42) is "r42".
+std::string register_name(int r);
+
+// ODE mode, 67 registers (§3.1.3): r1–r26 I/O, r27–r52 calculation loaded with
+// r1–r26, r53–r55 = 0.001, 0.01, 0.1, r56–r67 sensors; outputs r27–r52.
+const RegisterLayout& ode_layout();
+// EvoDyn mode, 70 registers (§3.2.3): r1–r14 joint angles, r15–r59 calculation
+// zeroed, r60–r62 = 0.1, 0.01, 0.001, r63–r70 touch sensors; outputs r15–r56.
+const RegisterLayout& evodyn_layout();
+
+// The built-in layouts by name ("ode", "evodyn"); throws LayoutError naming the choices.
+const RegisterLayout& layout_by_name(std::string_view name);
+std::vector<std::string> layout_names();
+
+// Checks a (possibly user-made) layout for consistency; throws LayoutError.
+// Ranges inside 1..count (count ≤ 255), role ranges disjoint, one value per
+// constant, outputs inside 1..count, copy_io needs as many calculation as I/O registers.
+void validate_layout(const RegisterLayout& layout);
+
+// Prepares a register file (0-based, r1 at index 0) for one run: writes the
+// constants and loads the calculation registers by the layout's rule. I/O and
+// sensor registers are left as the caller set them.
+void load_registers(const RegisterLayout& layout, std::span<double> registers);
+
+} // namespace strider::lgp
