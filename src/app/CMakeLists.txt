@@ -1,0 +1,9 @@
+# The strider executable and its subcommands.
+add_executable(strider
+  main.cpp
+  program_command.cpp
+  register_assignment.cpp
+  register_dump.cpp
+)
+target_link_libraries(strider PRIVATE strider_lgp CLI11::CLI11)
+target_compile_definitions(strider PRIVATE STRIDER_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,5 @@
+# The strider command line, run as a user runs it.
+add_test(NAME cli_program
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_program_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_program PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
