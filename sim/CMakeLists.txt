@@ -1,0 +1,12 @@
+# strider_sim: ODE worlds, robot models, sensors, energy, termination, fitness (no LGP).
+add_library(strider_sim
+  energy.cpp
+  humanoid26.cpp
+  robot.cpp
+  sensors.cpp
+  state_hash.cpp
+  world.cpp
+  world_config.cpp
+)
+target_include_directories(strider_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_sim PUBLIC PkgConfig::ODE Eigen3::Eigen)

@@ -1,0 +1,31 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// Energy used by the motors, Eqs. 3–4: per step and joint, the torque the motor
+// applied times the angle it turned, E_tot = Σ_{j,t} |M_jt| · |φ_b,jt − φ_a,jt|.
+
+#include "sim/robot.hpp"
+
+#include <vector>
+
+namespace strider::sim {
+
+class EnergyMeter {
+public:
+    // Reads the start angles. With `count_holding` false, a DOF whose motor is
+    // commanded to hold (velocity 0) adds nothing: what its angle does then is the
+    // iterative solver's residual jitter, not work the motor performs.
+    explicit EnergyMeter(const Robot& robot, bool count_holding = false);
+
+    // After each world step: adds this step's energy and returns it (J).
+    double step(const Robot& robot);
+
+    double total() const { return total_; }
+
+private:
+    std::vector<double> angles_;
+    bool count_holding_;
+    double total_ = 0.0;
+};
+
+} // namespace strider::sim

@@ -1,0 +1,247 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Reading and driving a Robot's DOFs through ODE: angles, velocity motors, torques.
+
+#include "sim/robot.hpp"
+
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+namespace strider::sim {
+
+namespace {
+
+double dot(const Axis& a, const Axis& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Axis cross(const Axis& a, const Axis& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Axis normalised(const Axis& a) {
+    const double n = std::sqrt(dot(a, a));
+    return {a[0] / n, a[1] / n, a[2] / n};
+}
+
+Axis to_axis(const dReal* v) {
+    return {v[0], v[1], v[2]};
+}
+
+Axis negated(const dVector3 v) {
+    return {-v[0], -v[1], -v[2]};
+}
+
+// A body-frame vector in the world frame.
+Axis to_world(dBodyID body, const Axis& local) {
+    dVector3 world;
+    dBodyVectorToWorld(body, local[0], local[1], local[2], world);
+    return to_axis(world);
+}
+
+// The Euler frame of a ball_euler joint in its current pose, world frame.
+struct EulerFrame {
+    Axis u0, u1, u2; // u0 fixed in the parent, u1 the line of nodes, u2 fixed in the child
+    double a1;       // the middle angle
+};
+
+EulerFrame euler_frame(const Robot& robot, const Joint& joint) {
+    const dBodyID parent = robot.bodies[joint.body1].id;
+    const dBodyID child = robot.bodies[joint.body2].id;
+    EulerFrame f;
+    f.u0 = to_world(parent, joint.euler_in_parent[0]);
+    f.u2 = to_world(child, joint.euler_in_child[2]);
+    // child = Rot(u0, a0) Rot(u1, a1) Rot(u2, a2) puts u2 at u2·cos a1 − u0·sin a1.
+    f.a1 = -std::asin(std::clamp(dot(f.u0, f.u2), -1.0, 1.0));
+    f.u1 = normalised(cross(f.u0, f.u2));
+    return f;
+}
+
+// a0 turns the parent's u1 to the line of nodes about u0; a2 turns the line of nodes
+// to the child's u1 about u2: u1' = u1·cos a − u_other·sin a in each body's frame.
+double euler_angle(const Robot& robot, const Joint& joint, int axis) {
+    const EulerFrame f = euler_frame(robot, joint);
+    if (axis == 1) {
+        return f.a1;
+    }
+    if (axis == 0) {
+        const dBodyID parent = robot.bodies[joint.body1].id;
+        const Axis p1 = to_world(parent, joint.euler_in_parent[1]);
+        const Axis p2 = to_world(parent, joint.euler_in_parent[2]);
+        return std::atan2(-dot(f.u1, p2), dot(f.u1, p1));
+    }
+    const dBodyID child = robot.bodies[joint.body2].id;
+    const Axis c0 = to_world(child, joint.euler_in_child[0]);
+    const Axis c1 = to_world(child, joint.euler_in_child[1]);
+    return std::atan2(-dot(f.u1, c0), dot(f.u1, c1));
+}
+
+// Torque the joint applied to the child (ODE body2) about the joint anchor, world frame.
+Axis torque_on_child_at(const dJointFeedback& fb, dBodyID child, const dVector3 anchor) {
+    const dReal* com = dBodyGetPosition(child);
+    const Axis r = {anchor[0] - com[0], anchor[1] - com[1], anchor[2] - com[2]};
+    const Axis moment = cross(r, to_axis(fb.f2));
+    return {fb.t2[0] - moment[0], fb.t2[1] - moment[1], fb.t2[2] - moment[2]};
+}
+
+} // namespace
+
+double Robot::angle(std::size_t dof) const {
+    (void)dofs.at(dof); // out_of_range for a DOF the robot does not have
+    return angles()[dof];
+}
+
+std::span<const double> Robot::angles() const {
+    if (angles_valid_) {
+        return angles_;
+    }
+    angles_.resize(dofs.size());
+    for (std::size_t i = 0; i < dofs.size(); ++i) {
+        const Dof& d = dofs[i];
+        const Joint& j = joints[d.joint];
+        switch (j.type) {
+        case JointType::hinge:
+            angles_[i] = dJointGetHingeAngle(j.id);
+            break;
+        case JointType::universal:
+            angles_[i] =
+                d.axis == 0 ? dJointGetUniversalAngle1(j.id) : dJointGetUniversalAngle2(j.id);
+            break;
+        case JointType::ball_euler:
+            angles_[i] = euler_angle(*this, j, d.axis);
+            break;
+        }
+    }
+    angles_valid_ = true;
+    return angles_;
+}
+
+namespace {
+
+// The ODE velocity motor of one DOF.
+void drive(const Robot& robot, std::size_t dof, double velocity, double max_torque) {
+    const Dof& d = robot.dofs[dof];
+    const Joint& j = robot.joints[d.joint];
+    switch (j.type) {
+    case JointType::hinge:
+        dJointSetHingeParam(j.id, dParamVel, velocity);
+        dJointSetHingeParam(j.id, dParamFMax, max_torque);
+        break;
+    case JointType::universal:
+        dJointSetUniversalParam(j.id, d.axis == 0 ? dParamVel : dParamVel2, velocity);
+        dJointSetUniversalParam(j.id, d.axis == 0 ? dParamFMax : dParamFMax2, max_torque);
+        break;
+    case JointType::ball_euler:
+        // dParamVel2 = dParamVel + dParamGroup, and so on for axis 2.
+        dJointSetAMotorParam(j.motor, dParamVel + dParamGroup * d.axis, velocity);
+        dJointSetAMotorParam(j.motor, dParamFMax + dParamGroup * d.axis, max_torque);
+        break;
+    }
+}
+
+} // namespace
+
+void Robot::set_motor(std::size_t dof, double velocity, double max_torque) {
+    MotorCommand& m = motors.at(dof);
+    m.velocity = velocity;
+    m.max_torque = max_torque;
+    drive(*this, dof, velocity, max_torque);
+}
+
+void Robot::step(World& world) {
+    const WorldConfig& config = world.config();
+    const std::span<const double> now = angles();
+    for (std::size_t i = 0; i < dofs.size(); ++i) {
+        MotorCommand& m = motors[i];
+        const double a = now[i];
+        if (m.max_torque <= 0.0) {
+            m.reference = a; // a free joint owes nothing when its motor comes back
+        }
+        m.reference = std::clamp(m.reference, a - config.motor_slack, a + config.motor_slack);
+        drive(*this, i, m.velocity + config.motor_erp * (m.reference - a) / config.dt,
+              m.max_torque);
+        // Where an exact motor would have the DOF after this step.
+        m.reference += m.velocity * config.dt;
+    }
+    world.step();
+    angles_valid_ = false;
+}
+
+double Robot::motor_torque(std::size_t dof) const {
+    const Dof& d = dofs.at(dof);
+    const Joint& j = joints[d.joint];
+    const dJointFeedback* fb = dJointGetFeedback(j.motor);
+    assert(fb != nullptr);
+    const dBodyID child = bodies[j.body2].id;
+    switch (j.type) {
+    case JointType::hinge: {
+        dVector3 anchor, axis;
+        dJointGetHingeAnchor2(j.id, anchor);
+        dJointGetHingeAxis(j.id, axis);
+        return dot(torque_on_child_at(*fb, child, anchor), negated(axis));
+    }
+    case JointType::universal: {
+        dVector3 anchor, axis;
+        dJointGetUniversalAnchor2(j.id, anchor);
+        if (d.axis == 0) {
+            dJointGetUniversalAxis1(j.id, axis);
+        } else {
+            dJointGetUniversalAxis2(j.id, axis);
+        }
+        return dot(torque_on_child_at(*fb, child, anchor), negated(axis));
+    }
+    case JointType::ball_euler: {
+        // An AMotor applies torques only, so t2 is already about any point.
+        const EulerFrame f = euler_frame(*this, j);
+        const Axis& u = d.axis == 0 ? f.u0 : d.axis == 1 ? f.u1 : f.u2;
+        return dot(to_axis(fb->t2), u);
+    }
+    }
+    return 0.0;
+}
+
+std::size_t Robot::body_of(dGeomID geom) const {
+    const dBodyID id = dGeomGetBody(geom);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+        if (bodies[i].id == id && id != nullptr) {
+            return i;
+        }
+    }
+    return bodies.size();
+}
+
+const Body& Robot::body(Role role) const {
+    for (const Body& b : bodies) {
+        if (b.role == role) {
+            return b;
+        }
+    }
+    throw std::out_of_range("robot " + model + " has no body with the requested role");
+}
+
+double Robot::total_mass() const {
+    double total = 0.0;
+    for (const Body& b : bodies) {
+        total += b.mass;
+    }
+    return total;
+}
+
+std::array<double, 3> Robot::centre_of_mass() const {
+    std::array<double, 3> sum{};
+    for (const Body& b : bodies) {
+        // ODE keeps each body's centre of mass at its origin.
+        const dReal* p = dBodyGetPosition(b.id);
+        for (int k = 0; k < 3; ++k) {
+            sum[k] += b.mass * p[k];
+        }
+    }
+    const double m = total_mass();
+    return {sum[0] / m, sum[1] / m, sum[2] / m};
+}
+
+} // namespace strider::sim

@@ -1,0 +1,71 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// The robot's senses, read after every step and filtered by a moving average:
+// the paper's accelerations (§3.1.3: each foot's linear, the head's linear and
+// angular, 3-D each, from velocity differences) and the §5 extensions, touch
+// sensors under the feet and the tilt of torso and head.
+
+#include "sim/moving_average.hpp"
+#include "sim/robot.hpp"
+#include "sim/world.hpp"
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace strider::sim {
+
+struct SensorSettings {
+    int moving_average = 10; // steps
+    bool touch = false;
+    bool tilt = false;
+};
+
+// Channel order, which is also register order after the joint angles in ODE mode:
+// accelerations: left foot (x, y, z), right foot (x, y, z), head linear (x, y, z),
+// head angular (x, y, z) — m/s² and rad/s², world frame, gravity not included;
+// touch (when on): left foot heel-outer, heel-inner, toe-outer, toe-inner, then the
+// right foot likewise — 1 while a contact point lies in that quarter of the foot;
+// tilt (when on): torso forward, torso sideways, head forward, head sideways — rad,
+// the angle of the body's up axis from the vertical in the x–z and y–z planes.
+inline constexpr std::size_t acceleration_channels = 12;
+inline constexpr std::size_t touch_channels = 8;
+inline constexpr std::size_t tilt_channels = 4;
+
+class Sensors {
+public:
+    // Reads the start state (velocities) so the first step's differences are defined.
+    Sensors(const Robot& robot, const SensorSettings& settings, double dt);
+
+    std::size_t channels() const {
+        return accelerations_.channels() + touch_.channels() + tilt_.channels();
+    }
+
+    // After each world step.
+    void step(const Robot& robot, const World& world);
+
+    // The filtered readings of every channel, in the order above.
+    std::span<const double> filtered();
+
+private:
+    void read_accelerations(const Robot& robot);
+    void read_touch(const Robot& robot, const World& world);
+    void read_tilt(const Robot& robot);
+
+    double inverse_dt_;
+    std::array<dBodyID, 3> sensed_{}; // left foot, right foot, head
+    std::array<std::array<double, 3>, 3> last_linear_{};
+    std::array<double, 3> last_angular_{};
+    MovingAverage accelerations_;
+    MovingAverage touch_;
+    MovingAverage tilt_;
+    std::size_t left_foot_ = 0, right_foot_ = 0;
+    std::array<double, acceleration_channels> sample_{};
+    std::array<double, touch_channels> touch_sample_{};
+    std::array<double, tilt_channels> tilt_sample_{};
+    std::vector<double> all_;
+};
+
+} // namespace strider::sim

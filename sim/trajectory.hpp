@@ -1,0 +1,36 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// A recorded trajectory: every n steps, the quantities a gait analysis needs
+// (docs/trajectory-format.md describes the file src/io writes from it).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strider::sim {
+
+using Vec3 = std::array<double, 3>;
+
+// One sample, taken after a step.
+struct TrajectorySample {
+    std::int64_t step = 0; // steps done so far (1 after the first step)
+    double time = 0.0;     // s, step · dt
+    Vec3 centre_of_mass{}; // m, world frame
+    Vec3 pelvis{};         // m, position of the pelvis body
+    Vec3 left_foot{};      // m, position of the left foot body (its z is the foot height h_L)
+    Vec3 right_foot{};     // m
+    std::vector<double> joint_angles;           // rad, one per DOF (r1 … r26 in ODE mode)
+    std::array<std::uint8_t, 2> foot_contact{}; // left, right: 1 when touching the ground
+};
+
+struct Trajectory {
+    std::string model;                  // e.g. "humanoid26"
+    std::vector<std::string> dof_names; // in register order
+    double dt = 0.0;                    // s, the step length
+    std::int64_t every = 1;             // samples every `every` steps
+    std::vector<TrajectorySample> samples;
+};
+
+} // namespace strider::sim

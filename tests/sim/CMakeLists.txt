@@ -1,0 +1,9 @@
+add_executable(sim_test
+  energy_test.cpp
+  humanoid26_test.cpp
+  sensors_test.cpp
+  world_test.cpp
+)
+target_link_libraries(sim_test PRIVATE strider_sim GTest::gtest_main)
+target_include_directories(sim_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(sim_test DISCOVERY_TIMEOUT 60)
