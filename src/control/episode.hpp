@@ -1,0 +1,68 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// One ODE-mode episode: a program drives the humanoid from the start pose until a
+// termination criterion (§3.1.3) ends it; the result is its fitness and metrics.
+
+#include "control/episode_config.hpp"
+#include "lgp/program.hpp"
+#include "lgp/vrm.hpp"
+#include "sim/robot.hpp"
+#include "sim/termination.hpp"
+#include "sim/trajectory.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace strider::control {
+
+// The fitness of an episode that blew up: finite, and below any that an episode
+// can reach (4000 steps with both feet 125 m behind the start).
+inline constexpr double blow_up_fitness = -1.0e6;
+
+struct EpisodeResult {
+    double fitness = 0.0;        // Eq. 5 or Eq. 8 (blow_up_fitness after a blow-up)
+    std::int64_t steps = 0;      // steps simulated
+    double duration_s = 0.0;     // steps · dt
+    double distance_m = 0.0;     // centre-of-mass displacement along x (0 after a blow-up)
+    double mean_speed_mps = 0.0; // distance / duration
+    double energy_j = 0.0;       // E_tot of Eq. 4
+    sim::Termination termination = sim::Termination::time_limit;
+    bool fell = false;
+    bool blew_up = false;
+    std::uint64_t state_hash = 0; // of the final state (sim/state_hash.hpp)
+};
+
+struct EpisodeOptions {
+    std::optional<double> seconds;     // run this long instead of T (may be far longer)
+    bool no_budget = false;            // no energy and no Eq. 2 termination (long replays)
+    sim::Trajectory* record = nullptr; // when set, filled with a sample every record_every steps
+    std::int64_t record_every = 1;
+    std::vector<std::int8_t>* signals = nullptr; // when set, every update's motor signals appended
+    // Called before each step with the step number; tests push the robot with it.
+    std::function<void(std::int64_t step, sim::Robot& robot)> before_step;
+};
+
+// K in steps: control.interval_s / dt rounded when given, else control.interval_steps.
+int control_interval_steps(const EpisodeConfig& config);
+// The number of steps of `seconds` at the config's dt (rounded, at least 1).
+std::int64_t steps_for(double seconds, const EpisodeConfig& config);
+
+// Runs the effective code of `program` (a program for the ode layout); throws
+// lgp::ProgramError for an invalid program and sim::SettingError for a bad config.
+EpisodeResult evaluate(const lgp::Program& program, const EpisodeConfig& config,
+                       const EpisodeOptions& options = {});
+// The same with a program already decoded for the ode layout (the deme's fast path).
+EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& config,
+                       const EpisodeOptions& options = {});
+
+// Open loop: the same robot and world driven by recorded motor signals (one vector
+// of DOF directions per update), with nothing else: no VRM, sensors, fitness or
+// termination checks. Steps `steps` times and returns the final state hash. The
+// physics benchmark compares it with evaluate() on the same signals.
+std::uint64_t drive_open_loop(const std::vector<std::int8_t>& signals, std::int64_t steps,
+                              const EpisodeConfig& config);
+
+} // namespace strider::control

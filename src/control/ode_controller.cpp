@@ -1,0 +1,55 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Fig. 4's loop between the robot and the register machine.
+
+#include "control/ode_controller.hpp"
+
+#include "control/motor_signal.hpp"
+#include "sim/errors.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace strider::control {
+
+OdeController::OdeController(const lgp::DecodedProgram& program, const ControlConfig& config,
+                             std::size_t dofs)
+    : program_(program), layout_(lgp::ode_layout()), config_(config),
+      registers_(static_cast<std::size_t>(layout_.count), 0.0), signals_(dofs, 0) {
+    if (dofs != static_cast<std::size_t>(layout_.io.size())) {
+        throw sim::SettingError("model: the ode layout drives " +
+                                std::to_string(layout_.io.size()) +
+                                " DOFs (r1–r26), the model has " + std::to_string(dofs));
+    }
+}
+
+void OdeController::update(sim::Robot& robot, std::span<const double> sensors) {
+    double* const r = registers_.data();
+    // (1) inputs: joint angles in the I/O registers, filtered sensors after the constants.
+    for (std::size_t d = 0; d < signals_.size(); ++d) {
+        r[layout_.io.first - 1 + static_cast<int>(d)] = robot.angle(d);
+    }
+    const std::size_t sensor_count =
+        std::min(sensors.size(), static_cast<std::size_t>(layout_.sensors.size()));
+    std::copy_n(sensors.begin(), sensor_count, r + (layout_.sensors.first - 1));
+    lgp::load_registers(layout_, registers_);
+    // (2) the program.
+    lgp::run(program_, registers_);
+    // (3) motor signal generation from the output (calculation) registers into I/O.
+    for (std::size_t d = 0; d < signals_.size(); ++d) {
+        const double x = r[layout_.outputs.first - 1 + static_cast<int>(d)];
+        signals_[d] = motor_signal(x, config_.kappa, config_.motor_signal);
+        r[layout_.io.first - 1 + static_cast<int>(d)] = signals_[d];
+    }
+    // (4) to the motors.
+    drive_motors(robot, signals_, config_);
+}
+
+void drive_motors(sim::Robot& robot, std::span<const std::int8_t> signals,
+                  const ControlConfig& config) {
+    for (std::size_t d = 0; d < signals.size(); ++d) {
+        robot.set_motor(d, signals[d] * config.motor_speed, config.max_torque);
+    }
+}
+
+} // namespace strider::control

@@ -1,0 +1,45 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// The paper's ODE-mode control loop (§3.1.2, Fig. 4): joint angles and sensors into
+// the registers, the program run by the VRM, ε of r27–r52 into r1–r26, motor directions out.
+
+#include "control/episode_config.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/vrm.hpp"
+#include "sim/robot.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace strider::control {
+
+class OdeController {
+public:
+    // `program` must be decoded for the ode layout; the robot needs one DOF per I/O register.
+    OdeController(const lgp::DecodedProgram& program, const ControlConfig& config,
+                  std::size_t dofs);
+
+    // One update, every K steps: (1) the joint angles go to r1–r26 and, by the
+    // layout's load, to r27–r52; the constants to r53–r55; the filtered sensors to
+    // r56–r67; (2) the VRM runs the program; (3) ε(r27…r52) goes to r1…r26; (4) each
+    // motor is set to drive at signal × motor_speed with at most τ_max, until the next update.
+    void update(sim::Robot& robot, std::span<const double> sensors);
+
+    std::span<const std::int8_t> signals() const { return signals_; }
+    std::span<const double> registers() const { return registers_; }
+
+private:
+    const lgp::DecodedProgram& program_;
+    const lgp::RegisterLayout& layout_;
+    ControlConfig config_;
+    std::vector<double> registers_;
+    std::vector<std::int8_t> signals_;
+};
+
+// Sets every motor of the robot from a vector of directions (also used open loop).
+void drive_motors(sim::Robot& robot, std::span<const std::int8_t> signals,
+                  const ControlConfig& config);
+
+} // namespace strider::control

@@ -1,0 +1,176 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Real ODE-mode episodes (§3.1): standing, falling, Eq. 2, energy, blow-ups, determinism.
+
+#include "control/episode.hpp"
+
+#include "lgp/errors.hpp"
+#include "lgp/random.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/variation.hpp"
+#include "sim/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <vector>
+
+namespace strider::control {
+namespace {
+
+// No instruction: r27–r52 keep the joint angles (≈ 0), so ε gives 0 and every motor holds.
+const lgp::Program idle = {};
+
+// r27 … r52 = 0.1 + 0.1 = 0.2 > κ: every joint driven in its positive direction.
+lgp::Program all_joints_positive() {
+    lgp::Program p;
+    for (int r = 27; r <= 52; ++r) {
+        p.push_back({55, 55, 1, static_cast<std::uint8_t>(r)});
+    }
+    return p;
+}
+
+lgp::Program random_program(std::uint64_t seed) {
+    lgp::Rng rng(seed);
+    return lgp::random_program(lgp::ode_layout(), 128, rng);
+}
+
+TEST(Episode, IdleControllerIsStoppedByEquation2AtStepIc) {
+    // F stays near 0 while the robot stands, so (F + i_c) / i < (F_c + i_c) / i_c at i = i_c.
+    const EpisodeResult r = evaluate(idle, EpisodeConfig{});
+    EXPECT_EQ(r.termination, sim::Termination::early_stop);
+    EXPECT_EQ(r.steps, 1000);
+    EXPECT_FALSE(r.fell);
+    EXPECT_LT(std::fabs(r.fitness), 20.0);
+}
+
+TEST(Episode, IdleControllerStandsForTheWholeEvaluationTime) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    const EpisodeResult r = evaluate(idle, config);
+    EXPECT_EQ(r.termination, sim::Termination::time_limit);
+    EXPECT_EQ(r.steps, 4000); // T / dt = 36 s / 0.009 s
+    EXPECT_DOUBLE_EQ(r.duration_s, 36.0);
+    EXPECT_FALSE(r.fell);
+    EXPECT_LT(std::fabs(r.distance_m), 0.05);
+    EXPECT_LT(r.energy_j, 1.0);
+}
+
+TEST(Episode, APushMakesTheRobotFallAndTheFallIsDetected) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    EpisodeOptions options;
+    options.before_step = [](std::int64_t step, sim::Robot& robot) {
+        if (step < 12) { // about 0.1 s of 400 N forward on the torso
+            dBodyAddForce(robot.body(sim::Role::torso).id, 400.0, 0.0, 0.0);
+        }
+    };
+    const EpisodeResult r = evaluate(idle, config, options);
+    EXPECT_EQ(r.termination, sim::Termination::fall);
+    EXPECT_TRUE(r.fell);
+    EXPECT_LT(r.steps, 4000);
+}
+
+TEST(Episode, EnergyGrowsWithMotion) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.termination.energy_limit = false;
+    const EpisodeResult rest = evaluate(idle, config);
+    const EpisodeResult moving = evaluate(all_joints_positive(), config);
+    EXPECT_GT(moving.energy_j, 1.0);
+    EXPECT_GT(moving.energy_j, 100.0 * rest.energy_j);
+}
+
+TEST(Episode, EnergyBudgetEndsTheEpisode) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.termination.energy_budget = 2.0;
+    config.termination.fall_on_body_contact = false;
+    config.termination.fall_pelvis_height = 0.0;
+    config.termination.fall_head_height = 0.0;
+    const EpisodeResult r = evaluate(all_joints_positive(), config);
+    EXPECT_EQ(r.termination, sim::Termination::energy);
+    EXPECT_GE(r.energy_j, 2.0);
+}
+
+TEST(Episode, BlowUpEndsWithAFiniteWorstFitnessAndAFlag) {
+    EpisodeOptions options;
+    options.before_step = [](std::int64_t step, sim::Robot& robot) {
+        if (step == 100) {
+            dBodySetLinearVel(robot.body(sim::Role::head).id, 1e9, 0.0, 0.0);
+        }
+    };
+    const EpisodeResult r = evaluate(idle, EpisodeConfig{}, options);
+    EXPECT_EQ(r.termination, sim::Termination::blow_up);
+    EXPECT_TRUE(r.blew_up);
+    EXPECT_EQ(r.fitness, blow_up_fitness);
+    EXPECT_TRUE(std::isfinite(r.fitness));
+    EXPECT_TRUE(std::isfinite(r.energy_j));
+    EXPECT_EQ(r.steps, 101);
+}
+
+TEST(Episode, SameProgramAndConfigGiveTheSameStateHash) {
+    const lgp::Program p = random_program(3);
+    const EpisodeResult a = evaluate(p, EpisodeConfig{});
+    const EpisodeResult b = evaluate(p, EpisodeConfig{});
+    EXPECT_EQ(a.state_hash, b.state_hash);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.fitness), std::bit_cast<std::uint64_t>(b.fitness));
+    const EpisodeResult other = evaluate(all_joints_positive(), EpisodeConfig{});
+    EXPECT_NE(other.state_hash, a.state_hash);
+}
+
+TEST(Episode, OpenLoopDrivingOfTheSameSignalsReachesTheSameState) {
+    for (std::uint64_t seed : {1, 2, 3}) {
+        std::vector<std::int8_t> signals;
+        EpisodeOptions options;
+        options.signals = &signals;
+        const EpisodeResult r = evaluate(random_program(seed), EpisodeConfig{}, options);
+        EXPECT_EQ(signals.size() % 26, 0u);
+        EXPECT_EQ(drive_open_loop(signals, r.steps, EpisodeConfig{}), r.state_hash) << seed;
+    }
+}
+
+TEST(Episode, SidewaysPenaltyOfEquation8NeverRaisesFitness) {
+    EpisodeConfig eq5;
+    EpisodeConfig eq8;
+    eq8.fitness = sim::FitnessFunction::eq8;
+    for (std::uint64_t seed : {4, 5}) {
+        const EpisodeResult a = evaluate(random_program(seed), eq5);
+        const EpisodeResult b = evaluate(random_program(seed), eq8);
+        EXPECT_EQ(a.state_hash, b.state_hash); // fitness does not act on the robot
+        EXPECT_LE(b.fitness, a.fitness);
+    }
+}
+
+TEST(Episode, LiteralMotorSignalDrivesAnIdleControllersJoints) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.control.motor_signal = MotorSignal::literal; // ε(0) = −1
+    const EpisodeResult r = evaluate(idle, config);
+    EXPECT_GT(r.energy_j, 1.0);
+}
+
+TEST(Episode, ControlIntervalInSecondsBecomesSteps) {
+    EpisodeConfig config;
+    EXPECT_EQ(control_interval_steps(config), 8);
+    config.control.interval_s = 0.072;
+    config.world.dt = 0.0045;
+    EXPECT_EQ(control_interval_steps(config), 16);
+    EXPECT_EQ(steps_for(36.0, config), 8000);
+}
+
+TEST(Episode, RefusesAProgramForAnotherLayout) {
+    const lgp::Program writes_r53 = {{1, 2, 1, 53}};
+    EXPECT_THROW(evaluate(writes_r53, EpisodeConfig{}), lgp::ProgramError);
+}
+
+TEST(Episode, RefusesAnUnknownModel) {
+    EpisodeConfig config;
+    config.model = "biped99";
+    EXPECT_THROW(evaluate(idle, config), sim::SettingError);
+}
+
+} // namespace
+} // namespace strider::control
