@@ -1,0 +1,396 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Loading a configuration (defaults, TOML file, --set overrides) and writing it back as TOML.
+
+#include "io/config.hpp"
+
+#include "io/config_keys.hpp"
+#include "sim/errors.hpp"
+#include "sim/world_config.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+namespace strider::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Where a setting came from, as the start of its error messages: "config FILE" or "--set".
+using Origin = std::string;
+
+[[noreturn]] void fail(const Origin& origin, const std::string& message) {
+    throw ConfigError(origin + ": " + message);
+}
+
+// The TOML value as it was written, for error messages.
+std::string node_text(const toml::node& node) {
+    switch (node.type()) {
+    case toml::node_type::string:
+        return format_value(ConfigValue{std::string(*node.value<std::string_view>())});
+    case toml::node_type::integer:
+        return format_value(ConfigValue{*node.value_exact<std::int64_t>()});
+    case toml::node_type::floating_point:
+        return format_value(ConfigValue{*node.value_exact<double>()});
+    case toml::node_type::boolean:
+        return format_value(ConfigValue{*node.value_exact<bool>()});
+    case toml::node_type::table:
+        return "{...}";
+    case toml::node_type::array:
+        return "[...]";
+    default:
+        break;
+    }
+    // Dates and times: toml++ prints them as TOML.
+    std::ostringstream out;
+    node.visit([&out](const auto& value) { out << value; });
+    return out.str();
+}
+
+[[noreturn]] void bad_value(const Origin& origin, const ConfigKey& key, const toml::node& node,
+                            const std::string& why) {
+    fail(origin, key.name + " = " + node_text(node) + ": " + why);
+}
+
+// `node` checked against `key`'s type and range; throws ConfigError naming both.
+ConfigValue check_value(const ConfigKey& key, const toml::node& node, const Origin& origin) {
+    if (key.optional && node.value_exact<std::string>() == "none") {
+        return ConfigValue{};
+    }
+    switch (key.type) {
+    case KeyType::boolean:
+        if (const auto x = node.value_exact<bool>()) {
+            return ConfigValue{*x};
+        }
+        break;
+    case KeyType::integer:
+        // A float is refused even when whole: 8.0 steps is a typo more often than not.
+        if (const auto x = node.value_exact<std::int64_t>()) {
+            if (*x < key.int_min || *x > key.int_max) {
+                bad_value(origin, key, node, "must be " + allowed_values(key));
+            }
+            return ConfigValue{*x};
+        }
+        break;
+    case KeyType::number: {
+        std::optional<double> x = node.value_exact<double>();
+        if (const auto i = node.value_exact<std::int64_t>()) {
+            x = static_cast<double>(*i); // an integer is a fine number: dt = 1
+        }
+        if (!x) {
+            break;
+        }
+        // Written so that NaN fails too.
+        const bool above_min = key.num_min_open ? *x > key.num_min : *x >= key.num_min;
+        const bool below_max = key.num_max_open ? *x < key.num_max : *x <= key.num_max;
+        if (!(above_min && below_max)) {
+            bad_value(origin, key, node, "must be " + allowed_values(key));
+        }
+        return ConfigValue{*x};
+    }
+    case KeyType::choice:
+        if (const auto x = node.value_exact<std::string>()) {
+            if (std::find(key.choices.begin(), key.choices.end(), *x) == key.choices.end()) {
+                bad_value(origin, key, node, "must be " + allowed_values(key));
+            }
+            return ConfigValue{*x};
+        }
+        break;
+    }
+    bad_value(origin, key, node, expected_type(key));
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string_view last_part(std::string_view name) {
+    const auto dot = name.rfind('.');
+    return dot == std::string_view::npos ? name : name.substr(dot + 1);
+}
+
+// Every table name ("world", "world.contact", ...), for suggestions.
+std::vector<std::string> table_names() {
+    std::vector<std::string> tables;
+    for (const ConfigKey& key : config_keys()) {
+        for (auto dot = key.name.find('.'); dot != std::string::npos;
+             dot = key.name.find('.', dot + 1)) {
+            std::string table = key.name.substr(0, dot);
+            if (std::find(tables.begin(), tables.end(), table) == tables.end()) {
+                tables.push_back(std::move(table));
+            }
+        }
+    }
+    return tables;
+}
+
+// "unknown key 'world.dtt' (did you mean 'world.dt'?)": a near spelling of a key or
+// table, or else the one key of that name in another table.
+std::string unknown_key(const std::string& name) {
+    std::vector<std::string> candidates = table_names();
+    std::vector<std::string> same_last;
+    for (const ConfigKey& key : config_keys()) {
+        candidates.push_back(key.name);
+        if (last_part(key.name) == last_part(name)) {
+            same_last.push_back(key.name);
+        }
+    }
+    const std::string* nearest = nullptr;
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    for (const std::string& candidate : candidates) {
+        if (const std::size_t d = edit_distance(name, candidate); d < best) {
+            best = d;
+            nearest = &candidate;
+        }
+    }
+    std::string message = "unknown key '" + name + "'";
+    if (best <= 2) {
+        message += " (did you mean '" + *nearest + "'?)";
+    } else if (same_last.size() == 1) {
+        message += " (did you mean '" + same_last.front() + "'?)";
+    }
+    return message;
+}
+
+// True when some key lies under the table `name` ("world", "world.contact").
+bool is_table(std::string_view name) {
+    const auto& keys = config_keys();
+    return std::any_of(keys.begin(), keys.end(), [&](const ConfigKey& key) {
+        return key.name.size() > name.size() && key.name.starts_with(name) &&
+               key.name[name.size()] == '.';
+    });
+}
+
+// A value of one source (the file, or one override), checked, to be applied.
+struct Assignment {
+    const ConfigKey* key;
+    ConfigValue value;
+};
+
+// Every key of `table` (named `prefix`), checked; unknown keys and tables are errors.
+void collect(const toml::table& table, const std::string& prefix, const Origin& origin,
+             std::vector<Assignment>& out) {
+    for (const auto& [toml_key, node] : table) {
+        const std::string name = prefix.empty() ? std::string(toml_key.str())
+                                                : prefix + "." + std::string(toml_key.str());
+        if (const ConfigKey* key = find_config_key(name)) {
+            out.push_back({key, check_value(*key, node, origin)});
+        } else if (is_table(name)) {
+            const toml::table* sub = node.as_table();
+            if (sub == nullptr) {
+                fail(origin, name + " = " + node_text(node) + ": expected a table [" + name + "]");
+            }
+            collect(*sub, name, origin, out);
+        } else {
+            fail(origin, unknown_key(name));
+        }
+    }
+}
+
+// K for an interval given in seconds, as a double so that no cast can overflow.
+double steps_of(double interval_s, double dt) {
+    return std::round(interval_s / dt);
+}
+
+// "K = round(0.072 / 0.009) = 8", for messages.
+std::string k_formula(double interval_s, double dt) {
+    const double k = steps_of(interval_s, dt);
+    const std::string k_text =
+        k < 1e15 ? std::to_string(static_cast<long long>(k)) : format_value(ConfigValue{k});
+    return "K = round(" + format_value(ConfigValue{interval_s}) + " / " +
+           format_value(ConfigValue{dt}) + ") = " + k_text;
+}
+
+// Applies one source's values in table order, not file order, so that a key that
+// overrides another (control.interval_steps drops control.interval_s) behaves the same
+// however the file is written; then checks that K given both ways agrees.
+void apply(std::vector<Assignment> assignments, const Origin& origin, Config& config) {
+    // Keys are rows of one vector: pointer order is table order.
+    std::stable_sort(assignments.begin(), assignments.end(),
+                     [](const Assignment& a, const Assignment& b) { return a.key < b.key; });
+    for (const Assignment& a : assignments) {
+        a.key->set(config, a.value);
+    }
+    const auto given = [&](std::string_view name) {
+        return std::any_of(assignments.begin(), assignments.end(),
+                           [&](const Assignment& a) { return a.key->name == name; });
+    };
+    const auto& control = config.episode.control;
+    if (given("control.interval_steps") && given("control.interval_s") && control.interval_s) {
+        const double k = steps_of(*control.interval_s, config.episode.world.dt);
+        if (k != static_cast<double>(control.interval_steps)) {
+            fail(origin, "control.interval_steps = " + std::to_string(control.interval_steps) +
+                             " disagrees with control.interval_s = " +
+                             format_value(ConfigValue{*control.interval_s}) + " (" +
+                             k_formula(*control.interval_s, config.episode.world.dt) +
+                             "): give one of them");
+        }
+    }
+}
+
+std::string read_text(const fs::path& file) {
+    const auto cannot = [&](const std::string& why) {
+        throw ConfigError("cannot read config " + file.string() + ": " + why);
+    };
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) {
+        cannot("is a directory");
+    }
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        cannot(std::strerror(errno));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) {
+        cannot(std::strerror(errno));
+    }
+    return text.str();
+}
+
+std::vector<Assignment> parse_file(const fs::path& file, const Origin& origin) {
+    const std::string text = read_text(file);
+    toml::table table;
+    try {
+        table = toml::parse(std::string_view(text), std::string_view(file.string()));
+    } catch (const toml::parse_error& e) {
+        throw ConfigError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
+                          std::to_string(e.source().begin.column) + ": " +
+                          std::string(e.description()));
+    }
+    std::vector<Assignment> out;
+    collect(table, "", origin, out);
+    return out;
+}
+
+std::string_view trim(std::string_view text) {
+    const auto first = text.find_first_not_of(" \t");
+    if (first == std::string_view::npos) {
+        return {};
+    }
+    const auto last = text.find_last_not_of(" \t");
+    return text.substr(first, last - first + 1);
+}
+
+// "key=value": the value is TOML, or else (a bare word such as `world`) a string.
+Assignment parse_override(const std::string& text, const Origin& origin) {
+    const auto eq = text.find('=');
+    const std::string name(trim(std::string_view(text).substr(0, eq)));
+    if (eq == std::string::npos || name.empty()) {
+        fail("--set " + text, "expected key=value");
+    }
+    const std::string value(trim(std::string_view(text).substr(eq + 1)));
+    const ConfigKey* key = find_config_key(name);
+    if (key == nullptr && is_table(name)) {
+        const auto first =
+            std::find_if(config_keys().begin(), config_keys().end(),
+                         [&](const ConfigKey& k) { return k.name.starts_with(name + "."); });
+        fail(origin, "'" + name + "' is a table: give one of its keys, e.g. '" + first->name + "'");
+    }
+    if (key == nullptr) {
+        fail(origin, unknown_key(name));
+    }
+    // A value with a line break could smuggle in other keys: it is a string.
+    if (value.find_first_of("\r\n") == std::string::npos) {
+        try {
+            const toml::table parsed = toml::parse(std::string_view("v = " + value));
+            if (parsed.size() == 1 && parsed.contains("v")) {
+                return {key, check_value(*key, *parsed.get("v"), origin)};
+            }
+        } catch (const toml::parse_error&) {
+            // not TOML: taken as a string below
+        }
+    }
+    return {key, check_value(*key, toml::value<std::string>(value), origin)};
+}
+
+// Settings that depend on more than one key, once every source is applied.
+void resolve(Config& config) {
+    auto& control = config.episode.control;
+    const double dt = config.episode.world.dt;
+    if (control.interval_s) {
+        const double steps = steps_of(*control.interval_s, dt);
+        const ConfigKey& k_key = *find_config_key("control.interval_steps");
+        if (!(steps >= 1.0 && steps <= static_cast<double>(k_key.int_max))) {
+            throw ConfigError(
+                "config: control.interval_s = " + format_value(ConfigValue{*control.interval_s}) +
+                " with world.dt = " + format_value(ConfigValue{dt}) + " gives " +
+                k_formula(*control.interval_s, dt) + ": K must be in [1, " +
+                std::to_string(k_key.int_max) + "]");
+        }
+        control.interval_steps = static_cast<int>(steps);
+    }
+    try {
+        sim::validate(config.episode.world);
+    } catch (const sim::SettingError& e) {
+        throw ConfigError(std::string("config: ") + e.what());
+    }
+}
+
+} // namespace
+
+Config load_config(const std::optional<std::filesystem::path>& file,
+                   const std::vector<std::string>& overrides) {
+    Config config;
+    if (file) {
+        const Origin origin = "config " + file->string();
+        apply(parse_file(*file, origin), origin, config);
+    }
+    // Each override is its own source, applied in the order given: the last one wins.
+    const Origin origin = "--set";
+    for (const std::string& text : overrides) {
+        apply({parse_override(text, origin)}, origin, config);
+    }
+    resolve(config);
+    return config;
+}
+
+std::string format_config(const Config& config) {
+    // Tables in the order their first key appears, so each [table] is written once.
+    std::vector<std::string> tables;
+    std::map<std::string, std::vector<const ConfigKey*>> keys_of;
+    for (const ConfigKey& key : config_keys()) {
+        const auto dot = key.name.rfind('.');
+        const std::string table = dot == std::string::npos ? "" : key.name.substr(0, dot);
+        if (!keys_of.contains(table)) {
+            tables.push_back(table);
+        }
+        keys_of[table].push_back(&key);
+    }
+    std::string out = "# Strider configuration: every key with its value.\n"
+                      "# Read back by `--config`; each comment says what the key is and allows.\n";
+    for (const std::string& table : tables) {
+        out += table.empty() ? "\n" : "\n[" + table + "]\n";
+        for (const ConfigKey* key : keys_of[table]) {
+            out += "# " + key->doc + "; " + allowed_values(*key) + "\n";
+            out +=
+                std::string(last_part(key->name)) + " = " + format_value(key->get(config)) + "\n";
+        }
+    }
+    return out;
+}
+
+} // namespace strider::io

@@ -1,0 +1,416 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// The table of configuration keys; a new setting is one more row here.
+
+#include "io/config_keys.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <optional>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+
+namespace strider::io {
+namespace {
+
+struct Interval {
+    double min;
+    double max;
+    bool min_open;
+    bool max_open;
+};
+constexpr Interval closed(double min, double max) {
+    return {min, max, false, false};
+}
+constexpr Interval left_open(double min, double max) {
+    return {min, max, true, false};
+}
+
+// Each builder takes `access`, a generic lambda `[](auto& c) -> auto& { return c.field; }`,
+// so that one expression serves both get (const Config&) and set (Config&).
+
+template <class Access>
+ConfigKey number(std::string name, Interval range, std::string doc, Access access) {
+    ConfigKey key{.name = std::move(name),
+                  .type = KeyType::number,
+                  .num_min = range.min,
+                  .num_max = range.max,
+                  .num_min_open = range.min_open,
+                  .num_max_open = range.max_open,
+                  .doc = std::move(doc)};
+    key.get = [access](const Config& c) {
+        return ConfigValue{std::in_place_type<double>, access(c)};
+    };
+    key.set = [access](Config& c, const ConfigValue& v) { access(c) = std::get<double>(v); };
+    return key;
+}
+
+// A std::optional<double> field; "none" resets it.
+template <class Access>
+ConfigKey optional_number(std::string name, Interval range, std::string doc, Access access) {
+    ConfigKey key{.name = std::move(name),
+                  .type = KeyType::number,
+                  .optional = true,
+                  .num_min = range.min,
+                  .num_max = range.max,
+                  .num_min_open = range.min_open,
+                  .num_max_open = range.max_open,
+                  .doc = std::move(doc)};
+    key.get = [access](const Config& c) {
+        const std::optional<double>& field = access(c);
+        return field ? ConfigValue{std::in_place_type<double>, *field} : ConfigValue{};
+    };
+    key.set = [access](Config& c, const ConfigValue& v) {
+        if (const double* x = std::get_if<double>(&v)) {
+            access(c) = *x;
+        } else {
+            access(c).reset();
+        }
+    };
+    return key;
+}
+
+// Any integral field; [min, max] must fit its type.
+template <class Access>
+ConfigKey integer(std::string name, std::int64_t min, std::int64_t max, std::string doc,
+                  Access access) {
+    ConfigKey key{.name = std::move(name),
+                  .type = KeyType::integer,
+                  .int_min = min,
+                  .int_max = max,
+                  .doc = std::move(doc)};
+    key.get = [access](const Config& c) {
+        return ConfigValue{std::in_place_type<std::int64_t>, static_cast<std::int64_t>(access(c))};
+    };
+    key.set = [access](Config& c, const ConfigValue& v) {
+        using Field = std::remove_cvref_t<decltype(access(c))>;
+        access(c) = static_cast<Field>(std::get<std::int64_t>(v));
+    };
+    return key;
+}
+
+template <class Access>
+ConfigKey boolean(std::string name, std::string doc, Access access) {
+    ConfigKey key{.name = std::move(name), .type = KeyType::boolean, .doc = std::move(doc)};
+    key.get = [access](const Config& c) {
+        return ConfigValue{std::in_place_type<bool>, access(c)};
+    };
+    key.set = [access](Config& c, const ConfigValue& v) { access(c) = std::get<bool>(v); };
+    return key;
+}
+
+// A field of type T (an enum, or a string) named by one of `names` in the file.
+template <class T, class Access>
+ConfigKey choice(std::string name, std::vector<std::pair<std::string, T>> names, std::string doc,
+                 Access access) {
+    ConfigKey key{.name = std::move(name), .type = KeyType::choice, .doc = std::move(doc)};
+    for (const auto& entry : names) {
+        key.choices.push_back(entry.first);
+    }
+    key.get = [access, names](const Config& c) {
+        for (const auto& [text, value] : names) {
+            if (access(c) == value) {
+                return ConfigValue{text};
+            }
+        }
+        // A value outside the table: written so that reading it back fails loudly.
+        return ConfigValue{std::string("(invalid)")};
+    };
+    key.set = [access, names](Config& c, const ConfigValue& v) {
+        for (const auto& [text, value] : names) {
+            if (text == std::get<std::string>(v)) {
+                access(c) = value;
+            }
+        }
+    };
+    return key;
+}
+
+// `key` whose set also runs `then`, for a key that overrides another.
+template <class Then>
+ConfigKey and_then(ConfigKey key, Then then) {
+    key.set = [set = std::move(key.set), then](Config& c, const ConfigValue& v) {
+        set(c, v);
+        then(c);
+    };
+    return key;
+}
+
+std::vector<ConfigKey> make_keys() {
+    using control::MotorSignal;
+    using sim::FitnessFunction;
+    using sim::Stepper;
+    std::vector<ConfigKey> keys;
+
+    // [world]: the ODE world (sim::WorldConfig).
+    keys.push_back(choice<Stepper>(
+        "world.stepper", {{"quick", Stepper::quick}, {"world", Stepper::world}},
+        "ODE stepper: \"quick\" (dWorldQuickStep, iterative) or \"world\" (dWorldStep, direct)",
+        [](auto& c) -> auto& { return c.episode.world.stepper; }));
+    keys.push_back(integer(
+        "world.quick_iterations", 1, 1000, "iterations of dWorldQuickStep",
+        [](auto& c) -> auto& { return c.episode.world.quick_iterations; }));
+    keys.push_back(number(
+        "world.dt", left_open(0.0, 0.1), "dt, time step length, s (Table 2: 0.009)",
+        [](auto& c) -> auto& { return c.episode.world.dt; }));
+    keys.push_back(number(
+        "world.gravity", closed(-100.0, 100.0), "gravity along z, m/s² (negative pulls down)",
+        [](auto& c) -> auto& { return c.episode.world.gravity; }));
+    keys.push_back(number(
+        "world.erp", closed(0.0, 1.0), "global ERP of the joints",
+        [](auto& c) -> auto& { return c.episode.world.erp; }));
+    keys.push_back(number(
+        "world.cfm", closed(0.0, 1.0), "global CFM of the joints",
+        [](auto& c) -> auto& { return c.episode.world.cfm; }));
+    keys.push_back(integer(
+        "world.random_seed", 0, 4294967295,
+        "seed for dRandSetSeed before each episode (QuickStep shuffles its rows); 32 bits",
+        [](auto& c) -> auto& { return c.episode.world.random_seed; }));
+    keys.push_back(number(
+        "world.motor_erp", closed(0.0, 1.0),
+        "share of a motor's lag behind its commanded angle corrected per step (QuickStep creep)",
+        [](auto& c) -> auto& { return c.episode.world.motor_erp; }));
+    keys.push_back(number(
+        "world.motor_slack", closed(0.0, 1.0),
+        "rad, how far a motor's commanded angle may run ahead of an overpowered joint",
+        [](auto& c) -> auto& { return c.episode.world.motor_slack; }));
+
+    // [world.contact]: robot–ground contacts (sim::ContactConfig).
+    keys.push_back(number(
+        "world.contact.friction", closed(0.0, 100.0),
+        "Coulomb friction coefficient μ of robot–ground contacts",
+        [](auto& c) -> auto& { return c.episode.world.contact.friction; }));
+    keys.push_back(optional_number(
+        "world.contact.spring_kp", left_open(0.0, 1e12),
+        "contact spring kp, N/m; with damper_kd it sets the contact ERP/CFM for dt (both "
+        "\"none\": use erp/cfm below)",
+        [](auto& c) -> auto& { return c.episode.world.contact.spring_kp; }));
+    keys.push_back(optional_number(
+        "world.contact.damper_kd", closed(0.0, 1e9),
+        "contact damper kd, N·s/m; given with spring_kp, or both \"none\"",
+        [](auto& c) -> auto& { return c.episode.world.contact.damper_kd; }));
+    keys.push_back(number(
+        "world.contact.erp", closed(0.0, 1.0),
+        "contact ERP, used when spring_kp and damper_kd are \"none\"",
+        [](auto& c) -> auto& { return c.episode.world.contact.erp; }));
+    keys.push_back(number(
+        "world.contact.cfm", closed(0.0, 1.0),
+        "contact CFM, used when spring_kp and damper_kd are \"none\"",
+        [](auto& c) -> auto& { return c.episode.world.contact.cfm; }));
+    keys.push_back(integer(
+        "world.contact.max_points", 1, 64, "contact points per body–ground pair",
+        [](auto& c) -> auto& { return c.episode.world.contact.max_points; }));
+    keys.push_back(number(
+        "world.contact.surface_layer", closed(0.0, 0.1),
+        "m, depth a contact may sink in before it is corrected (keeps resting feet steady)",
+        [](auto& c) -> auto& { return c.episode.world.contact.surface_layer; }));
+
+    // [model]: the robot.
+    keys.push_back(choice<std::string>(
+        "model.name", {{"humanoid26", "humanoid26"}},
+        "robot model (docs/models.md): 26 DOFs, §3.1.1",
+        [](auto& c) -> auto& { return c.episode.model; }));
+    keys.push_back(number(
+        "model.height", closed(0.5, 2.5),
+        "standing height, m; segment lengths scale with it (Winter)",
+        [](auto& c) -> auto& { return c.episode.humanoid.height; }));
+    keys.push_back(number(
+        "model.mass", closed(5.0, 500.0),
+        "total mass, kg; segment masses are Winter's fractions of it",
+        [](auto& c) -> auto& { return c.episode.humanoid.mass; }));
+    keys.push_back(number(
+        "model.foot_inertia_scale", closed(1.0, 1000.0),
+        "rotational inertia of feet and toes as a multiple of their boxes' (steadies stance)",
+        [](auto& c) -> auto& { return c.episode.humanoid.foot_inertia_scale; }));
+
+    // [sensors]
+    keys.push_back(integer(
+        "sensors.moving_average", 1, 100000,
+        "window of the moving-average sensor filter, steps (§3.1.3: 10)",
+        [](auto& c) -> auto& { return c.episode.sensors.moving_average; }));
+    keys.push_back(boolean(
+        "sensors.touch", "4 touch sensors per foot (§5 extension)",
+        [](auto& c) -> auto& { return c.episode.sensors.touch; }));
+    keys.push_back(boolean(
+        "sensors.tilt", "tilt of torso and head from the vertical as sensors (§5 extension)",
+        [](auto& c) -> auto& { return c.episode.sensors.tilt; }));
+
+    // [control]: the control loop of §3.1.2.
+    // Setting K in steps drops a K in seconds given earlier, so that the last one given wins.
+    keys.push_back(
+        and_then(integer(
+                     "control.interval_steps", 1, 1000000,
+                     "K, MSG update interval: steps between controller updates (Table 2: 8)",
+                     [](auto& c) -> auto& { return c.episode.control.interval_steps; }),
+                 [](Config& c) { c.episode.control.interval_s.reset(); }));
+    keys.push_back(optional_number(
+        "control.interval_s", left_open(0.0, 1000.0),
+        "K in seconds instead: K = round(interval_s / dt), at least 1 (\"none\": K as above)",
+        [](auto& c) -> auto& { return c.episode.control.interval_s; }));
+    keys.push_back(number(
+        "control.kappa", closed(0.0, 1000.0), "κ, MSG threshold value of Eq. 1 (Table 2: 0.12)",
+        [](auto& c) -> auto& { return c.episode.control.kappa; }));
+    keys.push_back(choice<MotorSignal>(
+        "control.motor_signal",
+        {{"dead_band", MotorSignal::dead_band}, {"literal", MotorSignal::literal}},
+        "ε of Eq. 1: \"dead_band\" (0 when |x| ≤ κ) or \"literal\" (as printed: −1 if x < κ)",
+        [](auto& c) -> auto& { return c.episode.control.motor_signal; }));
+    keys.push_back(number(
+        "control.motor_speed", left_open(0.0, 1000.0),
+        "joint motor speed for a motor signal of ±1, rad/s",
+        [](auto& c) -> auto& { return c.episode.control.motor_speed; }));
+    keys.push_back(number(
+        "control.max_torque", left_open(0.0, 10000.0),
+        "τ_max, maximum torque of each joint motor, N·m (Table 2: 10)",
+        [](auto& c) -> auto& { return c.episode.control.max_torque; }));
+
+    // [termination]: when an episode ends (§3.1.3).
+    keys.push_back(number(
+        "termination.duration_s", left_open(0.0, 86400.0), "T, evaluation time, s (Table 2: 36)",
+        [](auto& c) -> auto& { return c.episode.termination.duration_s; }));
+    keys.push_back(boolean(
+        "termination.energy_limit", "stop when the energy used (Eq. 4) exceeds E_i",
+        [](auto& c) -> auto& { return c.episode.termination.energy_limit; }));
+    keys.push_back(number(
+        "termination.energy_budget", left_open(0.0, 1e12),
+        "E_i, initial energy level, J (Table 4: 32, 128, 256, 512)",
+        [](auto& c) -> auto& { return c.episode.termination.energy_budget; }));
+    keys.push_back(boolean(
+        "termination.energy_of_holding_motors",
+        "count Eq. 4 for motors that hold (signal 0) too: their |Δφ| is solver jitter",
+        [](auto& c) -> auto& { return c.episode.termination.energy_of_holding_motors; }));
+    keys.push_back(boolean(
+        "termination.early_stop", "stop by Eq. 2 when fitness grows slower than linearly",
+        [](auto& c) -> auto& { return c.episode.termination.early_stop; }));
+    keys.push_back(number(
+        "termination.early_stop_fc", closed(0.0, 1e12),
+        "F_c, termination constant of Eq. 2 (Table 2: 20.0)",
+        [](auto& c) -> auto& { return c.episode.termination.early_stop_fc; }));
+    keys.push_back(integer(
+        "termination.early_stop_ic", 1, 1000000000,
+        "i_c, termination constant of Eq. 2, steps (Table 2: 1000)",
+        [](auto& c) -> auto& { return c.episode.termination.early_stop_ic; }));
+    keys.push_back(number(
+        "termination.fall_pelvis_height", closed(0.0, 10.0),
+        "a fall when the pelvis is lower than this, m",
+        [](auto& c) -> auto& { return c.episode.termination.fall_pelvis_height; }));
+    keys.push_back(number(
+        "termination.fall_head_height", closed(0.0, 10.0),
+        "a fall when the head is lower than this, m",
+        [](auto& c) -> auto& { return c.episode.termination.fall_head_height; }));
+    keys.push_back(boolean(
+        "termination.fall_on_body_contact",
+        "a fall when a body other than the feet touches the ground",
+        [](auto& c) -> auto& { return c.episode.termination.fall_on_body_contact; }));
+    keys.push_back(number(
+        "termination.speed_cap", left_open(0.0, 1e6),
+        "a body faster than this (m/s, rad/s) is a numerical blow-up",
+        [](auto& c) -> auto& { return c.episode.termination.speed_cap; }));
+
+    // [fitness]
+    keys.push_back(choice<FitnessFunction>(
+        "fitness.function", {{"eq5", FitnessFunction::eq5}, {"eq8", FitnessFunction::eq8}},
+        "fitness: \"eq5\" (Σ x_R + x_L) or \"eq8\" (Eq. 5 less the feet's sideways drift)",
+        [](auto& c) -> auto& { return c.episode.fitness; }));
+
+    // Later sections (run.seed, run.tournaments, population.size, migration.mode,
+    // migration.probability, …) are rows here, with their fields in Config.
+    return keys;
+}
+
+// Shortest text that reads back to the same double ("0.009", "1e-09", "inf").
+std::string shortest(double x) {
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+    return std::string(buffer, result.ptr);
+}
+
+std::string toml_string(std::string_view text) {
+    std::string out = "\"";
+    for (const char ch : text) {
+        const auto byte = static_cast<unsigned char>(ch);
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (byte < 0x20 || byte == 0x7f) {
+            static constexpr char hex[] = "0123456789ABCDEF";
+            out += "\\u00";
+            out += hex[byte >> 4];
+            out += hex[byte & 0xf];
+        } else {
+            out += ch;
+        }
+    }
+    return out + "\"";
+}
+
+} // namespace
+
+const std::vector<ConfigKey>& config_keys() {
+    static const std::vector<ConfigKey> keys = make_keys();
+    return keys;
+}
+
+const ConfigKey* find_config_key(std::string_view name) {
+    const auto& keys = config_keys();
+    const auto it =
+        std::find_if(keys.begin(), keys.end(), [&](const ConfigKey& k) { return k.name == name; });
+    return it == keys.end() ? nullptr : &*it;
+}
+
+std::string allowed_values(const ConfigKey& key) {
+    std::string text;
+    switch (key.type) {
+    case KeyType::boolean:
+        text = "true or false";
+        break;
+    case KeyType::integer:
+        text = "in [" + std::to_string(key.int_min) + ", " + std::to_string(key.int_max) + "]";
+        break;
+    case KeyType::number:
+        text = std::string("in ") + (key.num_min_open ? "(" : "[") + shortest(key.num_min) + ", " +
+               shortest(key.num_max) + (key.num_max_open ? ")" : "]");
+        break;
+    case KeyType::choice:
+        text = "one of ";
+        for (std::size_t i = 0; i < key.choices.size(); ++i) {
+            text += (i == 0 ? "" : ", ") + toml_string(key.choices[i]);
+        }
+        break;
+    }
+    return key.optional ? text + " or \"none\"" : text;
+}
+
+std::string expected_type(const ConfigKey& key) {
+    switch (key.type) {
+    case KeyType::integer:
+        return "expected an integer " + allowed_values(key);
+    case KeyType::number:
+        return "expected a number " + allowed_values(key);
+    case KeyType::boolean:
+    case KeyType::choice:
+        break;
+    }
+    return "expected " + allowed_values(key);
+}
+
+std::string format_value(const ConfigValue& value) {
+    struct Format {
+        std::string operator()(std::monostate) const { return "\"none\""; }
+        std::string operator()(bool x) const { return x ? "true" : "false"; }
+        std::string operator()(std::int64_t x) const { return std::to_string(x); }
+        std::string operator()(double x) const {
+            std::string text = shortest(x);
+            // TOML reads "9" as an integer: keep floats floats.
+            if (text.find_first_of(".eEn") == std::string::npos) {
+                text += ".0";
+            }
+            return text;
+        }
+        std::string operator()(const std::string& x) const { return toml_string(x); }
+    };
+    return std::visit(Format{}, value);
+}
+
+} // namespace strider::io

@@ -1,0 +1,196 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// A thin RAII layer over HDF5's C API: handles that close once, writers that throw IoError.
+
+#include "io/io_error.hpp"
+
+#include <hdf5.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace strider::io::hdf5 {
+
+// Owns one HDF5 identifier and closes it once with `Close`; move-only.
+template <herr_t (*Close)(hid_t)>
+class Handle {
+public:
+    Handle() = default;
+    explicit Handle(hid_t id) noexcept : id_(id) {}
+    ~Handle() { reset(); }
+    Handle(Handle&& other) noexcept : id_(other.release()) {}
+    Handle& operator=(Handle&& other) noexcept {
+        if (this != &other) {
+            reset();
+            id_ = other.release();
+        }
+        return *this;
+    }
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+
+    hid_t get() const noexcept { return id_; }
+    explicit operator bool() const noexcept { return id_ >= 0; }
+    hid_t release() noexcept { return std::exchange(id_, H5I_INVALID_HID); }
+    // Errors on close are dropped here: File::close reports the one that matters.
+    void reset() noexcept {
+        if (id_ >= 0) {
+            Close(id_);
+            id_ = H5I_INVALID_HID;
+        }
+    }
+
+private:
+    hid_t id_ = H5I_INVALID_HID;
+};
+
+using FileHandle = Handle<H5Fclose>;
+using GroupHandle = Handle<H5Gclose>;
+using DatasetHandle = Handle<H5Dclose>;
+using DataspaceHandle = Handle<H5Sclose>;
+using DatatypeHandle = Handle<H5Tclose>; // only for types made by H5Tcopy/H5Tcreate
+using AttributeHandle = Handle<H5Aclose>;
+using PropertyListHandle = Handle<H5Pclose>;
+
+// Where an object is, for messages: the file as the user named it and the path inside.
+struct Location {
+    std::string file;
+    std::string path; // "/", "/observables/pelvis/value"
+};
+
+// Throws IoError "cannot VERB FILE: PATH: what: HDF5's reason", then clears HDF5's error stack.
+[[noreturn]] void fail(std::string_view verb, const Location& where, std::string_view what);
+
+// Turns off HDF5's printing of its error stack (this thread); failures become IoError.
+void quiet_errors();
+
+// The HDF5 types of a C++ element type: in memory and in the file (little-endian).
+template <class T>
+struct TypeOf;
+template <>
+struct TypeOf<double> {
+    static hid_t memory() { return H5T_NATIVE_DOUBLE; }
+    static hid_t file() { return H5T_IEEE_F64LE; }
+};
+template <>
+struct TypeOf<std::int64_t> {
+    static hid_t memory() { return H5T_NATIVE_INT64; }
+    static hid_t file() { return H5T_STD_I64LE; }
+};
+template <>
+struct TypeOf<std::uint8_t> {
+    static hid_t memory() { return H5T_NATIVE_UINT8; }
+    static hid_t file() { return H5T_STD_U8LE; }
+};
+
+namespace detail {
+void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     std::string_view value);
+void write_attribute(hid_t object, const Location& where, std::string_view name, double value);
+void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     std::int64_t value);
+void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     std::span<const std::int64_t> values);
+} // namespace detail
+
+// Attributes, shared by groups and datasets (`Self` has id() and where()).
+template <class Self>
+class HasAttributes {
+public:
+    // Scalar attributes; a string is stored as variable-length UTF-8 (h5py reads a str).
+    void write_attribute(std::string_view name, std::string_view value) const {
+        detail::write_attribute(self().id(), self().where(), name, value);
+    }
+    void write_attribute(std::string_view name, double value) const {
+        detail::write_attribute(self().id(), self().where(), name, value);
+    }
+    void write_attribute(std::string_view name, std::int64_t value) const {
+        detail::write_attribute(self().id(), self().where(), name, value);
+    }
+    // A 1-D integer attribute, e.g. H5MD's version = [1, 1].
+    void write_attribute(std::string_view name, std::span<const std::int64_t> values) const {
+        detail::write_attribute(self().id(), self().where(), name, values);
+    }
+
+private:
+    const Self& self() const { return static_cast<const Self&>(*this); }
+};
+
+class Dataset : public HasAttributes<Dataset> {
+public:
+    Dataset(DatasetHandle handle, Location where)
+        : handle_(std::move(handle)), where_(std::move(where)) {}
+
+    hid_t id() const { return handle_.get(); }
+    const Location& where() const { return where_; }
+
+private:
+    DatasetHandle handle_;
+    Location where_;
+};
+
+class Group : public HasAttributes<Group> {
+public:
+    Group(GroupHandle handle, Location where)
+        : handle_(std::move(handle)), where_(std::move(where)) {}
+
+    hid_t id() const { return handle_.get(); }
+    const Location& where() const { return where_; }
+
+    Group create_group(std::string_view name) const;
+    Group open_group(std::string_view name) const;
+
+    // A dataset of shape `dims` (1-D or 2-D, row-major) holding `values`, written at once.
+    // Large ones are chunked and compressed (shuffle + deflate); small ones are contiguous.
+    template <class T>
+    Dataset write_dataset(std::string_view name, std::span<const T> values,
+                          const std::vector<hsize_t>& dims) const {
+        return write_dataset(name, TypeOf<T>::memory(), TypeOf<T>::file(), sizeof(T), values.data(),
+                             values.size(), dims);
+    }
+
+    // A 1-D dataset of variable-length UTF-8 strings.
+    Dataset write_strings(std::string_view name, const std::vector<std::string>& values) const;
+
+private:
+    Dataset write_dataset(std::string_view name, hid_t memory_type, hid_t file_type,
+                          std::size_t element_size, const void* data, std::size_t count,
+                          const std::vector<hsize_t>& dims) const;
+    Location child(std::string_view name) const;
+
+    GroupHandle handle_;
+    Location where_;
+};
+
+class File {
+public:
+    // Creates `path`, replacing a file there. Messages name the file as `shown_as`
+    // (default: `path`), e.g. the final name of a file first written under a temporary one.
+    static File create(const std::filesystem::path& path, std::string shown_as = {});
+    // Opens an existing file read-only.
+    static File open(const std::filesystem::path& path);
+
+    const std::string& name() const { return name_; }
+    hid_t id() const { return handle_.get(); }
+    Group root() const;
+
+    // Closes the file now, throwing IoError when HDF5 cannot finish it (or when an
+    // object in it is still open); the destructor closes silently.
+    void close();
+
+private:
+    File(FileHandle handle, std::string name)
+        : handle_(std::move(handle)), name_(std::move(name)) {}
+
+    FileHandle handle_;
+    std::string name_;
+};
+
+} // namespace strider::io::hdf5

@@ -1,0 +1,28 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// Writes a recorded trajectory as an HDF5 file in H5MD style (docs/trajectory-format.md).
+
+#include "io/io_error.hpp"
+#include "sim/trajectory.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace strider::io {
+
+// Writes `trajectory` to `path`, replacing it: first to a temporary file beside it,
+// then renamed, so `path` is either the complete file or untouched. `attributes`
+// become string attributes of the root (e.g. program, config); their names may not
+// be the root's own (model, dt, every). Throws IoError, also when a sample's joint
+// angles do not match dof_names.
+void write_trajectory(const std::filesystem::path& path, const sim::Trajectory& trajectory,
+                      const std::map<std::string, std::string>& attributes = {});
+
+// Checks before an episode that `path` can be created (its folder exists and is
+// writable, and `path` is not a folder), so a bad --record fails at once. Throws
+// IoError "cannot write FILE: reason".
+void check_writable(const std::filesystem::path& path);
+
+} // namespace strider::io

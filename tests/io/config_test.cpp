@@ -1,0 +1,458 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Tests of configuration loading: defaults, file, overrides, every error kind, round trips.
+
+#include "io/config.hpp"
+#include "io/config_keys.hpp"
+#include "support/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <string>
+
+namespace strider::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path write_file(const fs::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+    return path;
+}
+
+// The message of the ConfigError `action` throws, or "" when it throws none.
+std::string error_of(const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const ConfigError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+class ConfigTest : public ::testing::Test {
+protected:
+    // `text` as a config file; returns its path.
+    fs::path file(const std::string& text) {
+        return write_file(dir_.path() / ("c" + std::to_string(count_++) + ".toml"), text);
+    }
+    // The error message of loading `text` as a file, with the file name replaced by FILE.
+    std::string file_error(const std::string& text) {
+        const fs::path path = file(text);
+        std::string message = error_of([&] { load_config(path); });
+        if (const auto at = message.find(path.string()); at != std::string::npos) {
+            message.replace(at, path.string().size(), "FILE");
+        }
+        return message;
+    }
+    std::string set_error(const std::vector<std::string>& overrides) {
+        return error_of([&] { load_config(std::nullopt, overrides); });
+    }
+
+    testing::TempDir dir_{"strider_config_test"};
+    int count_ = 0;
+};
+
+TEST_F(ConfigTest, DefaultsAreEpisodeConfigDefaults) {
+    const Config loaded = load_config(std::nullopt);
+    EXPECT_EQ(format_config(loaded), format_config(Config{}));
+    const control::EpisodeConfig defaults;
+    EXPECT_EQ(loaded.episode.world.dt, defaults.world.dt);
+    EXPECT_EQ(loaded.episode.control.interval_steps, defaults.control.interval_steps);
+    EXPECT_FALSE(loaded.episode.control.interval_s.has_value());
+    EXPECT_EQ(loaded.episode.world.contact.spring_kp, defaults.world.contact.spring_kp);
+}
+
+TEST_F(ConfigTest, FileSetsKeys) {
+    const Config c = load_config(file(R"(
+[world]
+stepper = "world"
+dt = 0.005
+random_seed = 7
+
+[world.contact]
+friction = 0.8
+spring_kp = "none"
+damper_kd = "none"
+
+[control]
+kappa = 0.2
+motor_signal = "literal"
+
+[termination]
+early_stop = false
+early_stop_ic = 500
+
+[fitness]
+function = "eq8"
+)"));
+    EXPECT_EQ(c.episode.world.stepper, sim::Stepper::world);
+    EXPECT_EQ(c.episode.world.dt, 0.005);
+    EXPECT_EQ(c.episode.world.random_seed, 7u);
+    EXPECT_EQ(c.episode.world.contact.friction, 0.8);
+    EXPECT_FALSE(c.episode.world.contact.spring_kp.has_value());
+    EXPECT_FALSE(c.episode.world.contact.damper_kd.has_value());
+    EXPECT_EQ(c.episode.control.kappa, 0.2);
+    EXPECT_EQ(c.episode.control.motor_signal, control::MotorSignal::literal);
+    EXPECT_FALSE(c.episode.termination.early_stop);
+    EXPECT_EQ(c.episode.termination.early_stop_ic, 500);
+    EXPECT_EQ(c.episode.fitness, sim::FitnessFunction::eq8);
+    // Keys not in the file keep their defaults.
+    EXPECT_EQ(c.episode.control.max_torque, control::ControlConfig{}.max_torque);
+}
+
+TEST_F(ConfigTest, DottedKeysAndInlineTablesWorkLikeTables) {
+    const Config c = load_config(file("world.dt = 0.004\nworld.contact = { max_points = 2 }\n"));
+    EXPECT_EQ(c.episode.world.dt, 0.004);
+    EXPECT_EQ(c.episode.world.contact.max_points, 2);
+}
+
+TEST_F(ConfigTest, IntegerIsAcceptedForAFloatKey) {
+    const Config c = load_config(std::nullopt, {"control.max_torque=12"});
+    EXPECT_EQ(c.episode.control.max_torque, 12.0);
+}
+
+TEST_F(ConfigTest, OverridesWinOverTheFileAndApplyInOrder) {
+    const fs::path path = file("[control]\nkappa = 0.3\nmax_torque = 5.0\n");
+    const Config c = load_config(path, {"control.kappa=0.4", "control.kappa = 0.5"});
+    EXPECT_EQ(c.episode.control.kappa, 0.5);
+    EXPECT_EQ(c.episode.control.max_torque, 5.0);
+}
+
+TEST_F(ConfigTest, OverrideBareWordIsAString) {
+    const Config c =
+        load_config(std::nullopt, {"world.stepper=world", "fitness.function=eq8",
+                                   "world.contact.damper_kd=none", "world.contact.spring_kp=none"});
+    EXPECT_EQ(c.episode.world.stepper, sim::Stepper::world);
+    EXPECT_EQ(c.episode.fitness, sim::FitnessFunction::eq8);
+    EXPECT_FALSE(c.episode.world.contact.damper_kd.has_value());
+}
+
+TEST_F(ConfigTest, OverrideQuotedStringAndBoolean) {
+    const Config c = load_config(std::nullopt, {"world.stepper=\"world\"", "sensors.touch=true"});
+    EXPECT_EQ(c.episode.world.stepper, sim::Stepper::world);
+    EXPECT_TRUE(c.episode.sensors.touch);
+}
+
+TEST_F(ConfigTest, OverrideCannotSmuggleInAnotherKey) {
+    EXPECT_EQ(set_error({"world.stepper=quick\nworld.dt = 1"}),
+              "--set: world.stepper = \"quick\\u000Aworld.dt = 1\": must be one of \"quick\", "
+              "\"world\"");
+}
+
+TEST_F(ConfigTest, OptionalKeysCanBeSetAgainAfterNone) {
+    const Config c = load_config(file("[world.contact]\nspring_kp = \"none\"\n"),
+                                 {"world.contact.spring_kp=1e6"});
+    EXPECT_EQ(c.episode.world.contact.spring_kp, 1e6);
+}
+
+// Every error is one line naming the key, the value and what is allowed.
+
+TEST_F(ConfigTest, UnknownKeyIsNamedWithANearSpelling) {
+    EXPECT_EQ(file_error("[world]\ndtt = 0.01\n"),
+              "config FILE: unknown key 'world.dtt' (did you mean 'world.dt'?)");
+}
+
+TEST_F(ConfigTest, KeyInTheWrongTableSuggestsItsTable) {
+    EXPECT_EQ(file_error("[world]\nkappa = 0.1\n"),
+              "config FILE: unknown key 'world.kappa' (did you mean 'control.kappa'?)");
+}
+
+TEST_F(ConfigTest, UnknownTableIsNamed) {
+    EXPECT_EQ(file_error("[wrld]\ndt = 0.01\n"),
+              "config FILE: unknown key 'wrld' (did you mean 'world'?)");
+    EXPECT_EQ(file_error("[population]\nsize = 128\n"), "config FILE: unknown key 'population'");
+}
+
+TEST_F(ConfigTest, TableGivenAValueIsAnError) {
+    EXPECT_EQ(file_error("world = 3\n"), "config FILE: world = 3: expected a table [world]");
+}
+
+TEST_F(ConfigTest, WrongTypeNamesKeyValueAndRange) {
+    EXPECT_EQ(file_error("[world]\ndt = \"x\"\n"),
+              "config FILE: world.dt = \"x\": expected a number in (0, 0.1]");
+    EXPECT_EQ(file_error("[sensors]\ntouch = 1\n"),
+              "config FILE: sensors.touch = 1: expected true or false");
+    EXPECT_EQ(file_error("[world.contact]\nspring_kp = true\n"),
+              "config FILE: world.contact.spring_kp = true: expected a number in (0, 1e+12] or "
+              "\"none\"");
+    EXPECT_EQ(file_error("[world]\nstepper = 1\n"),
+              "config FILE: world.stepper = 1: expected one of \"quick\", \"world\"");
+}
+
+TEST_F(ConfigTest, FloatForAnIntegerKeyIsRefused) {
+    EXPECT_EQ(file_error("[control]\ninterval_steps = 8.0\n"),
+              "config FILE: control.interval_steps = 8.0: expected an integer in [1, 1000000]");
+}
+
+TEST_F(ConfigTest, OutOfRangeNamesKeyValueAndRange) {
+    EXPECT_EQ(file_error("[world]\ndt = -0.01\n"),
+              "config FILE: world.dt = -0.01: must be in (0, 0.1]");
+    EXPECT_EQ(file_error("[world]\ndt = 0\n"), "config FILE: world.dt = 0: must be in (0, 0.1]");
+    EXPECT_EQ(file_error("[world]\ndt = nan\n"),
+              "config FILE: world.dt = nan: must be in (0, 0.1]");
+    EXPECT_EQ(file_error("[termination]\nearly_stop_ic = 0\n"),
+              "config FILE: termination.early_stop_ic = 0: must be in [1, 1000000000]");
+}
+
+TEST_F(ConfigTest, BadChoiceListsTheChoices) {
+    EXPECT_EQ(file_error("[world]\nstepper = \"fast\"\n"),
+              "config FILE: world.stepper = \"fast\": must be one of \"quick\", \"world\"");
+    EXPECT_EQ(file_error("[model]\nname = \"biped14\"\n"),
+              "config FILE: model.name = \"biped14\": must be one of \"humanoid26\"");
+}
+
+TEST_F(ConfigTest, OverrideErrorsNameSetInsteadOfTheFile) {
+    EXPECT_EQ(set_error({"world.dt=-1"}), "--set: world.dt = -1: must be in (0, 0.1]");
+    EXPECT_EQ(set_error({"world.dtt=1"}),
+              "--set: unknown key 'world.dtt' (did you mean 'world.dt'?)");
+    EXPECT_EQ(set_error({"control.motor_signal=signum"}),
+              "--set: control.motor_signal = \"signum\": must be one of \"dead_band\", "
+              "\"literal\"");
+}
+
+TEST_F(ConfigTest, OverrideOfATableNamesOneOfItsKeys) {
+    EXPECT_EQ(set_error({"world.contact=1"}),
+              "--set: 'world.contact' is a table: give one of its keys, e.g. "
+              "'world.contact.friction'");
+}
+
+TEST_F(ConfigTest, OverrideValueIsTomlWithComments) {
+    EXPECT_EQ(load_config(std::nullopt, {"control.kappa = 0.25 # why"}).episode.control.kappa,
+              0.25);
+    EXPECT_EQ(set_error({"control.kappa="}),
+              "--set: control.kappa = \"\": expected a number in [0, 1000]");
+}
+
+TEST_F(ConfigTest, MalformedOverride) {
+    EXPECT_EQ(set_error({"world.dt"}), "--set world.dt: expected key=value");
+    EXPECT_EQ(set_error({"=0.01"}), "--set =0.01: expected key=value");
+}
+
+TEST_F(ConfigTest, UnreadableFile) {
+    const fs::path missing = dir_.path() / "missing.toml";
+    EXPECT_EQ(error_of([&] { load_config(missing); }),
+              "cannot read config " + missing.string() + ": " + std::strerror(ENOENT));
+    EXPECT_EQ(error_of([&] { load_config(dir_.path()); }),
+              "cannot read config " + dir_.path().string() + ": is a directory");
+}
+
+TEST_F(ConfigTest, SyntaxErrorGivesFileLineAndColumn) {
+    const std::string message = file_error("[world]\ndt = 0.01\nstepper = [\"quick\",\n");
+    EXPECT_TRUE(message.starts_with("config FILE:3:21: ")) << message; // the array's end
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST_F(ConfigTest, DuplicateKeyIsASyntaxError) {
+    const std::string message = file_error("[world]\ndt = 0.01\ndt = 0.02\n");
+    EXPECT_TRUE(message.starts_with("config FILE:3:")) << message;
+}
+
+TEST_F(ConfigTest, EveryKeyRefusesAnArrayNamingTheKey) {
+    for (const ConfigKey& key : config_keys()) {
+        const std::string message = set_error({key.name + "=[1, 2]"});
+        EXPECT_EQ(message, "--set: " + key.name + " = [...]: " + expected_type(key));
+    }
+}
+
+TEST_F(ConfigTest, SimValidationErrorBecomesConfigError) {
+    EXPECT_EQ(set_error({"world.contact.spring_kp=none"}),
+              "config: world.contact.damper_kd is set but world.contact.spring_kp is not: give "
+              "both (a spring with its damper) or neither (erp/cfm)");
+}
+
+TEST_F(ConfigTest, EveryKeysDefaultIsWithinItsRangeAndPassesSimValidation) {
+    // Each default written out and read back through the key's checks and sim::validate.
+    for (const ConfigKey& key : config_keys()) {
+        const std::string value = format_value(key.get(Config{}));
+        EXPECT_NO_THROW(load_config(std::nullopt, {key.name + "=" + value})) << key.name;
+    }
+}
+
+TEST_F(ConfigTest, WorldKeyRangesAgreeWithSimValidation) {
+    // The ends of each world.* range are accepted by sim::validate too, so that the table
+    // never promises what the simulator refuses.
+    for (const ConfigKey& key : config_keys()) {
+        if (!key.name.starts_with("world.")) {
+            continue;
+        }
+        std::vector<ConfigValue> ends;
+        if (key.type == KeyType::integer) {
+            ends = {ConfigValue{key.int_min}, ConfigValue{key.int_max}};
+        } else if (key.type == KeyType::number) {
+            const double lo =
+                key.num_min_open ? std::nextafter(key.num_min, key.num_max) : key.num_min;
+            const double hi =
+                key.num_max_open ? std::nextafter(key.num_max, key.num_min) : key.num_max;
+            ends = {ConfigValue{lo}, ConfigValue{hi}};
+        }
+        for (const ConfigValue& end : ends) {
+            const std::string setting = key.name + "=" + format_value(end);
+            EXPECT_EQ(set_error({setting}), "") << setting;
+        }
+    }
+}
+
+// control.interval_s: K given in seconds.
+
+TEST_F(ConfigTest, IntervalSecondsRoundsToSteps) {
+    EXPECT_EQ(
+        load_config(std::nullopt, {"control.interval_s=0.072"}).episode.control.interval_steps, 8);
+    EXPECT_EQ(load_config(std::nullopt, {"control.interval_s=0.1"}).episode.control.interval_steps,
+              11); // 11.1 steps of 0.009 s
+    EXPECT_EQ(
+        load_config(std::nullopt, {"control.interval_s=0.0045"}).episode.control.interval_steps,
+        1); // half a step rounds up
+}
+
+TEST_F(ConfigTest, IntervalSecondsUsesTheFinalDt) {
+    const Config c = load_config(file("[control]\ninterval_s = 0.08\n"), {"world.dt=0.01"});
+    EXPECT_EQ(c.episode.control.interval_steps, 8);
+}
+
+TEST_F(ConfigTest, IntervalSecondsBelowHalfAStepIsAnError) {
+    EXPECT_EQ(set_error({"control.interval_s=0.004"}),
+              "config: control.interval_s = 0.004 with world.dt = 0.009 gives K = round(0.004 / "
+              "0.009) = 0: K must be in [1, 1000000]");
+}
+
+TEST_F(ConfigTest, LaterIntervalStepsOverrideDropsIntervalSeconds) {
+    const Config c =
+        load_config(file("[control]\ninterval_s = 0.072\n"), {"control.interval_steps=10"});
+    EXPECT_EQ(c.episode.control.interval_steps, 10);
+    EXPECT_FALSE(c.episode.control.interval_s.has_value());
+}
+
+TEST_F(ConfigTest, IntervalGivenBothWaysInAFileMustAgree) {
+    EXPECT_EQ(load_config(file("[control]\ninterval_s = 0.072\ninterval_steps = 8\n"))
+                  .episode.control.interval_steps,
+              8);
+    EXPECT_EQ(file_error("[control]\ninterval_steps = 10\ninterval_s = 0.072\n"),
+              "config FILE: control.interval_steps = 10 disagrees with control.interval_s = 0.072 "
+              "(K = round(0.072 / 0.009) = 8): give one of them");
+}
+
+// format_config
+
+TEST_F(ConfigTest, FormatWritesEveryKeyWithItsDoc) {
+    const std::string text = format_config(Config{});
+    for (const ConfigKey& key : config_keys()) {
+        const auto dot = key.name.rfind('.');
+        EXPECT_NE(text.find("[" + key.name.substr(0, dot) + "]"), std::string::npos) << key.name;
+        EXPECT_NE(text.find("# " + key.doc + "; " + allowed_values(key) + "\n" +
+                            key.name.substr(dot + 1) + " = "),
+                  std::string::npos)
+            << key.name;
+    }
+}
+
+TEST_F(ConfigTest, RoundTripOfDefaults) {
+    const Config defaults = load_config(std::nullopt);
+    const Config again = load_config(file(format_config(defaults)));
+    EXPECT_EQ(format_config(again), format_config(defaults));
+}
+
+TEST_F(ConfigTest, RoundTripOfUnsetOptionalKeys) {
+    const Config erp_cfm =
+        load_config(std::nullopt, {"world.contact.spring_kp=none", "world.contact.damper_kd=none"});
+    const std::string text = format_config(erp_cfm);
+    EXPECT_NE(text.find("\nspring_kp = \"none\"\n"), std::string::npos) << text;
+    const Config again = load_config(file(text));
+    EXPECT_FALSE(again.episode.world.contact.spring_kp.has_value());
+    EXPECT_EQ(format_config(again), text);
+}
+
+TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
+    const Config changed = load_config(std::nullopt, {"world.stepper=world",
+                                                      "world.quick_iterations=50",
+                                                      "world.dt=0.0033333333333333335",
+                                                      "world.gravity=-1.625",
+                                                      "world.erp=0.3",
+                                                      "world.cfm=1e-7",
+                                                      "world.random_seed=4294967295",
+                                                      "world.contact.friction=0.7",
+                                                      "world.contact.spring_kp=2e5",
+                                                      "world.contact.damper_kd=123.456",
+                                                      "world.contact.erp=0.1",
+                                                      "world.contact.cfm=2e-5",
+                                                      "world.contact.max_points=3",
+                                                      "model.height=1.75",
+                                                      "model.mass=70",
+                                                      "sensors.moving_average=25",
+                                                      "sensors.touch=true",
+                                                      "sensors.tilt=true",
+                                                      "control.interval_s=0.1",
+                                                      "control.kappa=0.1000000000000001",
+                                                      "control.motor_signal=literal",
+                                                      "control.motor_speed=2.5",
+                                                      "control.max_torque=7",
+                                                      "termination.duration_s=20",
+                                                      "termination.energy_limit=false",
+                                                      "termination.energy_budget=512",
+                                                      "termination.early_stop=false",
+                                                      "termination.early_stop_fc=10",
+                                                      "termination.early_stop_ic=2000",
+                                                      "termination.fall_pelvis_height=0.4",
+                                                      "termination.fall_head_height=0.9",
+                                                      "termination.fall_on_body_contact=false",
+                                                      "termination.speed_cap=100",
+                                                      "fitness.function=eq8"});
+    const Config again = load_config(file(format_config(changed)));
+    EXPECT_EQ(format_config(again), format_config(changed));
+    // Floats come back bit for bit, not merely to printed precision.
+    EXPECT_EQ(again.episode.world.dt, 0.0033333333333333335);
+    EXPECT_EQ(again.episode.control.kappa, 0.1000000000000001);
+    EXPECT_EQ(again.episode.control.interval_s, 0.1);
+    EXPECT_EQ(again.episode.control.interval_steps, 30); // round(0.1 / 0.00333…)
+    EXPECT_EQ(again.episode.world.contact.spring_kp, 2e5);
+    EXPECT_EQ(again.episode.world.contact.damper_kd, 123.456);
+    EXPECT_EQ(again.episode.world.random_seed, 4294967295u);
+    // And they differ from the defaults, so the round trip tested something.
+    EXPECT_NE(format_config(changed), format_config(Config{}));
+}
+
+TEST_F(ConfigTest, PaperOdeConfigHasTable2Values) {
+    const fs::path paper =
+        fs::path(__FILE__).parent_path().parent_path().parent_path() / "configs" / "paper-ode.toml";
+    const control::EpisodeConfig e = load_config(paper).episode;
+    EXPECT_EQ(e.control.kappa, 0.12);              // κ
+    EXPECT_EQ(e.control.interval_steps, 8);        // K
+    EXPECT_EQ(e.control.max_torque, 10.0);         // τ_max, N·m
+    EXPECT_EQ(e.termination.early_stop_fc, 20.0);  // F_c
+    EXPECT_EQ(e.termination.early_stop_ic, 1000);  // i_c
+    EXPECT_EQ(e.world.dt, 0.009);                  // dt, s
+    EXPECT_EQ(e.termination.duration_s, 36.0);     // T, s
+    EXPECT_EQ(e.termination.energy_budget, 256.0); // E_i (Table 4's best)
+    EXPECT_EQ(e.sensors.moving_average, 10);
+    EXPECT_EQ(e.model, "humanoid26");
+    EXPECT_EQ(e.fitness, sim::FitnessFunction::eq5);
+}
+
+TEST(ConfigKeys, NamesAreUniqueAndDocumented) {
+    std::set<std::string> names;
+    for (const ConfigKey& key : config_keys()) {
+        EXPECT_TRUE(names.insert(key.name).second) << key.name;
+        EXPECT_FALSE(key.doc.empty()) << key.name;
+        EXPECT_EQ(key.doc.find('\n'), std::string::npos) << key.name;
+        EXPECT_NE(key.name.find('.'), std::string::npos) << key.name << " is not in a table";
+    }
+    ASSERT_NE(find_config_key("world.dt"), nullptr);
+    EXPECT_EQ(find_config_key("world.dt")->name, "world.dt");
+    EXPECT_EQ(find_config_key("world.dtt"), nullptr);
+}
+
+TEST(ConfigKeys, FloatsAreWrittenSoTheyReadBackAsFloats) {
+    EXPECT_EQ(format_value(ConfigValue{9.0}), "9.0");
+    EXPECT_EQ(format_value(ConfigValue{0.009}), "0.009");
+    EXPECT_EQ(format_value(ConfigValue{1e-9}), "1e-09");
+    EXPECT_EQ(format_value(ConfigValue{}), "\"none\"");
+    EXPECT_EQ(format_value(ConfigValue{std::string("a\"b\\")}), "\"a\\\"b\\\\\"");
+}
+
+} // namespace
+} // namespace strider::io

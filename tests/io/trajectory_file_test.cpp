@@ -1,0 +1,240 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Tests of the trajectory file: its layout read with h5py as a notebook would, and safe replacing.
+
+#include "io/trajectory_file.hpp"
+#include "support/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#ifndef STRIDER_PYTHON
+#error "STRIDER_PYTHON must be defined by the build (tests/io/CMakeLists.txt)"
+#endif
+
+namespace strider::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A trajectory whose every number follows from (sample i, column j), with values exact
+// in binary so that Python can recompute them bit for bit.
+sim::Trajectory synthetic(std::size_t samples, std::size_t dofs) {
+    sim::Trajectory t;
+    t.model = "humanoid26";
+    for (std::size_t j = 0; j < dofs; ++j) {
+        t.dof_names.push_back("dof_" + std::to_string(j + 1));
+    }
+    t.dt = 0.009;
+    t.every = 4;
+    for (std::size_t i = 0; i < samples; ++i) {
+        sim::TrajectorySample s;
+        const double x = static_cast<double>(i);
+        s.step = static_cast<std::int64_t>(4 * (i + 1));
+        s.time = static_cast<double>(s.step) * t.dt;
+        s.centre_of_mass = {x * 0.25, 0.5, 0.75};
+        s.pelvis = {x * 0.25, -0.125, 0.8125};
+        s.left_foot = {x * 0.5, 0.0625, 0.03125};
+        s.right_foot = {x * 0.5 + 0.25, -0.0625, 0.03125};
+        for (std::size_t j = 0; j < dofs; ++j) {
+            s.joint_angles.push_back(x * 0.0078125 - static_cast<double>(j) * 0.125);
+        }
+        s.foot_contact = {static_cast<std::uint8_t>(i % 2), static_cast<std::uint8_t>(i % 3 == 0)};
+        t.samples.push_back(s);
+    }
+    return t;
+}
+
+// Runs `script` with Debian's python3 (h5py, numpy); returns exit status and output.
+// Arguments are single-quoted for the shell, so they must not hold a quote.
+std::pair<int, std::string> run_python(const fs::path& folder, const std::string& script,
+                                       const std::vector<std::string>& arguments) {
+    const fs::path file = folder / "check.py";
+    std::ofstream(file) << script;
+    std::string command = std::string(STRIDER_PYTHON) + " '" + file.string() + "'";
+    for (const std::string& argument : arguments) {
+        command += " '" + argument + "'";
+    }
+    command += " 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (pipe == nullptr) {
+        return {-1, "popen failed"};
+    }
+    std::string output;
+    std::array<char, 512> buffer{};
+    while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) {
+        output += buffer.data();
+    }
+    const int status = ::pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Checks the whole layout against synthetic(N, D): what docs/trajectory-format.md promises.
+const char* const check_layout = R"(
+import sys
+import h5py
+import numpy as np
+
+N, D = int(sys.argv[2]), int(sys.argv[3])
+with h5py.File(sys.argv[1], "r") as f:
+    assert list(f["h5md"].attrs["version"]) == [1, 1], f["h5md"].attrs["version"]
+    assert f["h5md/creator"].attrs["name"] == "strider"
+    assert isinstance(f["h5md/creator"].attrs["version"], str)
+    assert isinstance(f["h5md/author"].attrs["name"], str)
+    assert f.attrs["model"] == "humanoid26"
+    assert f.attrs["dt"] == 0.009
+    assert f.attrs["every"] == 4
+    assert f.attrs["program"] == "55 51 3 42\n"
+    assert f.attrs["config"] == "[world]\ndt = 0.009\n"
+    names = f["dof_names"].asstr()[()]
+    assert list(names) == ["dof_%d" % (j + 1) for j in range(D)], names
+
+    assert sorted(f["observables"].keys()) == sorted([
+        "centre_of_mass", "pelvis", "left_foot", "right_foot", "joint_angles", "foot_contact"])
+    step = 4 * (np.arange(N) + 1)
+    x = np.arange(N, dtype=float)
+    expected = {
+        "centre_of_mass": np.stack([x * 0.25, np.full(N, 0.5), np.full(N, 0.75)], axis=1),
+        "pelvis": np.stack([x * 0.25, np.full(N, -0.125), np.full(N, 0.8125)], axis=1),
+        "left_foot": np.stack([x * 0.5, np.full(N, 0.0625), np.full(N, 0.03125)], axis=1),
+        "right_foot": np.stack([x * 0.5 + 0.25, np.full(N, -0.0625), np.full(N, 0.03125)], axis=1),
+        "joint_angles": x[:, None] * 0.0078125 - np.arange(D)[None, :] * 0.125,
+    }
+    for name, value in expected.items():
+        g = f["observables"][name]
+        assert g["step"].dtype == np.int64 and g["step"].shape == (N,), name
+        assert np.array_equal(g["step"][()], step), name
+        assert g["time"].dtype == np.float64 and g["time"].shape == (N,), name
+        assert np.array_equal(g["time"][()], step * 0.009), name
+        assert g["time"].attrs["unit"] == "s"
+        v = g["value"]
+        assert v.dtype == np.float64 and v.shape == value.shape, (name, v.shape)
+        assert np.array_equal(v[()], value), name
+        assert v.attrs["unit"] == ("rad" if name == "joint_angles" else "m")
+
+    contact = f["observables/foot_contact/value"]
+    assert contact.dtype == np.uint8 and contact.shape == (N, 2), contact.shape
+    i = np.arange(N)
+    assert np.array_equal(contact[()], np.stack([i % 2, i % 3 == 0], axis=1).astype(np.uint8))
+    assert np.array_equal(f["observables/foot_contact/step"][()], step)
+print("ok")
+)";
+
+class TrajectoryFileTest : public ::testing::Test {
+protected:
+    // Files in the test folder other than the check script: nothing may be left behind.
+    std::vector<std::string> files_in(const fs::path& folder) const {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(folder)) {
+            if (entry.path().filename() != "check.py") {
+                names.push_back(entry.path().filename().string());
+            }
+        }
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+    void expect_layout(const fs::path& path, std::size_t n, std::size_t d) {
+        const auto [status, output] = run_python(
+            dir_.path(), check_layout, {path.string(), std::to_string(n), std::to_string(d)});
+        EXPECT_EQ(status, 0) << output;
+        EXPECT_EQ(output, "ok\n");
+    }
+
+    const std::map<std::string, std::string> attributes_ = {{"program", "55 51 3 42\n"},
+                                                            {"config", "[world]\ndt = 0.009\n"}};
+    testing::TempDir dir_{"strider_trajectory_test"};
+};
+
+TEST_F(TrajectoryFileTest, H5pyReadsTheLayoutAndValuesExactly) {
+    const fs::path path = dir_.path() / "walk.h5";
+    write_trajectory(path, synthetic(5, 26), attributes_);
+    expect_layout(path, 5, 26);
+    EXPECT_EQ(files_in(dir_.path()), std::vector<std::string>{"walk.h5"});
+}
+
+TEST_F(TrajectoryFileTest, LongTrajectoryIsCompressedAndExact) {
+    // A whole 36 s episode sampled every step: 4000 samples, chunked and deflated.
+    const fs::path path = dir_.path() / "long.h5";
+    write_trajectory(path, synthetic(4000, 26), attributes_);
+    expect_layout(path, 4000, 26);
+}
+
+TEST_F(TrajectoryFileTest, EmptyTrajectoryHasZeroRows) {
+    const fs::path path = dir_.path() / "empty.h5";
+    write_trajectory(path, synthetic(0, 26), attributes_);
+    expect_layout(path, 0, 26);
+}
+
+TEST_F(TrajectoryFileTest, ReplacesAnExistingFile) {
+    const fs::path path = dir_.path() / "walk.h5";
+    std::ofstream(path) << "not an HDF5 file";
+    write_trajectory(path, synthetic(3, 4), attributes_);
+    expect_layout(path, 3, 4);
+    write_trajectory(path, synthetic(2, 4), attributes_);
+    expect_layout(path, 2, 4);
+    EXPECT_EQ(files_in(dir_.path()), std::vector<std::string>{"walk.h5"});
+}
+
+TEST_F(TrajectoryFileTest, MissingFolderGivesIoErrorAndLeavesNothing) {
+    const fs::path path = dir_.path() / "no_such_folder" / "walk.h5";
+    try {
+        write_trajectory(path, synthetic(3, 4));
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write " + path.string() + ": folder " +
+                                             path.parent_path().string() + " does not exist");
+    }
+    EXPECT_TRUE(files_in(dir_.path()).empty());
+}
+
+TEST_F(TrajectoryFileTest, FolderPathGivesIoErrorAndLeavesItAlone) {
+    const fs::path folder = dir_.path() / "out";
+    fs::create_directory(folder);
+    EXPECT_THROW(check_writable(folder), IoError);
+    try {
+        write_trajectory(folder, synthetic(3, 4));
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write " + folder.string() + ": is a folder");
+    }
+    EXPECT_TRUE(fs::is_directory(folder));
+    EXPECT_EQ(files_in(dir_.path()), std::vector<std::string>{"out"});
+    EXPECT_TRUE(fs::is_empty(folder));
+}
+
+TEST_F(TrajectoryFileTest, CheckWritableAcceptsANewFileInAnExistingFolder) {
+    EXPECT_NO_THROW(check_writable(dir_.path() / "new.h5"));
+    EXPECT_NO_THROW(check_writable("relative-name.h5")); // in the working folder
+    EXPECT_THROW(check_writable(dir_.path() / "missing" / "new.h5"), IoError);
+    EXPECT_FALSE(fs::exists(dir_.path() / "new.h5")); // checking creates nothing
+}
+
+TEST_F(TrajectoryFileTest, MismatchedJointAnglesAreRefusedBeforeWriting) {
+    sim::Trajectory t = synthetic(3, 4);
+    t.samples[1].joint_angles.pop_back();
+    const fs::path path = dir_.path() / "walk.h5";
+    try {
+        write_trajectory(path, t);
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write " + path.string() +
+                                             ": sample 1 has 3 joint angles, expected 4 (one "
+                                             "per dof name)");
+    }
+    EXPECT_TRUE(files_in(dir_.path()).empty());
+}
+
+TEST_F(TrajectoryFileTest, ReservedAttributeNameIsRefused) {
+    const fs::path path = dir_.path() / "walk.h5";
+    EXPECT_THROW(write_trajectory(path, synthetic(1, 1), {{"dt", "0.01"}}), IoError);
+    EXPECT_TRUE(files_in(dir_.path()).empty());
+}
+
+} // namespace
+} // namespace strider::io
