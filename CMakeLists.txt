@@ -23,9 +23,17 @@ if(STRIDER_WERROR)
 endif()
 
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode) # Debian's libode-dev: double precision
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
 
 # One library per folder; the arrows in docs/design.md are the only includes allowed.
 add_subdirectory(src/lgp)
+add_subdirectory(sim)
+add_subdirectory(src/control)
+add_subdirectory(src/io)
 add_subdirectory(src/app)
 
 if(STRIDER_BUILD_BENCH)

@@ -16,7 +16,14 @@ packages=(
   libgmock-dev
   libbenchmark-dev  # Google Benchmark, for bench/
   libcli11-dev      # the strider command line
+  pkg-config
+  libode-dev        # Open Dynamics Engine 0.16, double precision
+  libeigen3-dev
+  libhdf5-dev       # run files and trajectories
+  libtomlplusplus-dev # configuration files
   python3           # command-line tests
+  python3-h5py      # tests read HDF5 files back as a user's notebook does
+  python3-numpy
 )
 
 missing=()

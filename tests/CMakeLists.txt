@@ -3,6 +3,9 @@ include(GoogleTest)
 find_program(STRIDER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 add_subdirectory(lgp)
+add_subdirectory(sim)
+add_subdirectory(control)
+add_subdirectory(io)
 add_subdirectory(app)
 
 find_program(CLANG_FORMAT clang-format REQUIRED)

@@ -3,9 +3,14 @@
 // The strider executable: builds the command line, runs the chosen subcommand, and
 // turns every error into one line on stderr and exit code 2.
 
+#include "app/bench_command.hpp"
 #include "app/program_command.hpp"
+#include "app/replay_command.hpp"
 #include "app/usage_error.hpp"
+#include "io/config.hpp"
+#include "io/trajectory_file.hpp"
 #include "lgp/errors.hpp"
+#include "sim/errors.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,7 +33,8 @@ constexpr const char* description =
     "Programming (LGP), reproducing Wolff, Sandberg & Wahde (2007): a controller is a linear "
     "program of instructions 'src1 src2 op dst' that a virtual register machine (VRM) runs "
     "on the robot's registers (joint angles, calculation registers, constants, sensors) "
-    "every control step. The subcommands below look at, run, export and make such programs.";
+    "every control step. The subcommands below look at, run, export and make such programs, "
+    "replay them on the simulated robot, and measure speed.";
 
 // Prints "strider: MESSAGE" as exactly one line.
 int fail(std::string_view message) {
@@ -90,6 +96,8 @@ int main(int argc, char** argv) {
                              "print the version (strider " STRIDER_VERSION ") and exit");
         app.require_subcommand(1);
         strider::app::add_program_command(app);
+        strider::app::add_replay_command(app);
+        strider::app::add_bench_command(app);
         try {
             app.parse(argc, argv);
         } catch (const CLI::Error& e) {
@@ -108,6 +116,12 @@ int main(int argc, char** argv) {
     } catch (const strider::lgp::LayoutError& e) {
         return fail(e.what());
     } catch (const strider::app::UsageError& e) {
+        return fail(e.what());
+    } catch (const strider::sim::SettingError& e) {
+        return fail(e.what());
+    } catch (const strider::io::ConfigError& e) {
+        return fail(e.what());
+    } catch (const strider::io::IoError& e) {
         return fail(e.what());
     } catch (const std::exception& e) {
         return fail(std::string("internal error: ") + e.what());

@@ -4,37 +4,14 @@
 
 #include "app/register_dump.hpp"
 
+#include "app/json.hpp"
+
 #include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 
 namespace strider::app {
-
-namespace {
-
-// %.17g: 17 significant digits are enough for any double to read back exactly.
-std::string exact_text(double value) {
-    char buffer[40];
-    const int n = std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    assert(n > 0 && n < static_cast<int>(sizeof buffer));
-    return std::string(buffer, static_cast<std::size_t>(n));
-}
-
-std::string json_number(double value) {
-    if (std::isnan(value)) {
-        return "NaN";
-    }
-    if (std::isinf(value)) {
-        return value > 0 ? "Infinity" : "-Infinity";
-    }
-    if (value == 0.0 && std::signbit(value)) {
-        return "-0.0"; // "-0" would read back as the integer 0
-    }
-    return exact_text(value);
-}
-
-} // namespace
 
 std::string registers_json(std::span<const double> registers, const lgp::RegisterLayout& layout) {
     assert(registers.size() >= static_cast<std::size_t>(layout.count));
@@ -62,7 +39,8 @@ std::string registers_table(std::span<const double> registers, const lgp::Regist
             role += ", output";
         }
         std::snprintf(line, sizeof line, "%-9s %-25s %s\n", lgp::register_name(r).c_str(),
-                      exact_text(registers[static_cast<std::size_t>(r - 1)]).c_str(), role.c_str());
+                      json_number(registers[static_cast<std::size_t>(r - 1)]).c_str(),
+                      role.c_str());
         out += line;
     }
     return out;

@@ -158,7 +158,7 @@ ProgramText parse_program_text(std::string_view text, std::string_view source) {
 }
 
 LoadedProgram load_program_text(std::string_view text, std::string_view source,
-                                std::string_view layout_name) {
+                                std::string_view layout_name, std::string_view fallback_layout) {
     const ProgramText parsed = parse_program_text(text, source);
     const std::string where(source);
 
@@ -176,6 +176,8 @@ LoadedProgram load_program_text(std::string_view text, std::string_view source,
             // The name came from the file, so say which file.
             throw LayoutError(where + ": " + e.what());
         }
+    } else if (!fallback_layout.empty()) {
+        layout = &layout_by_name(fallback_layout);
     } else {
         throw ProgramError(where + ": no layout: add a '# layout: ode' header or pass --layout " +
                            "(layouts: " + layout_choices() + ")");
@@ -189,7 +191,8 @@ LoadedProgram load_program_text(std::string_view text, std::string_view source,
     return {parsed.program, layout};
 }
 
-LoadedProgram load_program_file(const std::filesystem::path& path, std::string_view layout_name) {
+LoadedProgram load_program_file(const std::filesystem::path& path, std::string_view layout_name,
+                                std::string_view fallback_layout) {
     const std::string name = path.string();
     const auto cannot_read = [&](const std::string& reason) {
         return ProgramError("cannot read " + name + ": " + reason);
@@ -211,7 +214,7 @@ LoadedProgram load_program_file(const std::filesystem::path& path, std::string_v
     if (std::ferror(file.get())) {
         throw cannot_read(std::generic_category().message(errno));
     }
-    return load_program_text(text, name, layout_name);
+    return load_program_text(text, name, layout_name, fallback_layout);
 }
 
 std::string format_program_text(const Program& program, const RegisterLayout& layout) {

@@ -33,13 +33,16 @@ struct LoadedProgram {
 };
 
 // Parses and validates. The layout is `layout_name` when not empty, else the
-// header's; when both are given they must agree. Throws ProgramError
+// header's, else `fallback_layout` (when not empty); when `layout_name` and a
+// header are both given they must agree. Throws ProgramError
 // "SOURCE:LINE: field ... allowed ..." or LayoutError.
 LoadedProgram load_program_text(std::string_view text, std::string_view source,
-                                std::string_view layout_name = {});
+                                std::string_view layout_name = {},
+                                std::string_view fallback_layout = {});
 // Reads the file (ProgramError "cannot read FILE: reason" when it cannot) and loads it.
 LoadedProgram load_program_file(const std::filesystem::path& path,
-                                std::string_view layout_name = {});
+                                std::string_view layout_name = {},
+                                std::string_view fallback_layout = {});
 
 // The canonical text of a program: a header naming the layout, then one line per
 // instruction "src1 src2 op dst". parse_program_text(format_program_text(p)) gives p.

@@ -3,3 +3,8 @@ add_test(NAME cli_program
   COMMAND ${STRIDER_PYTHON} -m unittest -v test_program_cli
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_program PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
+
+add_test(NAME cli_replay
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_replay_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_replay PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")

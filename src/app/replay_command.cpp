@@ -1,0 +1,135 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// `strider replay --program FILE`: one ODE-mode episode, its metrics, and on request its
+// trajectory.
+
+#include "app/replay_command.hpp"
+
+#include "app/episode_report.hpp"
+#include "app/episode_setup.hpp"
+#include "app/usage_error.hpp"
+#include "control/episode.hpp"
+#include "io/config.hpp"
+#include "io/trajectory_file.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/text_format.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace strider::app {
+
+namespace {
+
+// Longest replay: a day of simulated time (the paper's best walkers went on for 20 minutes).
+constexpr double max_seconds = 86400.0;
+
+struct ReplayOptions {
+    std::string program;
+    std::string config;
+    std::vector<std::string> sets;
+    std::optional<double> seconds;
+    bool no_budget = false;
+    std::string stepper;
+    std::optional<double> dt;
+    std::string record;
+    std::int64_t record_every = 1;
+    bool json = false;
+};
+
+void run_replay(const ReplayOptions& opt) {
+    io::Config config = io::load_config(
+        opt.config.empty() ? std::nullopt : std::optional<std::filesystem::path>(opt.config),
+        opt.sets);
+    control::EpisodeConfig& episode = config.episode;
+    if (!opt.stepper.empty()) {
+        episode.world.stepper = opt.stepper == "world" ? sim::Stepper::world : sim::Stepper::quick;
+    }
+    if (opt.dt) {
+        change_step_length(episode, *opt.dt);
+    }
+    if (opt.seconds && !(*opt.seconds > 0.0 && *opt.seconds <= max_seconds)) {
+        throw UsageError("--seconds " + std::to_string(*opt.seconds) + ": must be in (0, " +
+                         std::to_string(static_cast<int>(max_seconds)) + "] s");
+    }
+    if (opt.record_every < 1) {
+        throw UsageError("--record-every " + std::to_string(opt.record_every) +
+                         ": must be at least 1");
+    }
+    const lgp::Program program = load_ode_program(opt.program);
+    if (!opt.record.empty()) {
+        io::check_writable(opt.record); // before the episode, not after it
+    }
+
+    control::EpisodeOptions options;
+    options.seconds = opt.seconds;
+    options.no_budget = opt.no_budget;
+    sim::Trajectory trajectory;
+    if (!opt.record.empty()) {
+        options.record = &trajectory;
+        options.record_every = opt.record_every;
+    }
+    const control::EpisodeResult result = control::evaluate(program, episode, options);
+    if (!opt.record.empty()) {
+        io::write_trajectory(opt.record, trajectory,
+                             {{"program", lgp::format_program_text(program, lgp::ode_layout())},
+                              {"config", io::format_config(config)},
+                              {"result", episode_json(result)}});
+    }
+    std::cout << (opt.json ? episode_json(result) + "\n" : episode_text(result));
+}
+
+} // namespace
+
+void add_replay_command(CLI::App& app) {
+    auto opt = std::make_shared<ReplayOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "replay",
+        "Run one ODE-mode episode (§3.1): the program drives the 26-DOF humanoid from the "
+        "start pose, every K steps reading joint angles and sensors and setting motor "
+        "directions, until the time limit T, a fall, the energy budget E_i, the early stop of "
+        "Eq. 2 or a numerical blow-up ends it. Prints the fitness (Eq. 5 or 8) and metrics.");
+    sub->add_option("--program", opt->program,
+                    "program file for layout ode (see strider program --help); a file without "
+                    "a '# layout:' header is read as ode")
+        ->required()
+        ->type_name("FILE");
+    sub->add_option("--config", opt->config,
+                    "TOML configuration (e.g. configs/paper-ode.toml); default: the paper's "
+                    "values of Table 2")
+        ->type_name("C.toml");
+    sub->add_option("--set", opt->sets,
+                    "override one configuration key, e.g. --set termination.duration_s=60; "
+                    "repeat for more")
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false);
+    sub->add_option("--seconds", opt->seconds,
+                    "simulate this long instead of T (may be far longer than T, up to a day)")
+        ->type_name("S");
+    sub->add_flag("--no-budget", opt->no_budget,
+                  "turn off the energy budget E_i and the early stop of Eq. 2, for long replays");
+    sub->add_option("--stepper", opt->stepper,
+                    "ODE stepper: quick (dWorldQuickStep) or world (dWorldStep)")
+        ->check(CLI::IsMember({"quick", "world"}))
+        ->type_name("quick|world");
+    sub->add_option("--dt", opt->dt,
+                    "step length in s; the control interval (K·dt) and the contact spring and "
+                    "damper stay as they are, so the physics and the control rate do not change")
+        ->type_name("X");
+    sub->add_option("--record", opt->record,
+                    "write the trajectory (centre of mass, pelvis, feet, joint angles, foot "
+                    "contacts) to this HDF5 file, H5MD style (docs/trajectory-format.md)")
+        ->type_name("traj.h5");
+    sub->add_option("--record-every", opt->record_every, "record every N steps (default 1)")
+        ->type_name("N");
+    sub->add_flag("--json", opt->json,
+                  "print one JSON object: fitness, steps, duration_s, distance_m, "
+                  "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash");
+    sub->callback([opt] { run_replay(*opt); });
+}
+
+} // namespace strider::app
