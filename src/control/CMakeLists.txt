@@ -1,4 +1,7 @@
-#strider_control : the paper's control loops between LGP programs and simulated robots.
-add_library(strider_control episode.cpp ode_controller.cpp)
-    target_include_directories(strider_control PUBLIC ${PROJECT_SOURCE_DIR} / src)
-        target_link_libraries(strider_control PUBLIC strider_lgp strider_sim)
+# strider_control: the paper's control loops between LGP programs and simulated robots.
+add_library(strider_control
+  episode.cpp
+  ode_controller.cpp
+)
+target_include_directories(strider_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(strider_control PUBLIC strider_lgp strider_sim)
