@@ -11,9 +11,11 @@
 #include "sim/termination.hpp"
 #include "sim/trajectory.hpp"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace strider::control {
@@ -34,6 +36,15 @@ struct EpisodeResult {
     bool blew_up = false;
     std::uint64_t state_hash = 0; // of the final state (sim/state_hash.hpp)
 };
+
+// The real-valued metrics of a result with their names (each must be finite to be stored).
+inline std::array<std::pair<const char*, double>, 5> real_metrics(const EpisodeResult& r) {
+    return {{{"fitness", r.fitness},
+             {"duration_s", r.duration_s},
+             {"distance_m", r.distance_m},
+             {"mean_speed_mps", r.mean_speed_mps},
+             {"energy_j", r.energy_j}}};
+}
 
 struct EpisodeOptions {
     std::optional<double> seconds;     // run this long instead of T (may be far longer)

@@ -1,0 +1,9 @@
+# strider_deme: one deme's evolutionary algorithm (population, tournament, cache, state).
+add_library(strider_deme
+  deme.cpp
+  evaluation_cache.cpp
+  evaluator.cpp
+  statistics.cpp
+)
+target_include_directories(strider_deme PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strider_deme PUBLIC strider_control)

@@ -1,0 +1,19 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// The ODE-mode evaluator: one real episode per call.
+
+#include "deme/evaluator.hpp"
+
+#include "lgp/register_layout.hpp"
+#include "lgp/vrm.hpp"
+
+namespace strider::deme {
+
+control::EpisodeResult OdeEvaluator::evaluate(const lgp::Program& effective,
+                                              const std::vector<double>& /*reals*/) {
+    // The program is already effective: decoding it directly skips a second
+    // intron removal. ODE mode has no real chromosome.
+    return control::evaluate(lgp::DecodedProgram(effective, lgp::ode_layout()), config_);
+}
+
+} // namespace strider::deme

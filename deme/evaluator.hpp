@@ -1,0 +1,33 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// What a deme asks of the simulation: the episode result of an individual's effective code.
+
+#include "control/episode.hpp"
+#include "control/episode_config.hpp"
+#include "lgp/program.hpp"
+
+#include <vector>
+
+namespace strider::deme {
+
+class Evaluator {
+public:
+    virtual ~Evaluator() = default;
+    // `effective` is the effective program (introns removed) for the mode's layout.
+    virtual control::EpisodeResult evaluate(const lgp::Program& effective,
+                                            const std::vector<double>& reals) = 0;
+};
+
+// ODE mode: one episode of control::evaluate per call.
+class OdeEvaluator final : public Evaluator {
+public:
+    explicit OdeEvaluator(const control::EpisodeConfig& config) : config_(config) {}
+    control::EpisodeResult evaluate(const lgp::Program& effective,
+                                    const std::vector<double>& reals) override;
+
+private:
+    control::EpisodeConfig config_;
+};
+
+} // namespace strider::deme

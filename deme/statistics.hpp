@@ -1,0 +1,53 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// One statistics record of a deme, taken every S tournaments (a row of /demes/<k>/stats).
+
+#include "deme/individual.hpp"
+#include "sim/termination.hpp"
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+namespace strider::deme {
+
+// Counters a deme keeps over its whole run.
+struct Counters {
+    std::int64_t tournaments = 0;     // tournaments done
+    std::int64_t evaluations = 0;     // episodes asked for (cache hits included)
+    std::int64_t simulated = 0;       // episodes actually simulated
+    std::int64_t cache_hits = 0;      // episodes answered by the cache
+    std::int64_t simulated_steps = 0; // physics steps simulated
+    std::array<std::int64_t, sim::termination_count> terminations{}; // by reason, all evaluations
+    std::int64_t migrants_in = 0;
+    std::int64_t migrants_out = 0;
+};
+
+struct StatsRecord {
+    std::int64_t tournament = 0; // tournaments done when taken
+    std::int64_t evaluations = 0;
+    std::int64_t simulated = 0;
+    std::int64_t cache_hits = 0;
+    std::int64_t simulated_steps = 0;
+    double wall_seconds = 0.0; // since the run started (resumed runs: summed over sessions)
+    double best = 0.0;         // fitness over the population
+    double mean = 0.0;
+    double median = 0.0;
+    double std = 0.0; // population standard deviation
+    double worst = 0.0;
+    double mean_length = 0.0;           // instructions
+    double mean_effective_length = 0.0; // instructions after intron removal
+    std::array<std::int64_t, sim::termination_count> terminations{}; // cumulative, by reason
+    std::int64_t blow_ups = 0;                                       // cumulative
+    std::int64_t migrants_in = 0;                                    // cumulative
+    std::int64_t migrants_out = 0;                                   // cumulative
+};
+
+// The record of a population now, with the deme's counters and the run's wall time.
+// `effective_lengths` holds each individual's effective length, in population order.
+StatsRecord make_stats(std::span<const Individual> population,
+                       std::span<const std::size_t> effective_lengths, const Counters& counters,
+                       double wall_seconds);
+
+} // namespace strider::deme

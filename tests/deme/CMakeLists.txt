@@ -1,0 +1,8 @@
+add_executable(deme_test
+  deme_test.cpp
+  evaluation_cache_test.cpp
+  statistics_test.cpp
+)
+target_link_libraries(deme_test PRIVATE strider_deme GTest::gtest_main)
+target_include_directories(deme_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(deme_test DISCOVERY_TIMEOUT 60)
