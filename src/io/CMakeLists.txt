@@ -1,11 +1,14 @@
 # strider_io: configuration (TOML), HDF5 files (trajectories, later run files and checkpoints).
 add_library(strider_io
+  checkpoint.cpp
   config.cpp
   config_keys.cpp
   hdf5.cpp
+  run_file.cpp
   trajectory_file.cpp
 )
 target_include_directories(strider_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(strider_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(strider_io PUBLIC strider_control ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus)
+target_link_libraries(strider_io PUBLIC strider_deme ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus
+  Boost::serialization)
 target_compile_definitions(strider_io PRIVATE STRIDER_VERSION="${PROJECT_VERSION}")

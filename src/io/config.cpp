@@ -106,6 +106,14 @@ ConfigValue check_value(const ConfigKey& key, const toml::node& node, const Orig
             return ConfigValue{*x};
         }
         break;
+    case KeyType::text:
+        if (const auto x = node.value_exact<std::string>()) {
+            if (x->empty()) {
+                bad_value(origin, key, node, "must be " + allowed_values(key));
+            }
+            return ConfigValue{*x};
+        }
+        break;
     }
     bad_value(origin, key, node, expected_type(key));
 }
@@ -271,11 +279,11 @@ std::string read_text(const fs::path& file) {
     return text.str();
 }
 
-std::vector<Assignment> parse_file(const fs::path& file, const Origin& origin) {
-    const std::string text = read_text(file);
+std::vector<Assignment> parse_text(const std::string& text, const std::string& source,
+                                   const Origin& origin) {
     toml::table table;
     try {
-        table = toml::parse(std::string_view(text), std::string_view(file.string()));
+        table = toml::parse(std::string_view(text), std::string_view(source));
     } catch (const toml::parse_error& e) {
         throw ConfigError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
                           std::to_string(e.source().begin.column) + ": " +
@@ -284,6 +292,10 @@ std::vector<Assignment> parse_file(const fs::path& file, const Origin& origin) {
     std::vector<Assignment> out;
     collect(table, "", origin, out);
     return out;
+}
+
+std::vector<Assignment> parse_file(const fs::path& file, const Origin& origin) {
+    return parse_text(read_text(file), file.string(), origin);
 }
 
 std::string_view trim(std::string_view text) {
@@ -350,6 +362,14 @@ void resolve(Config& config) {
     }
 }
 
+void apply_overrides(const std::vector<std::string>& overrides, Config& config) {
+    // Each override is its own source, applied in the order given: the last one wins.
+    const Origin origin = "--set";
+    for (const std::string& text : overrides) {
+        apply({parse_override(text, origin)}, origin, config);
+    }
+}
+
 } // namespace
 
 Config load_config(const std::optional<std::filesystem::path>& file,
@@ -359,11 +379,17 @@ Config load_config(const std::optional<std::filesystem::path>& file,
         const Origin origin = "config " + file->string();
         apply(parse_file(*file, origin), origin, config);
     }
-    // Each override is its own source, applied in the order given: the last one wins.
-    const Origin origin = "--set";
-    for (const std::string& text : overrides) {
-        apply({parse_override(text, origin)}, origin, config);
-    }
+    apply_overrides(overrides, config);
+    resolve(config);
+    return config;
+}
+
+Config load_config_text(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& overrides) {
+    Config config;
+    const Origin origin = "config " + source;
+    apply(parse_text(text, source, origin), origin, config);
+    apply_overrides(overrides, config);
     resolve(config);
     return config;
 }

@@ -5,7 +5,9 @@
 // overrides, checked key by key; and the resolved configuration as TOML text.
 
 #include "control/episode_config.hpp"
+#include "deme/evolution_config.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -23,9 +25,32 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// The whole configuration. Later sections (run, population, migration) join here.
+// How a run is driven: its seed, output and the rhythm of records and checkpoints.
+struct RunConfig {
+    std::uint64_t seed = 1;            // run.seed: deme k draws from Rng(seed, k)
+    std::string mode = "ode";          // run.mode: "ode" (§3.1); "evodyn" comes later
+    std::string output = "run.h5";     // run.output: the HDF5 run file (--out overrides)
+    std::int64_t stats_interval = 100; // run.stats_interval: S, tournaments between stats rows
+    std::int64_t checkpoint_interval = 1000; // run.checkpoint_interval: C, tournaments
+};
+
+// The island model's migration (§2.3: demes exchange individuals with low probability).
+struct MigrationConfig {
+    std::string mode = "async";        // migration.mode: "async" or "sync"
+    double probability = 0.01;         // migration.probability: p_mig per tournament
+    int migrants = 1;                  // migration.migrants: individuals per migration event
+    std::string topology = "ring";     // migration.topology: deme r sends to r + 1 mod N
+    std::string selection = "best";    // migration.selection: best | tournament | random
+    std::string replacement = "worst"; // migration.replacement: worst | tournament | random
+    std::int64_t sync_interval = 100;  // migration.sync_interval: tournaments per sync epoch
+};
+
+// The whole configuration.
 struct Config {
     control::EpisodeConfig episode;
+    deme::EvolutionConfig evolution;
+    RunConfig run;
+    MigrationConfig migration;
 };
 
 // Defaults, then the file (when given), then each override "key=value" in order
@@ -34,6 +59,11 @@ struct Config {
 // sim::validate checks the world. Throws ConfigError, also for an unreadable file.
 Config load_config(const std::optional<std::filesystem::path>& file,
                    const std::vector<std::string>& overrides = {});
+
+// The same from TOML text (e.g. the config stored in a run file); `source` names it
+// in messages.
+Config load_config_text(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& overrides = {});
 
 // Every key with its resolved value, as TOML that load_config reads back to the same Config.
 std::string format_config(const Config& config);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <optional>
 #include <system_error>
 #include <type_traits>
@@ -124,6 +125,15 @@ ConfigKey choice(std::string name, std::vector<std::pair<std::string, T>> names,
             }
         }
     };
+    return key;
+}
+
+// A string field taking any non-empty value, such as a path.
+template <class Access>
+ConfigKey text(std::string name, std::string doc, Access access) {
+    ConfigKey key{.name = std::move(name), .type = KeyType::text, .doc = std::move(doc)};
+    key.get = [access](const Config& c) { return ConfigValue{access(c)}; };
+    key.set = [access](Config& c, const ConfigValue& v) { access(c) = std::get<std::string>(v); };
     return key;
 }
 
@@ -314,8 +324,88 @@ std::vector<ConfigKey> make_keys() {
         "fitness: \"eq5\" (Σ x_R + x_L) or \"eq8\" (Eq. 5 less the feet's sideways drift)",
         [](auto& c) -> auto& { return c.episode.fitness; }));
 
-    // Later sections (run.seed, run.tournaments, population.size, migration.mode,
-    // migration.probability, …) are rows here, with their fields in Config.
+    // [run]: how a run is driven.
+    keys.push_back(integer(
+        "run.seed", 0, INT64_MAX, "seed of the run; deme k draws from the stream (seed, k)",
+        [](auto& c) -> auto& { return c.run.seed; }));
+    keys.push_back(integer(
+        "run.tournaments", 1, 1000000000, "selection steps (tournaments) per deme (§4.1: 25,000)",
+        [](auto& c) -> auto& { return c.evolution.tournaments; }));
+    keys.push_back(choice<std::string>(
+        "run.mode", {{"ode", "ode"}},
+        "\"ode\": the 26-DOF humanoid driven by motor directions (§3.1)",
+        [](auto& c) -> auto& { return c.run.mode; }));
+    keys.push_back(text(
+        "run.output", "the HDF5 run file (strider evolve --out overrides it)",
+        [](auto& c) -> auto& { return c.run.output; }));
+    keys.push_back(integer(
+        "run.stats_interval", 1, 1000000000, "S, tournaments between two statistics rows",
+        [](auto& c) -> auto& { return c.run.stats_interval; }));
+    keys.push_back(integer(
+        "run.checkpoint_interval", 1, 1000000000,
+        "C, tournaments between two checkpoints (the run file is flushed with each)",
+        [](auto& c) -> auto& { return c.run.checkpoint_interval; }));
+
+    // [population]: Tables 3–4.
+    keys.push_back(integer(
+        "population.size", 4, 1000000, "P, population size of each deme (Table 4: 8, 32, 128, 512)",
+        [](auto& c) -> auto& { return c.evolution.population_size; }));
+    keys.push_back(integer(
+        "population.initial_length", 1, 1024,
+        "⟨L_i⟩, expected initial program length (Table 4: 32, 64, 128, 256)",
+        [](auto& c) -> auto& { return c.evolution.initial_length; }));
+    keys.push_back(integer(
+        "population.max_length", 1, 65535, "longest program crossover may make, instructions",
+        [](auto& c) -> auto& { return c.evolution.max_length; }));
+
+    // [evolution]: the steady-state tournament EA of §3.1.4.
+    keys.push_back(number(
+        "evolution.crossover", closed(0.0, 1.0),
+        "p_c, crossover probability (Table 4: 0.0, 0.2, 0.8, 1.0)",
+        [](auto& c) -> auto& { return c.evolution.crossover; }));
+    keys.push_back(number(
+        "evolution.mutation", closed(0.0, 1.0),
+        "r_mut, probability that an offspring has one instruction replaced (Table 4: 0.1–0.8)",
+        [](auto& c) -> auto& { return c.evolution.mutation; }));
+    keys.push_back(integer(
+        "evolution.tournament_size", 4, 4, "individuals per tournament (§3.1.4: four)",
+        [](auto& c) -> auto& { return c.evolution.tournament_size; }));
+    keys.push_back(boolean(
+        "evolution.cache", "reuse the episode of an equal effective program (saves time only)",
+        [](auto& c) -> auto& { return c.evolution.cache; }));
+    keys.push_back(integer(
+        "evolution.cache_capacity", 0, 100000000, "episode results the cache keeps",
+        [](auto& c) -> auto& { return c.evolution.cache_capacity; }));
+
+    // [migration]: the island model (§2.3).
+    keys.push_back(choice<std::string>(
+        "migration.mode", {{"async", "async"}, {"sync", "sync"}},
+        "\"async\": migrants sent and taken as they come; \"sync\": at fixed epochs, reproducible",
+        [](auto& c) -> auto& { return c.migration.mode; }));
+    keys.push_back(number(
+        "migration.probability", closed(0.0, 1.0),
+        "p_mig, probability per tournament that a deme sends migrants (low, §2.3)",
+        [](auto& c) -> auto& { return c.migration.probability; }));
+    keys.push_back(integer(
+        "migration.migrants", 1, 1000, "individuals sent per migration event",
+        [](auto& c) -> auto& { return c.migration.migrants; }));
+    keys.push_back(choice<std::string>(
+        "migration.topology", {{"ring", "ring"}}, "\"ring\": deme r sends to deme r + 1 mod N",
+        [](auto& c) -> auto& { return c.migration.topology; }));
+    keys.push_back(choice<std::string>(
+        "migration.selection",
+        {{"best", "best"}, {"tournament", "tournament"}, {"random", "random"}},
+        "which individual leaves: the best, a tournament winner, or one at random",
+        [](auto& c) -> auto& { return c.migration.selection; }));
+    keys.push_back(choice<std::string>(
+        "migration.replacement",
+        {{"worst", "worst"}, {"tournament", "tournament"}, {"random", "random"}},
+        "whom an arrival replaces: the worst, a tournament loser, or one at random",
+        [](auto& c) -> auto& { return c.migration.replacement; }));
+    keys.push_back(integer(
+        "migration.sync_interval", 1, 1000000000,
+        "sync mode: tournaments between two exchange epochs",
+        [](auto& c) -> auto& { return c.migration.sync_interval; }));
     return keys;
 }
 
@@ -378,6 +468,9 @@ std::string allowed_values(const ConfigKey& key) {
             text += (i == 0 ? "" : ", ") + toml_string(key.choices[i]);
         }
         break;
+    case KeyType::text:
+        text = "a non-empty string";
+        break;
     }
     return key.optional ? text + " or \"none\"" : text;
 }
@@ -390,6 +483,7 @@ std::string expected_type(const ConfigKey& key) {
         return "expected a number " + allowed_values(key);
     case KeyType::boolean:
     case KeyType::choice:
+    case KeyType::text:
         break;
     }
     return "expected " + allowed_values(key);

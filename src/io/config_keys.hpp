@@ -21,6 +21,7 @@ enum class KeyType {
     integer, // a TOML integer in [int_min, int_max]
     number,  // a TOML float or integer in the interval of num_*
     choice,  // one of `choices`, as a string
+    text,    // any non-empty string (a path)
 };
 
 struct ConfigKey {

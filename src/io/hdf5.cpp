@@ -17,6 +17,15 @@ constexpr std::size_t compress_from_bytes = 16 * 1024;
 // Chunks of about this size keep deflate effective and fit HDF5's 1 MiB chunk cache.
 constexpr std::size_t chunk_bytes = 256 * 1024;
 
+// Frees the variable-length data HDF5 allocated while reading `buffer`.
+void vlen_reclaim(hid_t type, hid_t space, void* buffer) {
+#if H5_VERSION_GE(1, 12, 0)
+    H5Treclaim(type, space, H5P_DEFAULT, buffer);
+#else
+    H5Dvlen_reclaim(type, space, H5P_DEFAULT, buffer);
+#endif
+}
+
 // The most specific message on HDF5's error stack, then the stack cleared.
 std::string hdf5_reason() {
     std::string desc;
@@ -81,7 +90,117 @@ void write_scalar_attribute(hid_t object, const Location& where, std::string_vie
                          &value);
 }
 
+// Opens attribute `name` of `object` for reading; IoError when it is missing.
+AttributeHandle open_attribute(hid_t object, const Location& where, std::string_view name) {
+    const std::string text(name);
+    const htri_t exists = H5Aexists(object, text.c_str());
+    if (exists == 0) {
+        H5Eclear2(H5E_DEFAULT);
+        throw IoError("cannot read " + where.file + ": " + where.path + ": no " +
+                      attribute_what(name));
+    }
+    AttributeHandle attribute(exists > 0 ? H5Aopen(object, text.c_str(), H5P_DEFAULT)
+                                         : H5I_INVALID_HID);
+    if (!attribute) {
+        fail("read", where, attribute_what(name));
+    }
+    return attribute;
+}
+
+// The strings of a string attribute (scalar: one), variable-length or fixed-size.
+std::vector<std::string> read_string_values(hid_t object, const Location& where,
+                                            std::string_view name) {
+    const std::string what = attribute_what(name);
+    const AttributeHandle attribute = open_attribute(object, where, name);
+    const DatatypeHandle type(H5Aget_type(attribute.get()));
+    const DataspaceHandle space(H5Aget_space(attribute.get()));
+    if (!type || !space) {
+        fail("read", where, what);
+    }
+    if (H5Tget_class(type.get()) != H5T_STRING) {
+        throw IoError("cannot read " + where.file + ": " + where.path + ": " + what +
+                      " is not a string");
+    }
+    const hssize_t points = H5Sget_simple_extent_npoints(space.get());
+    if (points < 0) {
+        fail("read", where, what);
+    }
+    const auto count = static_cast<std::size_t>(points);
+    std::vector<std::string> out;
+    out.reserve(count);
+    if (H5Tis_variable_str(type.get()) > 0) {
+        // Read in the file's own character set: HDF5 does not convert ASCII to UTF-8.
+        std::vector<char*> pointers(count, nullptr);
+        if (count > 0 && H5Aread(attribute.get(), type.get(), pointers.data()) < 0) {
+            fail("read", where, what);
+        }
+        for (char* pointer : pointers) {
+            out.emplace_back(pointer != nullptr ? pointer : "");
+        }
+        if (count > 0) {
+            vlen_reclaim(type.get(), space.get(), pointers.data());
+        }
+    } else {
+        const std::size_t size = H5Tget_size(type.get());
+        std::vector<char> buffer(size * count + 1, '\0');
+        if (count > 0 && H5Aread(attribute.get(), type.get(), buffer.data()) < 0) {
+            fail("read", where, what);
+        }
+        for (std::size_t i = 0; i < count; ++i) {
+            const char* begin = buffer.data() + i * size;
+            // Fixed-size strings may be padded with NULs or spaces; a NUL ends the text.
+            out.emplace_back(begin, std::find(begin, begin + size, '\0'));
+        }
+    }
+    return out;
+}
+
 } // namespace
+
+bool is_hdf5(const std::filesystem::path& path) {
+    quiet_errors();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        return false;
+    }
+#if H5_VERSION_GE(1, 12, 0)
+    const htri_t result = H5Fis_accessible(path.c_str(), H5P_DEFAULT);
+#else
+    const htri_t result = H5Fis_hdf5(path.c_str());
+#endif
+    H5Eclear2(H5E_DEFAULT);
+    return result > 0;
+}
+
+CompoundType::CompoundType(std::size_t row_size)
+    : row_size_(row_size), memory_(H5Tcreate(H5T_COMPOUND, row_size)),
+      file_(H5Tcreate(H5T_COMPOUND, 1)) {
+    if (!memory_ || !file_) {
+        throw IoError("cannot make an HDF5 compound type");
+    }
+}
+
+CompoundType& CompoundType::add(std::string_view name, std::size_t offset, hid_t memory_type,
+                                hid_t file_type) {
+    const std::string text(name);
+    const std::size_t size = H5Tget_size(file_type);
+    // The file type grows by each field: packed, in the order the fields are added.
+    if (size == 0 || offset + H5Tget_size(memory_type) > row_size_ ||
+        H5Tinsert(memory_.get(), text.c_str(), offset, memory_type) < 0 ||
+        H5Tset_size(file_.get(), file_size_ + size) < 0 ||
+        H5Tinsert(file_.get(), text.c_str(), file_size_, file_type) < 0) {
+        throw IoError("cannot add field '" + text + "' to an HDF5 compound type");
+    }
+    file_size_ += size;
+    names_.push_back(text);
+    return *this;
+}
+
+CompoundType& CompoundType::string_field(std::string_view name, std::size_t offset) {
+    const DatatypeHandle type = utf8_string_type({"(compound type)", std::string(name)});
+    has_strings_ = true;
+    return add(name, offset, type.get(), type.get());
+}
 
 void fail(std::string_view verb, const Location& where, std::string_view what) {
     std::string message = "cannot " + std::string(verb) + " " + where.file;
@@ -122,6 +241,72 @@ void write_attribute(hid_t object, const Location& where, std::string_view name,
 void write_attribute(hid_t object, const Location& where, std::string_view name,
                      std::int64_t value) {
     write_scalar_attribute(object, where, name, value);
+}
+
+void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     std::uint64_t value) {
+    write_scalar_attribute(object, where, name, value);
+}
+
+void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     const std::vector<std::string>& values) {
+    const DatatypeHandle type = utf8_string_type(where);
+    const hsize_t size = values.size();
+    DataspaceHandle space(H5Screate_simple(1, &size, nullptr));
+    if (!space) {
+        fail("write", where, attribute_what(name));
+    }
+    std::vector<const char*> pointers;
+    pointers.reserve(values.size());
+    for (const std::string& value : values) {
+        pointers.push_back(value.c_str());
+    }
+    // HDF5 reads no buffer for an empty attribute, but wants one that is not null.
+    const char* none = "";
+    write_attribute_data(object, where, name, type.get(), type.get(), space.get(),
+                         pointers.empty() ? &none : pointers.data());
+}
+
+bool has_attribute(hid_t object, const Location& where, std::string_view name) {
+    const htri_t exists = H5Aexists(object, std::string(name).c_str());
+    if (exists < 0) {
+        fail("read", where, attribute_what(name));
+    }
+    return exists > 0;
+}
+
+std::string read_string_attribute(hid_t object, const Location& where, std::string_view name) {
+    std::vector<std::string> values = read_string_values(object, where, name);
+    if (values.size() != 1) {
+        throw IoError("cannot read " + where.file + ": " + where.path + ": " +
+                      attribute_what(name) + " is not a single string");
+    }
+    return std::move(values.front());
+}
+
+std::vector<std::string> read_strings_attribute(hid_t object, const Location& where,
+                                                std::string_view name) {
+    return read_string_values(object, where, name);
+}
+
+void read_scalar_attribute(hid_t object, const Location& where, std::string_view name,
+                           hid_t memory_type, void* value) {
+    const std::string what = attribute_what(name);
+    const AttributeHandle attribute = open_attribute(object, where, name);
+    const DatatypeHandle type(H5Aget_type(attribute.get()));
+    const DataspaceHandle space(H5Aget_space(attribute.get()));
+    if (!type || !space) {
+        fail("read", where, what);
+    }
+    const H5T_class_t type_class = H5Tget_class(type.get());
+    if ((type_class != H5T_INTEGER && type_class != H5T_FLOAT) ||
+        H5Sget_simple_extent_npoints(space.get()) != 1) {
+        throw IoError("cannot read " + where.file + ": " + where.path + ": " + what +
+                      " is not a number");
+    }
+    if (H5Aread(attribute.get(), memory_type, value) < 0) {
+        fail("read", where, what);
+    }
 }
 
 void write_attribute(hid_t object, const Location& where, std::string_view name,
@@ -222,6 +407,135 @@ Dataset Group::write_strings(std::string_view name, const std::vector<std::strin
         fail("write", at, "write data");
     }
     return Dataset(std::move(dataset), std::move(at));
+}
+
+Dataset Group::write_table(std::string_view name, const CompoundType& type, const void* rows,
+                           std::size_t count) const {
+    Location at = child(name);
+    const hsize_t size = count;
+    const hsize_t max_size = H5S_UNLIMITED;
+    DataspaceHandle space(H5Screate_simple(1, &size, &max_size));
+    PropertyListHandle create(H5Pcreate(H5P_DATASET_CREATE));
+    if (!space || !create) {
+        fail("write", at, "create table");
+    }
+    // An extendible dataset must be chunked; chunks of about chunk_bytes of rows.
+    const hsize_t chunk =
+        std::max<hsize_t>(1, chunk_bytes / std::max<std::size_t>(1, H5Tget_size(type.file())));
+    if (H5Pset_chunk(create.get(), 1, &chunk) < 0) {
+        fail("write", at, "set chunking");
+    }
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+        (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), 4) < 0)) {
+        fail("write", at, "set compression");
+    }
+    DatasetHandle dataset(H5Dcreate2(id(), std::string(name).c_str(), type.file(), space.get(),
+                                     H5P_DEFAULT, create.get(), H5P_DEFAULT));
+    if (!dataset) {
+        fail("write", at, "create table");
+    }
+    if (count > 0 &&
+        H5Dwrite(dataset.get(), type.memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows) < 0) {
+        fail("write", at, "write rows");
+    }
+    return Dataset(std::move(dataset), std::move(at));
+}
+
+bool Group::has(std::string_view name) const {
+    const htri_t exists = H5Lexists(id(), std::string(name).c_str(), H5P_DEFAULT);
+    if (exists < 0) {
+        fail("read", child(name), "look up");
+    }
+    return exists > 0;
+}
+
+namespace {
+
+// Opens dataset `name` of `group` (found at `where`); IoError naming it when missing.
+DatasetHandle open_dataset(hid_t group, std::string_view child, const Location& where) {
+    const std::string name(child);
+    if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) {
+        H5Eclear2(H5E_DEFAULT);
+        throw IoError("cannot read " + where.file + ": " + where.path + ": no such dataset");
+    }
+    DatasetHandle dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT));
+    if (!dataset) {
+        fail("read", where, "open dataset");
+    }
+    return dataset;
+}
+
+} // namespace
+
+std::vector<hsize_t> Group::dataset_dims(std::string_view name) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DataspaceHandle space(H5Dget_space(dataset.get()));
+    const int rank = space ? H5Sget_simple_extent_ndims(space.get()) : -1;
+    if (rank < 0) {
+        fail("read", at, "read shape");
+    }
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+    if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) {
+        fail("read", at, "read shape");
+    }
+    return dims;
+}
+
+void Group::read_dataset(std::string_view name, hid_t memory_type, void* data,
+                         std::size_t count) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatatypeHandle type(H5Dget_type(dataset.get()));
+    const H5T_class_t type_class = type ? H5Tget_class(type.get()) : H5T_NO_CLASS;
+    if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) {
+        throw IoError("cannot read " + at.file + ": " + at.path + ": not a numeric dataset");
+    }
+    if (count > 0 && H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+        fail("read", at, "read data");
+    }
+}
+
+std::size_t Group::table_rows(std::string_view name, const CompoundType& type) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatatypeHandle file_type(H5Dget_type(dataset.get()));
+    if (!file_type || H5Tget_class(file_type.get()) != H5T_COMPOUND) {
+        throw IoError("cannot read " + at.file + ": " + at.path + ": not a table");
+    }
+    for (const std::string& field : type.names()) {
+        if (H5Tget_member_index(file_type.get(), field.c_str()) < 0) {
+            H5Eclear2(H5E_DEFAULT);
+            throw IoError("cannot read " + at.file + ": " + at.path + ": no field '" + field + "'");
+        }
+    }
+    const std::vector<hsize_t> dims = dataset_dims(name);
+    if (dims.size() != 1) {
+        throw IoError("cannot read " + at.file + ": " + at.path + ": a table is one-dimensional");
+    }
+    return static_cast<std::size_t>(dims[0]);
+}
+
+void Group::read_table_rows(std::string_view name, const CompoundType& type, void* rows,
+                            std::size_t count) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset(id(), name, at);
+    if (count > 0 &&
+        H5Dread(dataset.get(), type.memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows) < 0) {
+        fail("read", at, "read rows");
+    }
+}
+
+Group::VlenGuard::~VlenGuard() {
+    if (!type_.has_strings() || count_ == 0) {
+        return;
+    }
+    const hsize_t size = count_;
+    const DataspaceHandle space(H5Screate_simple(1, &size, nullptr));
+    // Frees each string HDF5 allocated (null pointers of unread rows are skipped).
+    if (space) {
+        vlen_reclaim(type_.memory(), space.get(), rows_);
+    }
 }
 
 File File::create(const std::filesystem::path& path, std::string shown_as) {

@@ -11,8 +11,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -85,9 +87,50 @@ struct TypeOf<std::int64_t> {
     static hid_t file() { return H5T_STD_I64LE; }
 };
 template <>
+struct TypeOf<std::uint64_t> {
+    static hid_t memory() { return H5T_NATIVE_UINT64; }
+    static hid_t file() { return H5T_STD_U64LE; }
+};
+template <>
 struct TypeOf<std::uint8_t> {
     static hid_t memory() { return H5T_NATIVE_UINT8; }
     static hid_t file() { return H5T_STD_U8LE; }
+};
+
+// True when `path` is a readable HDF5 file (false for a missing or other file).
+bool is_hdf5(const std::filesystem::path& path);
+
+// The row type of a table (a compound dataset): fields of a C++ row struct at their
+// offsets in memory, stored packed and little-endian in the file. HDF5 matches
+// fields by name when reading, so a reader needs only the fields it knows.
+class CompoundType {
+public:
+    explicit CompoundType(std::size_t row_size);
+
+    // A numeric field: a member of type T at `offset` in the row.
+    template <class T>
+    CompoundType& field(std::string_view name, std::size_t offset) {
+        return add(name, offset, TypeOf<T>::memory(), TypeOf<T>::file());
+    }
+    // A variable-length UTF-8 string field: a `const char*` member (null reads as "").
+    CompoundType& string_field(std::string_view name, std::size_t offset);
+
+    hid_t memory() const { return memory_.get(); }
+    hid_t file() const { return file_.get(); }
+    std::size_t row_size() const { return row_size_; }
+    const std::vector<std::string>& names() const { return names_; }
+    bool has_strings() const { return has_strings_; }
+
+private:
+    CompoundType& add(std::string_view name, std::size_t offset, hid_t memory_type,
+                      hid_t file_type);
+
+    std::size_t row_size_;
+    std::size_t file_size_ = 0;
+    DatatypeHandle memory_;
+    DatatypeHandle file_;
+    std::vector<std::string> names_;
+    bool has_strings_ = false;
 };
 
 namespace detail {
@@ -97,7 +140,18 @@ void write_attribute(hid_t object, const Location& where, std::string_view name,
 void write_attribute(hid_t object, const Location& where, std::string_view name,
                      std::int64_t value);
 void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     std::uint64_t value);
+void write_attribute(hid_t object, const Location& where, std::string_view name,
                      std::span<const std::int64_t> values);
+void write_attribute(hid_t object, const Location& where, std::string_view name,
+                     const std::vector<std::string>& values);
+
+bool has_attribute(hid_t object, const Location& where, std::string_view name);
+std::string read_string_attribute(hid_t object, const Location& where, std::string_view name);
+std::vector<std::string> read_strings_attribute(hid_t object, const Location& where,
+                                                std::string_view name);
+void read_scalar_attribute(hid_t object, const Location& where, std::string_view name,
+                           hid_t memory_type, void* value);
 } // namespace detail
 
 // Attributes, shared by groups and datasets (`Self` has id() and where()).
@@ -114,9 +168,36 @@ public:
     void write_attribute(std::string_view name, std::int64_t value) const {
         detail::write_attribute(self().id(), self().where(), name, value);
     }
+    void write_attribute(std::string_view name, std::uint64_t value) const {
+        detail::write_attribute(self().id(), self().where(), name, value);
+    }
     // A 1-D integer attribute, e.g. H5MD's version = [1, 1].
     void write_attribute(std::string_view name, std::span<const std::int64_t> values) const {
         detail::write_attribute(self().id(), self().where(), name, values);
+    }
+    // A 1-D attribute of variable-length UTF-8 strings (h5py reads an array of str).
+    void write_attribute(std::string_view name, const std::vector<std::string>& values) const {
+        detail::write_attribute(self().id(), self().where(), name, values);
+    }
+
+    bool has_attribute(std::string_view name) const {
+        return detail::has_attribute(self().id(), self().where(), name);
+    }
+    // Reading throws IoError naming the object and attribute when it is missing or of
+    // another kind. A string may be variable-length or fixed-size.
+    std::string read_string_attribute(std::string_view name) const {
+        return detail::read_string_attribute(self().id(), self().where(), name);
+    }
+    std::vector<std::string> read_strings_attribute(std::string_view name) const {
+        return detail::read_strings_attribute(self().id(), self().where(), name);
+    }
+    // A scalar numeric attribute, converted to T (double, std::int64_t, std::uint64_t).
+    template <class T>
+    T read_attribute(std::string_view name) const {
+        T value{};
+        detail::read_scalar_attribute(self().id(), self().where(), name, TypeOf<T>::memory(),
+                                      &value);
+        return value;
     }
 
 private:
@@ -159,10 +240,70 @@ public:
     // A 1-D dataset of variable-length UTF-8 strings.
     Dataset write_strings(std::string_view name, const std::vector<std::string>& values) const;
 
+    // A table: `count` rows of `type` from `rows`, in a 1-D dataset that is chunked,
+    // extendible (unlimited length) and compressed (shuffle + deflate).
+    Dataset write_table(std::string_view name, const CompoundType& type, const void* rows,
+                        std::size_t count) const;
+
+    // Whether a link (group or dataset) `name` exists here.
+    bool has(std::string_view name) const;
+
+    // A whole numeric dataset, converted to T; `dims` receives its shape.
+    template <class T>
+    std::vector<T> read_dataset(std::string_view name, std::vector<hsize_t>& dims) const {
+        dims = dataset_dims(name);
+        hsize_t total = 1;
+        for (const hsize_t d : dims) {
+            total *= d;
+        }
+        std::vector<T> values(static_cast<std::size_t>(total));
+        read_dataset(name, TypeOf<T>::memory(), values.data(), values.size());
+        return values;
+    }
+
+    // Reads table `name` into rows of `type` (a Row per row, as the type describes it)
+    // and calls `visit(row)` for each while its strings are alive; they are freed after.
+    // Throws IoError when the table lacks a field of `type`.
+    template <class Row, class Visit>
+    void read_table(std::string_view name, const CompoundType& type, Visit&& visit) const {
+        static_assert(std::is_trivially_copyable_v<Row>);
+        if (sizeof(Row) != type.row_size()) {
+            throw std::invalid_argument("hdf5::Group::read_table: Row does not match the type");
+        }
+        std::vector<Row> rows(table_rows(name, type));
+        const VlenGuard guard(type, rows.data(), rows.size());
+        read_table_rows(name, type, rows.data(), rows.size());
+        for (const Row& row : rows) {
+            visit(row);
+        }
+    }
+
 private:
+    // Frees the strings HDF5 allocated while reading rows, also when a visit throws.
+    class VlenGuard {
+    public:
+        VlenGuard(const CompoundType& type, void* rows, std::size_t count)
+            : type_(type), rows_(rows), count_(count) {}
+        ~VlenGuard();
+        VlenGuard(const VlenGuard&) = delete;
+        VlenGuard& operator=(const VlenGuard&) = delete;
+
+    private:
+        const CompoundType& type_;
+        void* rows_;
+        std::size_t count_;
+    };
+
     Dataset write_dataset(std::string_view name, hid_t memory_type, hid_t file_type,
                           std::size_t element_size, const void* data, std::size_t count,
                           const std::vector<hsize_t>& dims) const;
+    std::vector<hsize_t> dataset_dims(std::string_view name) const;
+    void read_dataset(std::string_view name, hid_t memory_type, void* data,
+                      std::size_t count) const;
+    // The number of rows of table `name`, after checking it has every field of `type`.
+    std::size_t table_rows(std::string_view name, const CompoundType& type) const;
+    void read_table_rows(std::string_view name, const CompoundType& type, void* rows,
+                         std::size_t count) const;
     Location child(std::string_view name) const;
 
     GroupHandle handle_;

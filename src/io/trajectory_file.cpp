@@ -4,19 +4,14 @@
 
 #include "io/trajectory_file.hpp"
 
+#include "io/atomic_file.hpp"
 #include "io/hdf5.hpp"
 
-#include <unistd.h>
-
 #include <array>
-#include <atomic>
-#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <functional>
 #include <set>
-#include <system_error>
 #include <vector>
 
 // The creator version written into every file; the build should define it as the project's.
@@ -35,16 +30,6 @@ namespace fs = std::filesystem;
 
 // Root attributes the writer sets itself; the caller's attributes may not reuse them.
 const std::set<std::string, std::less<>> reserved_attributes = {"model", "dt", "every"};
-
-// A name beside `path` that no other writer (process or call) uses at the same time.
-fs::path temporary_beside(const fs::path& path) {
-    static std::atomic<unsigned> counter{0};
-    // Appended piece by piece: GCC 12's -Wrestrict misfires on "." + std::string.
-    std::string name = path.filename().string();
-    name.insert(0, 1, '.');
-    name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    return path.parent_path() / name;
-}
 
 // An observable of H5MD: step and time of each sample, and the values (N × columns).
 template <class T>
@@ -145,49 +130,16 @@ void check_contents(const fs::path& path, const sim::Trajectory& trajectory,
 
 } // namespace
 
-void check_writable(const fs::path& path) {
-    if (path.empty() || !path.has_filename()) {
-        cannot_write(path, "not a file name");
-    }
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        cannot_write(path, "is a folder");
-    }
-    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    const fs::file_status status = fs::status(folder, ec);
-    if (!fs::exists(status)) {
-        cannot_write(path, "folder " + folder.string() + " does not exist");
-    }
-    if (!fs::is_directory(status)) {
-        cannot_write(path, folder.string() + " is not a folder");
-    }
-    // Creating (and renaming into) the folder needs write and search permission on it.
-    if (::access(folder.c_str(), W_OK | X_OK) != 0) {
-        cannot_write(path, "folder " + folder.string() + " is not writable (" +
-                               std::strerror(errno) + ")");
-    }
-}
-
 void write_trajectory(const fs::path& path, const sim::Trajectory& trajectory,
                       const std::map<std::string, std::string>& attributes) {
     check_writable(path);
     check_contents(path, trajectory, attributes);
-    const fs::path temporary = temporary_beside(path);
-    try {
-        // Errors name `path`, the file the user asked for, not the temporary one.
+    // Errors name `path`, the file the user asked for, not the temporary one.
+    replace_file(path, [&](const fs::path& temporary) {
         hdf5::File file = hdf5::File::create(temporary, path.string());
         write_contents(file, trajectory, attributes);
         file.close();
-        fs::rename(temporary, path);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(temporary, ec);
-        try {
-            throw;
-        } catch (const fs::filesystem_error& e) {
-            cannot_write(path, e.code().message());
-        }
-    }
+    });
 }
 
 } // namespace strider::io

@@ -3,6 +3,7 @@
 #pragma once
 // Writes a recorded trajectory as an HDF5 file in H5MD style (docs/trajectory-format.md).
 
+#include "io/atomic_file.hpp" // check_writable
 #include "io/io_error.hpp"
 #include "sim/trajectory.hpp"
 
@@ -13,16 +14,14 @@
 namespace strider::io {
 
 // Writes `trajectory` to `path`, replacing it: first to a temporary file beside it,
-// then renamed, so `path` is either the complete file or untouched. `attributes`
+// then fsynced and renamed, so `path` is either the complete file or untouched. `attributes`
 // become string attributes of the root (e.g. program, config); their names may not
 // be the root's own (model, dt, every). Throws IoError, also when a sample's joint
 // angles do not match dof_names.
 void write_trajectory(const std::filesystem::path& path, const sim::Trajectory& trajectory,
                       const std::map<std::string, std::string>& attributes = {});
 
-// Checks before an episode that `path` can be created (its folder exists and is
-// writable, and `path` is not a folder), so a bad --record fails at once. Throws
-// IoError "cannot write FILE: reason".
-void check_writable(const std::filesystem::path& path);
+// check_writable (io/atomic_file.hpp) checks before an episode that `path` can be
+// created, so that a bad --record fails at once.
 
 } // namespace strider::io

@@ -166,7 +166,7 @@ TEST_F(ConfigTest, KeyInTheWrongTableSuggestsItsTable) {
 TEST_F(ConfigTest, UnknownTableIsNamed) {
     EXPECT_EQ(file_error("[wrld]\ndt = 0.01\n"),
               "config FILE: unknown key 'wrld' (did you mean 'world'?)");
-    EXPECT_EQ(file_error("[population]\nsize = 128\n"), "config FILE: unknown key 'population'");
+    EXPECT_EQ(file_error("[islands]\nsize = 128\n"), "config FILE: unknown key 'islands'");
 }
 
 TEST_F(ConfigTest, TableGivenAValueIsAnError) {

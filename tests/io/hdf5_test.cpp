@@ -8,8 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -233,6 +236,183 @@ TEST_F(Hdf5Test, HandleClosesOnceAndMoves) {
         EXPECT_GT(H5Iis_valid(id), 0);
     }
     EXPECT_LE(H5Iis_valid(id), 0);
+}
+
+TEST_F(Hdf5Test, AttributesOfEveryKindReadBack) {
+    File file = File::create(path_);
+    const Group root = file.root();
+    root.write_attribute("text", "κ = 0.12");
+    root.write_attribute("names", std::vector<std::string>{"node-a", "", "node-c"});
+    root.write_attribute("none", std::vector<std::string>{});
+    root.write_attribute("count", std::int64_t{-42});
+    root.write_attribute("seed", std::uint64_t{18446744073709551615ULL});
+    root.write_attribute("number", 0.1);
+    EXPECT_TRUE(root.has_attribute("text"));
+    EXPECT_FALSE(root.has_attribute("missing"));
+    EXPECT_EQ(root.read_string_attribute("text"), "κ = 0.12");
+    EXPECT_EQ(root.read_strings_attribute("names"),
+              (std::vector<std::string>{"node-a", "", "node-c"}));
+    EXPECT_TRUE(root.read_strings_attribute("none").empty());
+    EXPECT_EQ(root.read_attribute<std::int64_t>("count"), -42);
+    EXPECT_EQ(root.read_attribute<std::uint64_t>("seed"), 18446744073709551615ULL);
+    EXPECT_EQ(root.read_attribute<double>("number"), 0.1);
+    EXPECT_EQ(root.read_attribute<double>("count"), -42.0); // HDF5 converts numbers
+}
+
+TEST_F(Hdf5Test, ReadingAMissingOrWrongAttributeNamesIt) {
+    File file = File::create(path_);
+    const Group group = file.root().create_group("g");
+    group.write_attribute("number", 1.5);
+    group.write_attribute("text", "x");
+    const auto message = [](const std::function<void()>& read) {
+        try {
+            read();
+        } catch (const IoError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(message([&] { group.read_string_attribute("missing"); }),
+              "cannot read " + path_.string() + ": /g: no attribute 'missing'");
+    EXPECT_EQ(message([&] { group.read_string_attribute("number"); }),
+              "cannot read " + path_.string() + ": /g: attribute 'number' is not a string");
+    EXPECT_EQ(message([&] { group.read_attribute<double>("text"); }),
+              "cannot read " + path_.string() + ": /g: attribute 'text' is not a number");
+}
+
+TEST_F(Hdf5Test, FixedSizeStringAttributeReads) {
+    {
+        File file = File::create(path_);
+        // As other tools write strings: fixed size, NUL padded.
+        const hid_t type = H5Tcopy(H5T_C_S1);
+        H5Tset_size(type, 16);
+        H5Tset_strpad(type, H5T_STR_NULLPAD);
+        const hid_t space = H5Screate(H5S_SCALAR);
+        const hid_t attribute =
+            H5Acreate2(file.root().id(), "format", type, space, H5P_DEFAULT, H5P_DEFAULT);
+        char text[16] = "strider-run";
+        H5Awrite(attribute, type, text);
+        H5Aclose(attribute);
+        H5Sclose(space);
+        H5Tclose(type);
+    }
+    File file = File::open(path_);
+    EXPECT_EQ(file.root().read_string_attribute("format"), "strider-run");
+}
+
+struct Row {
+    std::int64_t step;
+    double value;
+    std::uint8_t flag;
+    std::uint64_t hash;
+    const char* name;
+};
+
+CompoundType row_type() {
+    CompoundType type(sizeof(Row));
+    type.field<std::int64_t>("step", offsetof(Row, step))
+        .field<double>("value", offsetof(Row, value))
+        .field<std::uint8_t>("flag", offsetof(Row, flag))
+        .field<std::uint64_t>("hash", offsetof(Row, hash))
+        .string_field("name", offsetof(Row, name));
+    return type;
+}
+
+TEST_F(Hdf5Test, TableIsChunkedExtendibleCompressedAndReadsBackEqual) {
+    const std::vector<Row> rows = {{1, 0.5, 1, 18446744073709551615ULL, "first"},
+                                   {2, -1e300, 0, 7, ""},
+                                   {3, 0.1, 255, 0, "κ"}};
+    {
+        File file = File::create(path_);
+        file.root().write_table("table", row_type(), rows.data(), rows.size());
+        file.root().write_table("empty", row_type(), nullptr, 0);
+    }
+    const Reader read(path_);
+    EXPECT_EQ(read.storage("/table"), std::make_pair(H5D_CHUNKED, 2));
+    const hid_t dataset = H5Dopen2(read.file, "/table", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(dataset);
+    hsize_t size = 0;
+    hsize_t max_size = 0;
+    H5Sget_simple_extent_dims(space, &size, &max_size);
+    EXPECT_EQ(size, 3u);
+    EXPECT_EQ(max_size, H5S_UNLIMITED);
+    const hid_t type = H5Dget_type(dataset);
+    EXPECT_EQ(H5Tget_nmembers(type), 5);
+    EXPECT_EQ(H5Tget_size(type), 8u + 8u + 1u + 8u + sizeof(char*)); // packed
+    H5Tclose(type);
+    H5Sclose(space);
+    H5Dclose(dataset);
+
+    File file = File::open(path_);
+    std::vector<std::string> names;
+    std::vector<std::int64_t> steps;
+    file.root().read_table<Row>("table", row_type(), [&](const Row& row) {
+        steps.push_back(row.step);
+        names.emplace_back(row.name != nullptr ? row.name : "(null)");
+        EXPECT_EQ(row.value, rows[steps.size() - 1].value);
+        EXPECT_EQ(row.flag, rows[steps.size() - 1].flag);
+        EXPECT_EQ(row.hash, rows[steps.size() - 1].hash);
+    });
+    EXPECT_EQ(steps, (std::vector<std::int64_t>{1, 2, 3}));
+    EXPECT_EQ(names, (std::vector<std::string>{"first", "", "κ"}));
+    int empty_rows = 0;
+    file.root().read_table<Row>("empty", row_type(), [&](const Row&) { ++empty_rows; });
+    EXPECT_EQ(empty_rows, 0);
+}
+
+TEST_F(Hdf5Test, ReadingATableWithoutAFieldNamesIt) {
+    struct Small {
+        std::int64_t step;
+    };
+    {
+        File file = File::create(path_);
+        CompoundType small(sizeof(Small));
+        small.field<std::int64_t>("step", offsetof(Small, step));
+        const Small rows[] = {{4}};
+        file.root().write_table("table", small, rows, 1);
+    }
+    File file = File::open(path_);
+    try {
+        file.root().read_table<Row>("table", row_type(), [](const Row&) {});
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot read " + path_.string() + ": /table: no field 'value'");
+    }
+    try {
+        file.root().read_table<Row>("missing", row_type(), [](const Row&) {});
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot read " + path_.string() + ": /missing: no such dataset");
+    }
+}
+
+TEST_F(Hdf5Test, DatasetsReadBackWithTheirShape) {
+    const std::vector<std::uint8_t> bytes = {55, 51, 3, 42, 3, 7, 6, 27};
+    {
+        File file = File::create(path_);
+        file.root().write_dataset<std::uint8_t>("program", bytes, {2, 4});
+        file.root().write_dataset<double>("none", std::vector<double>{}, {0});
+    }
+    File file = File::open(path_);
+    std::vector<hsize_t> dims;
+    EXPECT_EQ(file.root().read_dataset<std::uint8_t>("program", dims), bytes);
+    EXPECT_EQ(dims, (std::vector<hsize_t>{2, 4}));
+    EXPECT_TRUE(file.root().read_dataset<double>("none", dims).empty());
+    EXPECT_EQ(dims, (std::vector<hsize_t>{0}));
+    EXPECT_TRUE(file.root().has("program"));
+    EXPECT_FALSE(file.root().has("champion"));
+}
+
+TEST_F(Hdf5Test, IsHdf5TellsHdf5FromOtherFiles) {
+    File::create(path_).close();
+    EXPECT_TRUE(is_hdf5(path_));
+    const fs::path text = dir_.path() / "text.h5";
+    std::ofstream(text) << "not HDF5";
+    EXPECT_FALSE(is_hdf5(text));
+    EXPECT_FALSE(is_hdf5(dir_.path() / "missing.h5"));
+    EXPECT_FALSE(is_hdf5(dir_.path()));
 }
 
 } // namespace

@@ -3,25 +3,20 @@
 // Tests of the trajectory file: its layout read with h5py as a notebook would, and safe replacing.
 
 #include "io/trajectory_file.hpp"
+#include "support/python.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
-
-#ifndef STRIDER_PYTHON
-#error "STRIDER_PYTHON must be defined by the build (tests/io/CMakeLists.txt)"
-#endif
 
 namespace strider::io {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::run_python;
 
 // A trajectory whose every number follows from (sample i, column j), with values exact
 // in binary so that Python can recompute them bit for bit.
@@ -49,30 +44,6 @@ sim::Trajectory synthetic(std::size_t samples, std::size_t dofs) {
         t.samples.push_back(s);
     }
     return t;
-}
-
-// Runs `script` with Debian's python3 (h5py, numpy); returns exit status and output.
-// Arguments are single-quoted for the shell, so they must not hold a quote.
-std::pair<int, std::string> run_python(const fs::path& folder, const std::string& script,
-                                       const std::vector<std::string>& arguments) {
-    const fs::path file = folder / "check.py";
-    std::ofstream(file) << script;
-    std::string command = std::string(STRIDER_PYTHON) + " '" + file.string() + "'";
-    for (const std::string& argument : arguments) {
-        command += " '" + argument + "'";
-    }
-    command += " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) {
-        return {-1, "popen failed"};
-    }
-    std::string output;
-    std::array<char, 512> buffer{};
-    while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) {
-        output += buffer.data();
-    }
-    const int status = ::pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
 // Checks the whole layout against synthetic(N, D): what docs/trajectory-format.md promises.

@@ -1,0 +1,64 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// Checkpoints: a deme's whole state written atomically with Boost.Serialization,
+// behind a header that says which build and which configuration wrote it.
+
+#include "deme/deme.hpp"
+#include "io/io_error.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace strider::io {
+
+inline constexpr std::uint32_t checkpoint_format_version = 1;
+
+// A checkpoint that cannot be used: unreadable, truncated, corrupt, of another
+// format version, or (without --force) from another build or configuration.
+class CheckpointError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct CheckpointHeader {
+    std::uint32_t format_version = checkpoint_format_version;
+    std::string strider_version;
+    std::string git_hash;
+    std::uint64_t config_hash = 0; // of the resolved config text (see config_hash)
+    int ranks = 1;
+    std::int64_t tournament = 0; // the deme's tournaments done
+    double wall_seconds = 0.0;   // of the run so far
+};
+
+struct Checkpoint {
+    CheckpointHeader header;
+    deme::DemeState state;
+};
+
+// FNV-1a of a resolved configuration's TOML text.
+std::uint64_t config_hash(const std::string& config_toml);
+
+// Where deme k's checkpoint of run file RUN lives: RUN.checkpoint/deme-<k>.bin.
+std::filesystem::path checkpoint_path(const std::filesystem::path& run_file, int deme);
+
+// Writes atomically: a temporary file beside it, fsync, rename, fsync of the folder
+// (made when missing: RUN.checkpoint/; its parent must exist). The payload is framed
+// ("STRIDERC", u32 format version, u64 length, u64 FNV-1a checksum, little-endian) so
+// that a truncated or corrupt file is recognised before anything is deserialised.
+// Throws IoError, also for a state read_checkpoint would refuse (an empty population,
+// a number that is not finite, header.tournament ≠ counters.tournaments, an all-zero
+// generator state), so that the mistake shows now rather than at resume.
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+
+// Reads and checks a checkpoint: the frame (magic, format version, length, checksum),
+// then the archive (Boost class versions; no count in it can allocate more than the
+// payload holds), then the contents: programs valid for `layout`, finite numbers, a
+// non-empty population, the checks of write_checkpoint. Throws CheckpointError
+// "cannot read checkpoint FILE: reason", never crashes; checking the build and the
+// configuration against the header is the caller's (--force).
+Checkpoint read_checkpoint(const std::filesystem::path& path, const lgp::RegisterLayout& layout);
+
+} // namespace strider::io

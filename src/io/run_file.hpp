@@ -1,0 +1,126 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// The HDF5 run file of an evolution (docs/hdf5-layout.md): metadata, per-deme
+// statistics and champions, migrations, the overall champion.
+//
+// Crash safety by construction: the writer keeps the (small) records in memory
+// and flush() writes the whole file anew to a temporary file beside it, fsyncs it
+// and renames it over the old one. A kill -9 at any moment leaves the previous
+// complete file (or none, before the first flush) under the name: every record up
+// to the last flush is there and the file always opens. No SWMR is needed.
+
+#include "deme/individual.hpp"
+#include "deme/statistics.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strider::io {
+
+inline constexpr int run_file_schema_version = 1;
+
+struct RunMetadata {
+    std::string strider_version;
+    std::string git_hash;
+    std::string created; // ISO 8601, UTC
+    std::string command_line;
+    std::string config_toml;  // the resolved configuration (format_config)
+    std::string mode = "ode"; // "ode" or "evodyn"
+    std::uint64_t seed = 0;
+    int ranks = 1;
+    std::vector<std::string> hosts; // one per rank
+    std::string ode_version;
+    std::string hdf5_version;
+    std::string mpi_version; // empty without MPI
+
+    friend bool operator==(const RunMetadata&, const RunMetadata&) = default;
+};
+
+struct ChampionRecord {
+    int deme = 0;
+    std::int64_t tournament = 0; // when it became the deme's best
+    deme::Individual individual;
+};
+
+struct MigrationRecord {
+    std::int64_t tournament = 0; // the source deme's tournament count when it left
+    int source = 0;
+    int destination = 0;
+    std::uint64_t id = 0;
+    double fitness = 0.0;
+
+    friend bool operator==(const MigrationRecord&, const MigrationRecord&) = default;
+};
+
+enum class RunStatus { running, interrupted, complete };
+// "running", "interrupted", "complete": the root attribute `status`.
+std::string_view run_status_name(RunStatus status);
+
+// The overall champion's order: higher fitness first; on equal fitness the earlier
+// (tournament, then deme) first, so that the choice does not depend on arrival order.
+bool better_champion(const ChampionRecord& a, const ChampionRecord& b);
+
+struct RunContents {
+    int schema_version = run_file_schema_version;
+    RunMetadata metadata;
+    RunStatus status = RunStatus::running;
+    std::vector<std::vector<deme::StatsRecord>> stats;  // per deme, in order
+    std::vector<std::vector<ChampionRecord>> champions; // per deme, each improvement
+    std::vector<MigrationRecord> migrations;
+    bool has_champion = false;
+    ChampionRecord champion; // the overall best
+};
+
+class RunFile {
+public:
+    // A new run with `demes` demes (≥ 1), written at once (status "running"), so that
+    // a run that dies early still leaves its metadata. Refuses an existing `path`
+    // (IoError "cannot create run file FILE: it exists (pass --overwrite or --resume)")
+    // unless `overwrite`, a path that cannot be written, and a mode that is not a
+    // layout (ode, evodyn). Removes temporaries beside `path` left by killed writers.
+    static RunFile create(const std::filesystem::path& path, const RunMetadata& metadata, int demes,
+                          bool overwrite);
+    // Continues an existing run file after a checkpoint: reads it (read_run_file), and
+    // drops each deme's stats and champions from after its checkpoint's tournament and
+    // each migration from after its source deme's checkpoint tournament (they will be
+    // made again); the overall champion is recomputed from the champions kept. The
+    // status becomes "running" and the file is written at once. Throws IoError, also
+    // when the number of tournaments is not the file's number of demes.
+    static RunFile resume(const std::filesystem::path& path,
+                          const std::vector<std::int64_t>& checkpoint_tournaments);
+
+    // Each append checks the record and throws IoError, storing nothing, for a number
+    // that is not finite (NaN, ±Inf), an invalid program for the run's layout, a deme
+    // out of range, or records out of order (a deme's stats tournaments must increase,
+    // its champions' must not decrease).
+    void append_stats(int deme, const deme::StatsRecord& record);
+    // A deme's new best; also becomes the overall champion when better than it
+    // (better_champion).
+    void add_champion(const ChampionRecord& record);
+    void append_migration(const MigrationRecord& record);
+    void set_status(RunStatus status) { contents_.status = status; }
+
+    // Writes the file anew, atomically (temporary file, fsync, rename, fsync of the folder).
+    // Throws IoError; the records stay in memory, so a later flush may succeed.
+    void flush();
+
+    const RunContents& contents() const { return contents_; }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    RunFile(std::filesystem::path path, RunContents contents);
+    std::filesystem::path path_;
+    RunContents contents_;
+};
+
+// Reads a run file (for resume, replay --from, report). Throws IoError (one line
+// naming the file) for a missing file, a file that is not HDF5, one without
+// format = "strider-run", one of a newer schema version, and contents that break
+// the schema (a missing field, a non-finite number, an invalid program).
+RunContents read_run_file(const std::filesystem::path& path);
+
+} // namespace strider::io

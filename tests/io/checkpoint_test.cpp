@@ -1,0 +1,402 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Tests of checkpoints: exact round trips, atomic writing, and every kind of damage
+// refused with a CheckpointError, never a crash.
+
+#include "io/checkpoint.hpp"
+
+#include "io/checkpoint_serialization.hpp"
+#include "lgp/random.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/validate.hpp"
+#include "record_text.hpp"
+#include "support/temp_dir.hpp"
+
+#include <boost/archive/binary_oarchive.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace strider::io {
+namespace {
+
+namespace fs = std::filesystem;
+using test::text;
+
+deme::Individual individual(int i) {
+    deme::Individual in;
+    in.id = (3ULL << 48) | static_cast<std::uint64_t>(i + 1);
+    in.parents = {static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(i + 7)};
+    in.birth_tournament = 10 * i;
+    in.origin_deme = i % 2 == 0 ? 3 : 1;
+    for (int j = 0; j <= i; ++j) {
+        in.program.push_back({static_cast<std::uint8_t>(1 + j), static_cast<std::uint8_t>(67 - j),
+                              static_cast<std::uint8_t>(1 + j % 7),
+                              static_cast<std::uint8_t>(27 + j)});
+    }
+    in.reals = i % 2 == 0 ? std::vector<double>{} : std::vector<double>{0.1 * i, -1e-310, 1e300};
+    control::EpisodeResult& r = in.result;
+    r.fitness = 1.0 / 3.0 + i;
+    r.steps = 4000 - i;
+    r.duration_s = 35.991 - 0.009 * i;
+    r.distance_m = 0.7 * i - 0.2;
+    r.mean_speed_mps = r.distance_m / r.duration_s;
+    r.energy_j = 512.25 * i;
+    r.termination = static_cast<sim::Termination>(i % sim::termination_count);
+    r.fell = i % 3 == 1;
+    r.blew_up = i % 5 == 4;
+    r.state_hash = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(i + 1);
+    return in;
+}
+
+Checkpoint sample() {
+    Checkpoint c;
+    c.header.strider_version = "0.1.0";
+    c.header.git_hash = "0123456789abcdef";
+    c.header.config_hash = config_hash("[world]\ndt = 0.009\n");
+    c.header.ranks = 4;
+    c.header.tournament = 1234;
+    c.header.wall_seconds = 56.75;
+    deme::DemeState& s = c.state;
+    s.deme_id = 3;
+    for (int i = 0; i < 5; ++i) {
+        s.population.push_back(individual(i));
+    }
+    lgp::Rng rng(42, 3);
+    rng();
+    s.rng = rng.state();
+    s.counters = {1234, 2470, 2000, 470, 8000000, {1500, 700, 200, 60, 10}, 12, 9};
+    s.next_serial = 2475;
+    s.champion = individual(4);
+    return c;
+}
+
+// A payload as write_checkpoint makes it, for frames the writer would refuse to make.
+std::string payload_of(const Checkpoint& c) {
+    std::ostringstream stream(std::ios::binary);
+    {
+        boost::archive::binary_oarchive archive(stream);
+        archive << c;
+    }
+    return std::move(stream).str();
+}
+
+std::uint64_t fnv1a(const std::string& bytes) {
+    std::uint64_t h = 14695981039346656037ULL;
+    for (const char ch : bytes) {
+        h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+    }
+    return h;
+}
+
+void put_le(std::string& out, std::uint64_t value, int bytes) {
+    for (int i = 0; i < bytes; ++i) {
+        out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+    }
+}
+
+// A well-formed frame around `payload`: magic, version, length, checksum.
+std::string frame(const std::string& payload, std::uint32_t version = checkpoint_format_version) {
+    std::string bytes = "STRIDERC";
+    put_le(bytes, version, 4);
+    put_le(bytes, payload.size(), 8);
+    put_le(bytes, fnv1a(payload), 8);
+    return bytes + payload;
+}
+
+class CheckpointTest : public ::testing::Test {
+protected:
+    void write_bytes(const std::string& bytes) const {
+        fs::create_directories(path_.parent_path());
+        std::ofstream out(path_, std::ios::binary);
+        out << bytes;
+        ASSERT_TRUE(out.flush()) << path_;
+    }
+    std::string read_bytes() const {
+        std::ifstream in(path_, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), {}};
+    }
+    // The message of the CheckpointError reading the file gives, or "" when none.
+    std::string error() const {
+        try {
+            read_checkpoint(path_, lgp::ode_layout());
+        } catch (const CheckpointError& e) {
+            return e.what();
+        }
+        return "";
+    }
+    std::string reason(const std::string& text) const {
+        return "cannot read checkpoint " + path_.string() + ": " + text;
+    }
+
+    testing::TempDir dir_{"strider_checkpoint_test"};
+    fs::path run_ = dir_.path() / "run.h5";
+    fs::path path_ = checkpoint_path(run_, 3);
+};
+
+TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
+    const Checkpoint written = sample();
+    write_checkpoint(path_, written);
+    const Checkpoint read = read_checkpoint(path_, lgp::ode_layout());
+    EXPECT_EQ(text(read.state), text(written.state));
+    EXPECT_EQ(read.state.rng, written.state.rng);
+    EXPECT_EQ(read.header.format_version, checkpoint_format_version);
+    EXPECT_EQ(read.header.strider_version, "0.1.0");
+    EXPECT_EQ(read.header.git_hash, "0123456789abcdef");
+    EXPECT_EQ(read.header.config_hash, written.header.config_hash);
+    EXPECT_EQ(read.header.ranks, 4);
+    EXPECT_EQ(read.header.tournament, 1234);
+    EXPECT_EQ(read.header.wall_seconds, 56.75);
+    // The generator continues the same stream.
+    lgp::Rng a(0), b(0);
+    a.set_state(written.state.rng);
+    b.set_state(read.state.rng);
+    EXPECT_EQ(a(), b());
+}
+
+TEST_F(CheckpointTest, PathIsBesideTheRunFile) {
+    EXPECT_EQ(checkpoint_path("out/run.h5", 2), fs::path("out/run.h5.checkpoint/deme-2.bin"));
+    EXPECT_EQ(path_.parent_path(), fs::path(run_.string() + ".checkpoint"));
+}
+
+TEST_F(CheckpointTest, ConfigHashIsFnv1aOfTheText) {
+    EXPECT_EQ(config_hash(""), 14695981039346656037ULL);
+    EXPECT_EQ(config_hash("a"), 0xaf63dc4c8601ec8cULL);
+    EXPECT_NE(config_hash("[run]\nseed = 1\n"), config_hash("[run]\nseed = 2\n"));
+}
+
+TEST_F(CheckpointTest, WritingReplacesAtomicallyAndLeavesNoTemporary) {
+    Checkpoint c = sample();
+    write_checkpoint(path_, c); // makes RUN.checkpoint/
+    c.state.counters.tournaments = c.header.tournament = 1300;
+    write_checkpoint(path_, c);
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(path_.parent_path())) {
+        names.push_back(entry.path().filename().string());
+    }
+    EXPECT_EQ(names, std::vector<std::string>{"deme-3.bin"});
+    EXPECT_EQ(read_checkpoint(path_, lgp::ode_layout()).header.tournament, 1300);
+}
+
+TEST_F(CheckpointTest, WritingRefusesAStateThatCouldNotBeRead) {
+    Checkpoint c = sample();
+    c.state.population[2].result.fitness = std::numeric_limits<double>::quiet_NaN();
+    try {
+        write_checkpoint(path_, c);
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot write checkpoint " + path_.string() + ": population[2] (id " +
+                      std::to_string(c.state.population[2].id) + "): fitness is not finite");
+    }
+    EXPECT_FALSE(fs::exists(path_));
+}
+
+TEST_F(CheckpointTest, MissingFileIsRefused) {
+    EXPECT_EQ(error(), reason("No such file or directory"));
+}
+
+TEST_F(CheckpointTest, EveryTruncationIsRefused) {
+    write_checkpoint(path_, sample());
+    const std::string whole = read_bytes();
+    ASSERT_GT(whole.size(), 28u);
+    for (std::size_t length = 0; length < whole.size(); ++length) {
+        write_bytes(whole.substr(0, length));
+        const std::string message = error();
+        ASSERT_FALSE(message.empty()) << "length " << length;
+        if (length >= 28) {
+            ASSERT_EQ(message, reason("truncated: " + std::to_string(length - 28) +
+                                      " payload bytes, the frame says " +
+                                      std::to_string(whole.size() - 28)));
+        }
+    }
+    write_bytes(whole.substr(0, 5));
+    EXPECT_EQ(error(), reason("truncated: 5 bytes, the frame alone is 28"));
+    write_bytes(whole + "x");
+    EXPECT_EQ(error(),
+              reason("trailing bytes: " + std::to_string(whole.size() - 27) +
+                     " payload bytes, the frame says " + std::to_string(whole.size() - 28)));
+}
+
+TEST_F(CheckpointTest, FlippedByteAnywhereIsRefused) {
+    write_checkpoint(path_, sample());
+    const std::string whole = read_bytes();
+    for (std::size_t at = 0; at < whole.size(); ++at) {
+        for (const unsigned char mask : {0x01, 0x80, 0xff}) {
+            std::string damaged = whole;
+            damaged[at] = static_cast<char>(damaged[at] ^ mask);
+            write_bytes(damaged);
+            ASSERT_FALSE(error().empty()) << "byte " << at << " ^ " << int{mask};
+        }
+    }
+    std::string damaged = whole;
+    damaged[whole.size() / 2] ^= 0x10;
+    write_bytes(damaged);
+    EXPECT_EQ(error(), reason("corrupt: the payload's checksum does not match"));
+}
+
+TEST_F(CheckpointTest, WrongMagicIsRefused) {
+    write_checkpoint(path_, sample());
+    std::string bytes = read_bytes();
+    bytes.replace(0, 8, "STRIDERX");
+    write_bytes(bytes);
+    EXPECT_EQ(error(), reason("not a Strider checkpoint (no STRIDERC magic)"));
+    write_bytes("\x89HDF\r\n\x1a\n");
+    EXPECT_EQ(error(), reason("not a Strider checkpoint (no STRIDERC magic)"));
+}
+
+TEST_F(CheckpointTest, OtherFormatVersionIsRefused) {
+    write_bytes(frame(payload_of(sample()), checkpoint_format_version + 1));
+    EXPECT_EQ(error(), reason("format version 2, this Strider reads 1"));
+    write_bytes(frame(payload_of(sample()), 0));
+    EXPECT_EQ(error(), reason("format version 0, this Strider reads 1"));
+}
+
+TEST_F(CheckpointTest, ValidFrameHoldingAnInvalidProgramIsRefused) {
+    Checkpoint c = sample();
+    c.state.population[1].program[0].dst = 60; // r60 is a sensor register in ode
+    write_checkpoint(path_, c);                // the writer knows no layout
+    EXPECT_EQ(error(), reason("population[1] (id " + std::to_string(c.state.population[1].id) +
+                              "): program: instruction 1: " +
+                              lgp::instruction_error({1, 67, 1, 60}, lgp::ode_layout())));
+    c = sample();
+    c.state.champion.program.push_back({1, 1, 8, 30}); // op 8 does not exist
+    write_checkpoint(path_, c);
+    EXPECT_NE(error().find("champion (id "), std::string::npos) << error();
+}
+
+TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
+    const std::vector<std::pair<std::function<void(Checkpoint&)>, std::string>> cases = {
+        {[](Checkpoint& c) { c.state.population.clear(); }, "the population is empty"},
+        {[](Checkpoint& c) {
+             c.state.population[0].result.energy_j = std::numeric_limits<double>::infinity();
+         },
+         "population[0] (id " + std::to_string(individual(0).id) + "): energy_j is not finite"},
+        {[](Checkpoint& c) {
+             c.state.champion.reals = {1.0, std::nan("")};
+         },
+         "champion (id " + std::to_string(individual(4).id) + "): real 2 is not finite"},
+        {[](Checkpoint& c) {
+             c.state.rng = {0, 0, 0, 0};
+         },
+         "the generator state is all zero"},
+        {[](Checkpoint& c) { c.state.counters.cache_hits = -1; }, "a counter is negative"},
+        {[](Checkpoint& c) { c.header.tournament = 7; },
+         "the header says tournament 7, the deme's counters 1234"},
+    };
+    for (const auto& [damage, expected] : cases) {
+        Checkpoint c = sample();
+        damage(c);
+        write_bytes(frame(payload_of(c)));
+        EXPECT_EQ(error(), reason(expected));
+    }
+}
+
+TEST_F(CheckpointTest, TerminationCodeOutOfRangeIsRefused) {
+    Checkpoint c = sample();
+    std::string payload = payload_of(c);
+    // Find the one termination byte by difference: only population[0]'s changes.
+    c.state.population[0].result.termination = sim::Termination::blow_up;
+    const std::string other = payload_of(c);
+    ASSERT_EQ(payload.size(), other.size());
+    std::size_t at = 0;
+    while (payload[at] == other[at]) {
+        ++at;
+    }
+    payload[at] = 9;
+    write_bytes(frame(payload));
+    EXPECT_EQ(error(), reason("cannot deserialise the payload: termination code 9 is not one "
+                              "of 0…4"));
+}
+
+TEST_F(CheckpointTest, ForgedHugeSizeIsRefusedWithoutAllocatingIt) {
+    Checkpoint c = sample();
+    c.header.git_hash = "GITHASH-MARKER";
+    std::string payload = payload_of(c);
+    // The string's size (u64) stands just before its bytes: claim 2^62 of them.
+    const std::size_t at = payload.find("GITHASH-MARKER");
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_GE(at, 8u);
+    for (int i = 0; i < 8; ++i) {
+        payload[at - 8 + static_cast<std::size_t>(i)] = static_cast<char>(i == 7 ? 0x40 : 0);
+    }
+    write_bytes(frame(payload));
+    EXPECT_NE(error().find("cannot deserialise the payload"), std::string::npos) << error();
+}
+
+TEST_F(CheckpointTest, RandomBytesAreRefused) {
+    lgp::Rng rng(7);
+    for (int i = 0; i < 200; ++i) {
+        std::string bytes(static_cast<std::size_t>(rng.uniform_int(0, 3000)), '\0');
+        for (char& b : bytes) {
+            b = static_cast<char>(rng.below(256));
+        }
+        // Half of them behind the magic, so that the later checks see them too.
+        if (i % 2 == 1) {
+            bytes.insert(0, "STRIDERC");
+        }
+        write_bytes(bytes);
+        const std::string message = error();
+        ASSERT_FALSE(message.empty()) << "case " << i;
+        ASSERT_EQ(message.find("No such file"), std::string::npos) << message;
+    }
+}
+
+TEST_F(CheckpointTest, ValidFrameAroundRandomBytesIsRefused) {
+    lgp::Rng rng(11);
+    const std::string good = payload_of(sample());
+    int read = 0;
+    int refused = 0;
+    for (int i = 0; i < 300; ++i) {
+        std::string payload;
+        if (i % 3 == 0) {
+            // Pure noise.
+            payload.resize(static_cast<std::size_t>(rng.uniform_int(0, 2000)));
+            for (char& b : payload) {
+                b = static_cast<char>(rng.below(256));
+            }
+        } else {
+            // A real archive with a few bytes changed: sizes and versions go wrong.
+            payload = good;
+            for (int k = 0; k < 1 + i % 4; ++k) {
+                payload[rng.below(payload.size())] = static_cast<char>(rng.below(256));
+            }
+            if (payload == good) {
+                continue;
+            }
+        }
+        write_bytes(frame(payload));
+        // Either refused, or (when the change hit only a value) read as a valid state.
+        try {
+            read_checkpoint(path_, lgp::ode_layout());
+            ++read;
+        } catch (const CheckpointError& e) {
+            ASSERT_EQ(std::string(e.what()).find("No such file"), std::string::npos) << e.what();
+            ++refused;
+        }
+    }
+    EXPECT_GT(refused, 150) << read << " read as valid";
+    write_bytes(frame("definitely not an archive"));
+    EXPECT_EQ(error(), reason("the payload is not a Boost binary archive"));
+    // Boost's own header: a signature behind a length that Boost would allocate.
+    std::string forged = good;
+    forged[7] = 0x40;
+    write_bytes(frame(forged));
+    EXPECT_EQ(error(), reason("the payload is not a Boost binary archive"));
+    forged = good.substr(0, 40) + "x"; // the header, then too little
+    write_bytes(frame(forged));
+    EXPECT_NE(error().find("cannot deserialise the payload"), std::string::npos) << error();
+    write_bytes(frame(good + "extra"));
+    EXPECT_EQ(error(), reason("the payload has bytes after the archive"));
+}
+
+} // namespace
+} // namespace strider::io

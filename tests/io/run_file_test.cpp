@@ -1,0 +1,738 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Tests of the run file: its schema read with h5py, exact round trips, resume, refusals,
+// and a writer killed with SIGKILL at random moments.
+
+#include "io/run_file.hpp"
+
+#include "io/hdf5.hpp"
+#include "lgp/random.hpp"
+#include "record_text.hpp"
+#include "support/python.hpp"
+#include "support/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef STRIDER_RUN_FILE_WRITER
+#error "STRIDER_RUN_FILE_WRITER must be defined by the build (tests/io/CMakeLists.txt)"
+#endif
+
+extern char** environ;
+
+namespace strider::io {
+namespace {
+
+namespace fs = std::filesystem;
+using test::text;
+using testing::run_python;
+
+RunMetadata full_metadata(std::string mode = "ode") {
+    RunMetadata m;
+    m.strider_version = "0.1.0";
+    m.git_hash = "0123456789abcdef0123456789abcdef01234567";
+    m.created = "2026-03-01T12:34:56Z";
+    m.command_line = "strider evolve --config paper.toml --set evolution.mutation=0.2 # κ";
+    m.config_toml = "[world]\ndt = 0.009\n\n[run]\nseed = 42\n";
+    m.mode = std::move(mode);
+    m.seed = 9223372036854775813ULL; // 2^63 + 5: needs the whole uint64
+    m.ranks = 2;
+    m.hosts = {"node-a", "node-b"};
+    m.ode_version = "0.16.2";
+    m.hdf5_version = "1.10.8";
+    m.mpi_version = "Open MPI v4.1.4";
+    return m;
+}
+
+// Every value follows from (deme k, tournament t) and is exact in binary, so that
+// the Python check recomputes it bit for bit.
+deme::StatsRecord stats_record(int k, std::int64_t t) {
+    deme::StatsRecord r;
+    const double base = k + 0.125 * static_cast<double>(t);
+    r.tournament = t;
+    r.evaluations = 128 + 2 * t;
+    r.simulated = 100 + t;
+    r.cache_hits = 28 + t;
+    r.simulated_steps = 4000 * (100 + t);
+    r.wall_seconds = 0.5 * static_cast<double>(t) + k;
+    r.best = base;
+    r.mean = base - 1;
+    r.median = base - 2;
+    r.std = 0.25;
+    r.worst = base - 100;
+    r.mean_length = 128.5;
+    r.mean_effective_length = 40.25;
+    for (int i = 0; i < sim::termination_count; ++i) {
+        r.terminations[static_cast<std::size_t>(i)] = (i + 1) * t + k;
+    }
+    r.blow_ups = 5 * t + k;
+    r.migrants_in = k;
+    r.migrants_out = t;
+    return r;
+}
+
+// A champion of deme k at tournament t: an ode-mode program, every metric set.
+ChampionRecord champion_record(int k, std::int64_t t, double fitness) {
+    ChampionRecord c;
+    c.deme = k;
+    c.tournament = t;
+    deme::Individual& in = c.individual;
+    in.id = (static_cast<std::uint64_t>(k) << 48) | static_cast<std::uint64_t>(t + 1);
+    in.parents = {in.id + 100, deme::no_parent};
+    in.birth_tournament = t;
+    in.origin_deme = k;
+    in.program = {{55, 51, 3, static_cast<std::uint8_t>(27 + k)},
+                  {3, 7, 6, 28},
+                  {27, 53, 4, static_cast<std::uint8_t>(30 + t % 10)}};
+    control::EpisodeResult& r = in.result;
+    r.fitness = fitness;
+    r.steps = 4000 - t;
+    r.duration_s = 0.5 + static_cast<double>(t);
+    r.distance_m = 0.25 * k + 0.125;
+    r.mean_speed_mps = 0.0625;
+    r.energy_j = 1234.5;
+    r.termination = static_cast<sim::Termination>((k + t) % sim::termination_count);
+    r.fell = r.termination == sim::Termination::fall;
+    r.blew_up = r.termination == sim::Termination::blow_up;
+    r.state_hash = 0xfedcba9876543210ULL + static_cast<std::uint64_t>(t);
+    return c;
+}
+
+// The run the schema tests use: 2 demes, stats at 0, 10 (and 20 in deme 0), two
+// champions each, two migrations; deme 1's champion at 10 (fitness 4.5) is the best.
+void fill(RunFile& file) {
+    for (const std::int64_t t : {0, 10, 20}) {
+        file.append_stats(0, stats_record(0, t));
+    }
+    for (const std::int64_t t : {0, 10}) {
+        file.append_stats(1, stats_record(1, t));
+    }
+    file.add_champion(champion_record(0, 0, 1.5));
+    file.add_champion(champion_record(1, 0, 2.0));
+    file.add_champion(champion_record(0, 10, 3.25));
+    file.add_champion(champion_record(1, 10, 4.5));
+    file.append_migration({5, 0, 1, 77, 1.5});
+    file.append_migration({7, 1, 0, (1ULL << 48) | 3, 2.0});
+}
+
+// The error message of the IoError `action` throws, or "" when it throws none.
+std::string io_error_of(const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const IoError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// Checks the whole schema of the file fill() writes: what docs/hdf5-layout.md promises.
+const char* const check_schema = R"(
+import sys
+import h5py
+import numpy as np
+
+STATS = ["tournament", "evaluations", "simulated", "cache_hits", "simulated_steps",
+         "wall_seconds", "best", "mean", "median", "std", "worst", "mean_length",
+         "mean_effective_length", "terminations_time_limit", "terminations_fall",
+         "terminations_energy", "terminations_early_stop", "terminations_blow_up",
+         "blow_ups", "migrants_in", "migrants_out"]
+CHAMPIONS = ["tournament", "fitness", "id", "parent_1", "parent_2", "birth_tournament",
+             "origin_deme", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
+             "termination", "fell", "blew_up", "state_hash", "program"]
+NAMES = ["time_limit", "fall", "energy", "early_stop", "blow_up"]
+
+def as_str(x):
+    return x.decode() if isinstance(x, bytes) else x
+
+def parse_program(text):
+    lines = text.splitlines()
+    assert lines[:2] == ["# strider program", "# layout: ode"], lines[:2]
+    rows = []
+    for line in lines:
+        line = line.split("#")[0].strip()
+        if line:
+            fields = [int(x) for x in line.split()]
+            assert len(fields) == 4 and all(0 <= x <= 255 for x in fields), line
+            rows.append(fields)
+    return np.array(rows, dtype=np.uint8).reshape(-1, 4)
+
+def table(ds, fields):
+    assert ds.dtype.names == tuple(fields), ds.dtype.names
+    assert ds.maxshape == (None,) and ds.chunks is not None, (ds.maxshape, ds.chunks)
+    assert ds.compression == "gzip" and ds.shuffle, (ds.compression, ds.shuffle)
+    return ds[()]
+
+with h5py.File(sys.argv[1], "r") as f:
+    a = f.attrs
+    assert a["format"] == "strider-run"
+    assert a["schema_version"] == 1 and a["schema_version"].dtype == np.int64
+    assert a["strider_version"] == "0.1.0"
+    assert a["git_hash"] == "0123456789abcdef0123456789abcdef01234567"
+    assert a["created"] == "2026-03-01T12:34:56Z"
+    assert a["command_line"].endswith("# κ"), a["command_line"]
+    assert a["config"] == "[world]\ndt = 0.009\n\n[run]\nseed = 42\n"
+    assert a["mode"] == "ode"
+    assert a["seed"] == 2**63 + 5 and a["seed"].dtype == np.uint64, a["seed"]
+    assert a["ranks"] == 2
+    assert list(a["hosts"]) == ["node-a", "node-b"], a["hosts"]
+    assert a["ode_version"] == "0.16.2" and a["hdf5_version"] == "1.10.8"
+    assert a["mpi_version"] == "Open MPI v4.1.4"
+    assert a["status"] == "interrupted", a["status"]
+    assert a["demes"] == 2
+    assert sorted(f.keys()) == ["champion", "demes", "migrations"], list(f.keys())
+    assert sorted(f["demes"].keys()) == ["0", "1"]
+
+    for k, ts in [(0, [0, 10, 20]), (1, [0, 10])]:
+        s = table(f["demes/%d/stats" % k], STATS)
+        t = np.array(ts)
+        base = k + 0.125 * t
+        assert np.array_equal(s["tournament"], t), s["tournament"]
+        assert s["tournament"].dtype == np.int64 and s["best"].dtype == np.float64
+        assert np.array_equal(s["evaluations"], 128 + 2 * t)
+        assert np.array_equal(s["simulated"], 100 + t)
+        assert np.array_equal(s["cache_hits"], 28 + t)
+        assert np.array_equal(s["simulated_steps"], 4000 * (100 + t))
+        assert np.array_equal(s["wall_seconds"], 0.5 * t + k)
+        assert np.array_equal(s["best"], base) and np.array_equal(s["mean"], base - 1)
+        assert np.array_equal(s["median"], base - 2) and np.all(s["std"] == 0.25)
+        assert np.array_equal(s["worst"], base - 100)
+        assert np.all(s["mean_length"] == 128.5) and np.all(s["mean_effective_length"] == 40.25)
+        for i, name in enumerate(NAMES):
+            assert np.array_equal(s["terminations_" + name], (i + 1) * t + k), name
+        assert np.array_equal(s["blow_ups"], 5 * t + k)
+        assert np.all(s["migrants_in"] == k) and np.array_equal(s["migrants_out"], t)
+
+        g = f["demes/%d" % k]
+        c = table(g["champions"], CHAMPIONS)
+        assert list(g["champions"].attrs["termination_names"]) == NAMES
+        assert np.array_equal(c["tournament"], [0, 10])
+        assert list(c["fitness"]) == ([1.5, 3.25] if k == 0 else [2.0, 4.5])
+        assert np.array_equal(c["id"], (k << 48) | (np.array([0, 10]) + 1))
+        assert c["id"].dtype == np.uint64 and c["state_hash"].dtype == np.uint64
+        assert np.array_equal(c["parent_1"], c["id"] + 100) and np.all(c["parent_2"] == 0)
+        assert np.array_equal(c["birth_tournament"], [0, 10]) and np.all(c["origin_deme"] == k)
+        assert np.array_equal(c["steps"], [4000, 3990])
+        assert np.array_equal(c["duration_s"], [0.5, 10.5])
+        assert np.all(c["distance_m"] == 0.25 * k + 0.125) and np.all(c["energy_j"] == 1234.5)
+        assert np.array_equal(c["termination"], [(k + 0) % 5, (k + 10) % 5])
+        assert np.array_equal(c["fell"], c["termination"] == 1)
+        assert np.array_equal(c["blew_up"], c["termination"] == 4)
+        assert np.array_equal(c["state_hash"], np.uint64(0xfedcba9876543210) + np.array([0, 10], dtype=np.uint64))
+        ins = g["champion_instructions"][()]
+        assert ins.dtype == np.uint8 and ins.shape == (6, 4), ins.shape
+        assert list(g["champion_instructions"].attrs["columns"]) == ["src1", "src2", "op", "dst"]
+        off = g["champion_instruction_offsets"][()]
+        assert list(off) == [0, 3, 6], off
+        assert g["champion_reals"].shape == (0,) and list(g["champion_real_offsets"][()]) == [0, 0, 0]
+        for i in range(2):
+            program = parse_program(as_str(c["program"][i]))
+            assert np.array_equal(program, ins[off[i]:off[i + 1]]), (program, ins)
+        assert list(ins[0]) == [55, 51, 3, 27 + k]
+
+    m = table(f["migrations"], ["tournament", "source", "destination", "id", "fitness"])
+    assert list(m["tournament"]) == [5, 7] and list(m["source"]) == [0, 1]
+    assert list(m["destination"]) == [1, 0] and list(m["id"]) == [77, (1 << 48) | 3]
+    assert list(m["fitness"]) == [1.5, 2.0]
+
+    ch = f["champion"]
+    assert ch.attrs["deme"] == 1 and ch.attrs["tournament"] == 10
+    assert ch.attrs["fitness"] == 4.5 and ch.attrs["id"] == (1 << 48) | 11
+    assert ch.attrs["termination"] == 1 and ch.attrs["termination_name"] == "fall"
+    assert ch.attrs["fell"] == 1 and ch.attrs["blew_up"] == 0
+    assert ch.attrs["state_hash"] == 0xfedcba9876543210 + 10
+    assert ch.attrs["steps"] == 3990 and ch.attrs["energy_j"] == 1234.5
+    assert np.array_equal(parse_program(ch.attrs["program"]), ch["instructions"][()])
+    assert ch["instructions"].shape == (3, 4) and ch["reals"].shape == (0,)
+print("ok")
+)";
+
+class RunFileTest : public ::testing::Test {
+protected:
+    // Files in the test folder other than the check script.
+    std::vector<std::string> files() const {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(dir_.path())) {
+            if (entry.path().filename() != "check.py") {
+                names.push_back(entry.path().filename().string());
+            }
+        }
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+    // Runs `script` on `arguments`; expects it to print `expected` and exit 0.
+    void expect_python(const std::string& script, const std::vector<std::string>& arguments,
+                       const std::string& expected = "ok\n") {
+        const auto [status, output] = run_python(dir_.path(), script, arguments);
+        EXPECT_EQ(status, 0) << output;
+        EXPECT_EQ(output, expected);
+    }
+
+    testing::TempDir dir_{"strider_run_file_test"};
+    fs::path path_ = dir_.path() / "run.h5";
+};
+
+TEST_F(RunFileTest, CreateWritesTheMetadataAtOnce) {
+    RunFile::create(path_, full_metadata(), 3, false);
+    expect_python(R"(
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    assert f.attrs["format"] == "strider-run" and f.attrs["status"] == "running"
+    assert f.attrs["demes"] == 3 and f.attrs["mode"] == "ode"
+    for k in range(3):
+        assert f["demes/%d/stats" % k].shape == (0,)
+        assert "tournament" in f["demes/%d/stats" % k].dtype.names
+        assert f["demes/%d/champions" % k].shape == (0,)
+        assert f["demes/%d/champion_instructions" % k].shape == (0, 4)
+        assert list(f["demes/%d/champion_instruction_offsets" % k][()]) == [0]
+    assert f["migrations"].shape == (0,)
+    assert "champion" not in f
+print("ok")
+)",
+                  {path_.string()});
+    const RunContents read = read_run_file(path_);
+    EXPECT_EQ(read.metadata, full_metadata());
+    EXPECT_EQ(read.status, RunStatus::running);
+    EXPECT_EQ(read.stats.size(), 3u);
+    EXPECT_FALSE(read.has_champion);
+    EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
+}
+
+TEST_F(RunFileTest, H5pyReadsTheSchemaAndEveryValue) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    fill(file);
+    file.set_status(RunStatus::interrupted);
+    file.flush();
+    expect_python(check_schema, {path_.string()});
+    // Flushing leaves no temporary file behind.
+    EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
+}
+
+TEST_F(RunFileTest, ReadRunFileRoundTripsEverythingExactly) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    fill(file);
+    file.set_status(RunStatus::complete);
+    file.flush();
+    const RunContents read = read_run_file(path_);
+    EXPECT_EQ(text(read), text(file.contents()));
+    EXPECT_EQ(read.metadata, full_metadata());
+    EXPECT_EQ(read.migrations, file.contents().migrations);
+    EXPECT_EQ(read.status, RunStatus::complete);
+    ASSERT_TRUE(read.has_champion);
+    EXPECT_EQ(read.champion.deme, 1);
+    EXPECT_EQ(read.champion.individual.fitness(), 4.5);
+}
+
+TEST_F(RunFileTest, EvoDynChampionsKeepTheirRealsExactly) {
+    RunFile file = RunFile::create(path_, full_metadata("evodyn"), 1, false);
+    ChampionRecord first = champion_record(0, 0, 1.0);
+    first.individual.program = {{60, 63, 1, 15}, {1, 2, 5, 59}}; // r15–r59 are written
+    first.individual.reals = {0.1, -2.5e-300, 1e300, 0.0};
+    ChampionRecord second = champion_record(0, 4, 2.0);
+    second.individual.program = {};
+    second.individual.reals = {3.0};
+    file.add_champion(first);
+    file.add_champion(second);
+    file.flush();
+    const RunContents read = read_run_file(path_);
+    EXPECT_EQ(text(read), text(file.contents()));
+    expect_python(R"(
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    g = f["demes/0"]
+    assert list(g["champion_real_offsets"][()]) == [0, 4, 5]
+    assert list(g["champion_reals"][()]) == [0.1, -2.5e-300, 1e300, 0.0, 3.0]
+    assert list(g["champion_instruction_offsets"][()]) == [0, 2, 2]
+    p = g["champions"]["program"][0]
+    p = p.decode() if isinstance(p, bytes) else p
+    assert p == "# strider program\n# layout: evodyn\n60 63 1 15\n1 2 5 59\n", p
+    assert list(f["champion/reals"][()]) == [3.0]
+print("ok")
+)",
+                  {path_.string()});
+}
+
+TEST_F(RunFileTest, CreateRefusesAnExistingFileAndLeavesIt) {
+    std::ofstream(path_) << "keep me";
+    EXPECT_EQ(io_error_of([&] { RunFile::create(path_, full_metadata(), 1, false); }),
+              "cannot create run file " + path_.string() +
+                  ": it exists (pass --overwrite or --resume)");
+    std::ifstream in(path_);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "keep me");
+}
+
+TEST_F(RunFileTest, CreateWithOverwriteReplacesTheFile) {
+    {
+        RunFile old = RunFile::create(path_, full_metadata(), 2, false);
+        fill(old);
+        old.flush();
+    }
+    RunFile::create(path_, full_metadata(), 1, true);
+    const RunContents read = read_run_file(path_);
+    EXPECT_EQ(read.stats.size(), 1u);
+    EXPECT_TRUE(read.stats[0].empty());
+    EXPECT_FALSE(read.has_champion);
+    EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
+}
+
+TEST_F(RunFileTest, CreateRefusesAMissingFolderAndAnUnknownMode) {
+    const fs::path missing = dir_.path() / "no_such_folder" / "run.h5";
+    EXPECT_EQ(io_error_of([&] { RunFile::create(missing, full_metadata(), 1, false); }),
+              "cannot write " + missing.string() + ": folder " + missing.parent_path().string() +
+                  " does not exist");
+    const std::string message =
+        io_error_of([&] { RunFile::create(path_, full_metadata("walking"), 1, false); });
+    EXPECT_NE(message.find("mode 'walking'"), std::string::npos) << message;
+    EXPECT_TRUE(files().empty());
+}
+
+TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCheckpoint) {
+    {
+        RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+        fill(file);
+        file.set_status(RunStatus::interrupted);
+        file.flush();
+    }
+    // Deme 0 checkpointed at 10, deme 1 at 0.
+    RunFile resumed = RunFile::resume(path_, {10, 0});
+    const RunContents& c = resumed.contents();
+    ASSERT_EQ(c.stats.size(), 2u);
+    EXPECT_EQ(text(c.stats[0]), text(std::vector{stats_record(0, 0), stats_record(0, 10)}));
+    EXPECT_EQ(text(c.stats[1]), text(std::vector{stats_record(1, 0)}));
+    EXPECT_EQ(text(c.champions[0]),
+              text(std::vector{champion_record(0, 0, 1.5), champion_record(0, 10, 3.25)}));
+    EXPECT_EQ(text(c.champions[1]), text(std::vector{champion_record(1, 0, 2.0)}));
+    // The migration from deme 1 at 7 is after deme 1's checkpoint: it will be made again.
+    EXPECT_EQ(c.migrations, (std::vector<MigrationRecord>{{5, 0, 1, 77, 1.5}}));
+    // The overall champion (deme 1 at 10) was dropped; the best kept is deme 0's at 10.
+    ASSERT_TRUE(c.has_champion);
+    EXPECT_EQ(text(c.champion), text(champion_record(0, 10, 3.25)));
+    EXPECT_EQ(c.status, RunStatus::running);
+    EXPECT_EQ(c.metadata, full_metadata());
+    // Written at once, and the resumed run appends after its checkpoint.
+    EXPECT_EQ(text(read_run_file(path_)), text(c));
+    resumed.append_stats(1, stats_record(1, 10));
+    resumed.flush();
+    EXPECT_EQ(read_run_file(path_).stats[1].size(), 2u);
+}
+
+TEST_F(RunFileTest, ResumeRefusesAnotherNumberOfDemes) {
+    RunFile::create(path_, full_metadata(), 2, false);
+    EXPECT_EQ(io_error_of([&] { RunFile::resume(path_, {0}); }),
+              "cannot resume " + path_.string() + ": it has 2 demes, but 1 checkpoints were found");
+}
+
+TEST_F(RunFileTest, MissingFileIsRefused) {
+    EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
+              "cannot read " + path_.string() + ": no such file");
+}
+
+TEST_F(RunFileTest, NonHdf5FileIsRefusedWithOneLine) {
+    std::ofstream(path_) << "not an HDF5 file\n";
+    const std::string expected = "cannot read " + path_.string() + ": not an HDF5 file";
+    EXPECT_EQ(io_error_of([&] { read_run_file(path_); }), expected);
+    EXPECT_EQ(io_error_of([&] { RunFile::resume(path_, {0}); }), expected);
+}
+
+TEST_F(RunFileTest, Hdf5FileWithoutTheFormatAttributeIsRefused) {
+    hdf5::File::create(path_).close();
+    EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
+              "cannot read " + path_.string() +
+                  ": not a Strider run file (no attribute format = \"strider-run\")");
+}
+
+TEST_F(RunFileTest, NewerSchemaVersionIsRefused) {
+    RunFile::create(path_, full_metadata(), 1, false);
+    expect_python(R"(
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    f.attrs["schema_version"] = np.int64(2)
+print("ok")
+)",
+                  {path_.string()});
+    EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
+              "cannot read " + path_.string() +
+                  ": schema version 2 is newer than this Strider reads (1); use a newer Strider");
+}
+
+TEST_F(RunFileTest, FileMissingAFieldIsRefusedNamingIt) {
+    RunFile::create(path_, full_metadata(), 1, false);
+    expect_python(R"(
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    del f["demes/0/stats"]
+    f["demes/0/stats"] = np.zeros(0, dtype=[("tournament", "<i8")])
+print("ok")
+)",
+                  {path_.string()});
+    EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
+              "cannot read " + path_.string() + ": /demes/0/stats: no field 'evaluations'");
+}
+
+TEST_F(RunFileTest, NonFiniteNumbersAreRefusedAndNotStored) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    deme::StatsRecord stats = stats_record(1, 3);
+    stats.mean = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(io_error_of([&] { file.append_stats(1, stats); }),
+              "cannot write " + path_.string() +
+                  ": /demes/1/stats: tournament 3: mean is nan (a run file stores finite "
+                  "numbers only)");
+
+    ChampionRecord champion = champion_record(0, 2, 1.0);
+    champion.individual.result.fitness = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(io_error_of([&] { file.add_champion(champion); }),
+              "cannot write " + path_.string() +
+                  ": /demes/0/champions: tournament 2: fitness is inf (a run file stores finite "
+                  "numbers only)");
+    champion = champion_record(0, 2, 1.0);
+    champion.individual.result.energy_j = -std::numeric_limits<double>::infinity();
+    EXPECT_NE(io_error_of([&] { file.add_champion(champion); }).find("energy_j is -inf"),
+              std::string::npos);
+    champion = champion_record(0, 2, 1.0);
+    champion.individual.reals = {1.0, std::nan("")};
+    EXPECT_NE(io_error_of([&] { file.add_champion(champion); }).find("real 2 is nan"),
+              std::string::npos);
+    EXPECT_NE(io_error_of([&] {
+                  file.append_migration({1, 0, 1, 5, std::numeric_limits<double>::infinity()});
+              }).find("/migrations: tournament 1: fitness is inf"),
+              std::string::npos);
+
+    const RunContents& c = file.contents();
+    EXPECT_TRUE(c.stats[1].empty());
+    EXPECT_TRUE(c.champions[0].empty());
+    EXPECT_TRUE(c.migrations.empty());
+    EXPECT_FALSE(c.has_champion);
+}
+
+TEST_F(RunFileTest, InvalidChampionProgramIsRefused) {
+    RunFile file = RunFile::create(path_, full_metadata(), 1, false);
+    ChampionRecord champion = champion_record(0, 0, 1.0);
+    champion.individual.program.push_back({1, 2, 1, 60}); // r60 is a sensor in ode
+    const std::string message = io_error_of([&] { file.add_champion(champion); });
+    EXPECT_NE(message.find("/demes/0/champions: tournament 0: program: instruction 4: dst r60"),
+              std::string::npos)
+        << message;
+    EXPECT_TRUE(file.contents().champions[0].empty());
+}
+
+TEST_F(RunFileTest, RecordsOutOfOrderAreRefused) {
+    RunFile file = RunFile::create(path_, full_metadata(), 1, false);
+    file.append_stats(0, stats_record(0, 10));
+    EXPECT_NE(io_error_of([&] {
+                  file.append_stats(0, stats_record(0, 10));
+              }).find("tournament 10 comes after tournament 10"),
+              std::string::npos);
+    file.add_champion(champion_record(0, 10, 1.0));
+    EXPECT_NE(io_error_of([&] {
+                  file.add_champion(champion_record(0, 9, 2.0));
+              }).find("tournament 9 comes after tournament 10"),
+              std::string::npos);
+    file.add_champion(champion_record(0, 10, 2.0)); // two champions in one tournament
+    EXPECT_THROW(file.append_stats(1, stats_record(1, 0)), std::out_of_range);
+    EXPECT_EQ(file.contents().stats[0].size(), 1u);
+    EXPECT_EQ(file.contents().champions[0].size(), 2u);
+}
+
+TEST_F(RunFileTest, OverallChampionIsTheFittestAndTheEarliestOnTies) {
+    RunFile file = RunFile::create(path_, full_metadata(), 3, false);
+    file.add_champion(champion_record(2, 5, 7.0));
+    file.add_champion(champion_record(1, 5, 7.0)); // same tournament, lower deme: wins
+    EXPECT_EQ(file.contents().champion.deme, 1);
+    file.add_champion(champion_record(2, 6, 7.0)); // later: does not
+    EXPECT_EQ(file.contents().champion.deme, 1);
+    file.add_champion(champion_record(0, 9, 7.5)); // fitter: wins
+    EXPECT_EQ(file.contents().champion.deme, 0);
+    file.flush();
+    EXPECT_EQ(text(read_run_file(path_).champion), text(champion_record(0, 9, 7.5)));
+    // Resume recomputes it by the same rule from what is kept.
+    const RunFile resumed = RunFile::resume(path_, {0, 100, 100});
+    EXPECT_EQ(text(resumed.contents().champion), text(champion_record(1, 5, 7.0)));
+}
+
+// A process that exits at once: its PID then belongs to no process (for a while).
+pid_t dead_pid() {
+    pid_t pid = 0;
+    const char* argv[] = {"/bin/true", nullptr};
+    EXPECT_EQ(::posix_spawn(&pid, "/bin/true", nullptr, nullptr, const_cast<char**>(argv), environ),
+              0);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return pid;
+}
+
+TEST_F(RunFileTest, LeftoverTemporaryOfAKilledWriterIsRemovedAndDoesNotBreakAFlush) {
+    const std::string stale = ".run.h5.tmp-" + std::to_string(dead_pid()) + "-0";
+    const std::string live = ".run.h5.tmp-1-0"; // PID 1 runs: it may be writing
+    std::ofstream(dir_.path() / stale) << "half an HDF5 file";
+    std::ofstream(dir_.path() / live) << "half an HDF5 file";
+    RunFile file = RunFile::create(path_, full_metadata(), 1, false);
+    file.append_stats(0, stats_record(0, 1));
+    file.flush();
+    EXPECT_EQ(read_run_file(path_).stats[0].size(), 1u);
+    EXPECT_EQ(files(), (std::vector<std::string>{live, "run.h5"}));
+}
+
+// A child process with its stdout in a pipe.
+struct Child {
+    pid_t pid = -1;
+    int out = -1;
+};
+
+Child spawn_writer(const fs::path& path) {
+    int fds[2];
+    EXPECT_EQ(::pipe2(fds, O_CLOEXEC), 0);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+    const std::string program = STRIDER_RUN_FILE_WRITER;
+    const std::string argument = path.string();
+    char* argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(argument.c_str()),
+                    nullptr};
+    Child child;
+    EXPECT_EQ(::posix_spawn(&child.pid, program.c_str(), &actions, nullptr, argv, environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    child.out = fds[0];
+    return child;
+}
+
+// Reads what is there (waiting up to `timeout_ms`); false at end of file.
+bool read_some(int fd, std::string& into, int timeout_ms) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) {
+        return true;
+    }
+    char buffer[4096];
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got <= 0) {
+        return false;
+    }
+    into.append(buffer, static_cast<std::size_t>(got));
+    return true;
+}
+
+// The last complete line's number: the last tournament the writer said it flushed.
+std::int64_t last_flushed(const std::string& output) {
+    const auto end = output.rfind('\n');
+    if (end == std::string::npos) {
+        return 0;
+    }
+    const auto begin = output.rfind('\n', end - 1);
+    return std::stoll(output.substr(begin == std::string::npos ? 0 : begin + 1, end));
+}
+
+// For each FILE PRINTED pair: the stats tournaments are 1…n with no gap, n ≥ PRINTED.
+const char* const check_killed = R"(
+import sys
+import h5py
+import numpy as np
+
+args = sys.argv[1:]
+counts = []
+for path, printed in zip(args[0::2], args[1::2]):
+    with h5py.File(path, "r") as f:
+        assert f.attrs["format"] == "strider-run"
+        t = f["demes/0/stats"]["tournament"]
+        n = len(t)
+        assert np.array_equal(t, np.arange(1, n + 1)), (path, t)
+        assert np.array_equal(f["demes/0/stats"]["best"], 0.5 * t), path
+        assert n >= int(printed), (path, n, printed)
+        assert len(f["demes/0/champions"]) == n // 25, path
+        counts.append(n)
+print(" ".join(str(n) for n in counts))
+)";
+
+TEST_F(RunFileTest, WriterKilledAtRandomMomentsLeavesEveryFlushedRecord) {
+    lgp::Rng rng(20260301);
+    constexpr int kills = 14;
+    std::vector<std::string> arguments;
+    std::vector<std::int64_t> printed;
+    std::vector<int> delays;
+    for (int i = 0; i < kills; ++i) {
+        // Each writer starts afresh (the file is removed; any temporary is not).
+        fs::remove(path_);
+        // One kill at once (before or during create), the others after 20–400 ms.
+        const int delay_ms = i == 0 ? 0 : rng.uniform_int(20, 400);
+        const Child child = spawn_writer(path_);
+        std::string output;
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms);
+        while (std::chrono::steady_clock::now() < deadline) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                deadline - std::chrono::steady_clock::now());
+            if (!read_some(child.out, output, static_cast<int>(left.count()) + 1)) {
+                break;
+            }
+        }
+        ASSERT_EQ(::kill(child.pid, SIGKILL), 0);
+        int status = 0;
+        ASSERT_EQ(::waitpid(child.pid, &status, 0), child.pid);
+        ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+            << "the writer ended by itself, status " << status << ": " << output;
+        while (read_some(child.out, output, 1000)) {
+        }
+        ::close(child.out);
+        const std::int64_t flushed = last_flushed(output);
+        if (!fs::exists(path_)) {
+            // Killed before its first flush: nothing was promised.
+            EXPECT_EQ(flushed, 0) << "kill " << i;
+            continue;
+        }
+        // Kept for one h5py check of all of them; read back here too.
+        const fs::path kept = dir_.path() / ("killed-" + std::to_string(i) + ".h5");
+        fs::copy_file(path_, kept);
+        const RunContents read = read_run_file(kept);
+        ASSERT_GE(static_cast<std::int64_t>(read.stats[0].size()), flushed) << "kill " << i;
+        for (std::size_t j = 0; j < read.stats[0].size(); ++j) {
+            ASSERT_EQ(read.stats[0][j].tournament, static_cast<std::int64_t>(j + 1));
+        }
+        arguments.push_back(kept.string());
+        arguments.push_back(std::to_string(flushed));
+        printed.push_back(flushed);
+        delays.push_back(delay_ms);
+    }
+    ASSERT_GE(printed.size(), 10u);
+    const auto [status, output] = run_python(dir_.path(), check_killed, arguments);
+    ASSERT_EQ(status, 0) << output;
+    std::istringstream counts(output);
+    std::cout << "[ kill -9 ] delay ms / printed as flushed / tournaments in the file:";
+    for (std::size_t i = 0; i < printed.size(); ++i) {
+        std::int64_t n = 0;
+        counts >> n;
+        std::cout << " " << delays[i] << "/" << printed[i] << "/" << n;
+    }
+    std::cout << "\n";
+    // Writers did flush records: the test saw more than empty files.
+    EXPECT_GT(*std::max_element(printed.begin(), printed.end()), 10);
+
+    // A killed writer's temporary (if it left one) does not break the next run's
+    // flushes, and the next run removes it.
+    RunFile file = RunFile::create(path_, full_metadata(), 1, true);
+    for (std::int64_t t = 1; t <= 3; ++t) {
+        file.append_stats(0, stats_record(0, t));
+        file.flush();
+    }
+    EXPECT_EQ(read_run_file(path_).stats[0].size(), 3u);
+    for (const std::string& name : files()) {
+        EXPECT_FALSE(name.starts_with(".run.h5.tmp-")) << name;
+    }
+}
+
+} // namespace
+} // namespace strider::io
