@@ -22,17 +22,27 @@ if(STRIDER_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The commit a build comes from, stored in run files and checkpoints.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE STRIDER_GIT_HASH
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR STRIDER_GIT_HASH STREQUAL "")
+  set(STRIDER_GIT_HASH "unknown")
+endif()
+
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode) # Debian's libode-dev: double precision
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
 
 # One library per folder; the arrows in docs/design.md are the only includes allowed.
 add_subdirectory(src/lgp)
 add_subdirectory(sim)
 add_subdirectory(src/control)
+add_subdirectory(deme)
 add_subdirectory(src/io)
 add_subdirectory(src/app)
 

@@ -21,6 +21,7 @@ packages=(
   libeigen3-dev
   libhdf5-dev       # run files and trajectories
   libtomlplusplus-dev # configuration files
+  libboost-serialization-dev # checkpoints and migrants
   python3           # command-line tests
   python3-h5py      # tests read HDF5 files back as a user's notebook does
   python3-numpy

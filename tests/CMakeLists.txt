@@ -5,6 +5,7 @@ find_program(STRIDER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_subdirectory(lgp)
 add_subdirectory(sim)
 add_subdirectory(control)
+add_subdirectory(deme)
 add_subdirectory(io)
 add_subdirectory(app)
 

@@ -6,6 +6,7 @@
 
 #include "app/bench_command.hpp"
 
+#include "app/config_options.hpp"
 #include "app/episode_report.hpp"
 #include "app/json.hpp"
 #include "app/usage_error.hpp"
@@ -32,8 +33,7 @@ namespace {
 struct BenchOptions {
     int episodes = 20;
     std::uint64_t seed = 1;
-    std::string config;
-    std::vector<std::string> sets;
+    ConfigOptions config;
     bool json = false;
 };
 
@@ -45,9 +45,7 @@ void run_physics_bench(const BenchOptions& opt) {
     if (opt.episodes < 1 || opt.episodes > 100000) {
         throw UsageError("--episodes " + std::to_string(opt.episodes) + ": must be in 1…100000");
     }
-    const io::Config config = io::load_config(
-        opt.config.empty() ? std::nullopt : std::optional<std::filesystem::path>(opt.config),
-        opt.sets);
+    const io::Config config = opt.config.load();
     const lgp::RegisterLayout& layout = lgp::ode_layout();
     lgp::Rng rng(opt.seed);
 
@@ -117,11 +115,7 @@ void add_bench_command(CLI::App& app) {
         ->type_name("N");
     physics->add_option("--seed", opt->seed, "seed of the random programs (default 1)")
         ->type_name("S");
-    physics->add_option("--config", opt->config, "TOML configuration; default: the paper's values")
-        ->type_name("C.toml");
-    physics->add_option("--set", opt->sets, "override one configuration key; repeat for more")
-        ->type_name("KEY=VALUE")
-        ->allow_extra_args(false);
+    add_config_options(*physics, opt->config);
     physics->add_flag("--json", opt->json,
                       "print one JSON object: episode_steps_per_s, bare_steps_per_s, ratio, ...");
     physics->callback([opt] { run_physics_bench(*opt); });

@@ -4,9 +4,12 @@
 // turns every error into one line on stderr and exit code 2.
 
 #include "app/bench_command.hpp"
+#include "app/config_command.hpp"
+#include "app/evolve_command.hpp"
 #include "app/program_command.hpp"
 #include "app/replay_command.hpp"
 #include "app/usage_error.hpp"
+#include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/trajectory_file.hpp"
 #include "lgp/errors.hpp"
@@ -95,8 +98,14 @@ int main(int argc, char** argv) {
         app.set_version_flag("--version", std::string("strider ") + STRIDER_VERSION,
                              "print the version (strider " STRIDER_VERSION ") and exit");
         app.require_subcommand(1);
+        std::string command_line;
+        for (int k = 0; k < argc; ++k) {
+            command_line += (k ? " " : "") + std::string(argv[k]);
+        }
         strider::app::add_program_command(app);
+        strider::app::add_evolve_command(app, command_line);
         strider::app::add_replay_command(app);
+        strider::app::add_config_command(app);
         strider::app::add_bench_command(app);
         try {
             app.parse(argc, argv);
@@ -122,6 +131,8 @@ int main(int argc, char** argv) {
     } catch (const strider::io::ConfigError& e) {
         return fail(e.what());
     } catch (const strider::io::IoError& e) {
+        return fail(e.what());
+    } catch (const strider::io::CheckpointError& e) {
         return fail(e.what());
     } catch (const std::exception& e) {
         return fail(std::string("internal error: ") + e.what());

@@ -5,15 +5,19 @@
 
 #include "app/replay_command.hpp"
 
+#include "app/config_options.hpp"
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
+#include "app/json.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "io/config.hpp"
+#include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "lgp/register_layout.hpp"
 #include "lgp/text_format.hpp"
 
+#include <bit>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -30,8 +34,9 @@ constexpr double max_seconds = 86400.0;
 
 struct ReplayOptions {
     std::string program;
-    std::string config;
-    std::vector<std::string> sets;
+    std::string from;
+    int deme = -1;
+    ConfigOptions config;
     std::optional<double> seconds;
     bool no_budget = false;
     std::string stepper;
@@ -41,10 +46,48 @@ struct ReplayOptions {
     bool json = false;
 };
 
+// The program and configuration to replay: a program file with --config, or a run's
+// champion with the configuration stored in its run file.
+struct Subject {
+    io::Config config;
+    lgp::Program program;
+    std::optional<double> recorded_fitness;
+};
+
+Subject subject_of(const ReplayOptions& opt) {
+    if (opt.from.empty() == opt.program.empty()) {
+        throw UsageError("give either --program FILE or --from RUN.h5");
+    }
+    if (opt.program.empty()) {
+        if (!opt.config.file.empty()) {
+            throw UsageError("--config goes with --program; --from uses the run's stored config");
+        }
+        const io::RunContents run = io::read_run_file(opt.from);
+        const io::ChampionRecord* champion = run.has_champion ? &run.champion : nullptr;
+        if (opt.deme >= 0) {
+            if (static_cast<std::size_t>(opt.deme) >= run.champions.size() ||
+                run.champions[static_cast<std::size_t>(opt.deme)].empty()) {
+                throw UsageError("--deme " + std::to_string(opt.deme) + ": " + opt.from +
+                                 " has champions for demes 0…" +
+                                 std::to_string(static_cast<int>(run.champions.size()) - 1));
+            }
+            champion = &run.champions[static_cast<std::size_t>(opt.deme)].back();
+        }
+        if (champion == nullptr) {
+            throw UsageError(opt.from + " holds no champion yet");
+        }
+        return {io::load_config_text(run.metadata.config_toml, opt.from, opt.config.sets),
+                champion->individual.program, champion->individual.fitness()};
+    }
+    if (opt.deme >= 0) {
+        throw UsageError("--deme goes with --from");
+    }
+    return {opt.config.load(), load_ode_program(opt.program), std::nullopt};
+}
+
 void run_replay(const ReplayOptions& opt) {
-    io::Config config = io::load_config(
-        opt.config.empty() ? std::nullopt : std::optional<std::filesystem::path>(opt.config),
-        opt.sets);
+    Subject subject = subject_of(opt);
+    io::Config& config = subject.config;
     control::EpisodeConfig& episode = config.episode;
     if (!opt.stepper.empty()) {
         episode.world.stepper = opt.stepper == "world" ? sim::Stepper::world : sim::Stepper::quick;
@@ -60,7 +103,7 @@ void run_replay(const ReplayOptions& opt) {
         throw UsageError("--record-every " + std::to_string(opt.record_every) +
                          ": must be at least 1");
     }
-    const lgp::Program program = load_ode_program(opt.program);
+    const lgp::Program& program = subject.program;
     if (!opt.record.empty()) {
         io::check_writable(opt.record); // before the episode, not after it
     }
@@ -80,6 +123,23 @@ void run_replay(const ReplayOptions& opt) {
                               {"config", io::format_config(config)},
                               {"result", episode_json(result)}});
     }
+    if (subject.recorded_fitness) {
+        // A run's champion must come out as the run recorded it, bit for bit.
+        const bool same = std::bit_cast<std::uint64_t>(result.fitness) ==
+                          std::bit_cast<std::uint64_t>(*subject.recorded_fitness);
+        if (opt.json) {
+            std::string json = episode_json(result);
+            json.pop_back(); // the closing brace
+            json += ", \"recorded_fitness\": " + json_number(*subject.recorded_fitness) +
+                    ", \"reproduced\": " + (same ? "true" : "false") + "}";
+            std::cout << json << "\n";
+        } else {
+            std::cout << episode_text(result) << "recorded     "
+                      << json_number(*subject.recorded_fitness)
+                      << (same ? " (reproduced exactly)\n" : " (NOT reproduced)\n");
+        }
+        return;
+    }
     std::cout << (opt.json ? episode_json(result) + "\n" : episode_text(result));
 }
 
@@ -96,17 +156,15 @@ void add_replay_command(CLI::App& app) {
     sub->add_option("--program", opt->program,
                     "program file for layout ode (see strider program --help); a file without "
                     "a '# layout:' header is read as ode")
-        ->required()
         ->type_name("FILE");
-    sub->add_option("--config", opt->config,
-                    "TOML configuration (e.g. configs/paper-ode.toml); default: the paper's "
-                    "values of Table 2")
-        ->type_name("C.toml");
-    sub->add_option("--set", opt->sets,
-                    "override one configuration key, e.g. --set termination.duration_s=60; "
-                    "repeat for more")
-        ->type_name("KEY=VALUE")
-        ->allow_extra_args(false);
+    sub->add_option("--from", opt->from,
+                    "replay the champion of this run file with the configuration stored in it "
+                    "(instead of --program and --config); the JSON then adds recorded_fitness "
+                    "and reproduced")
+        ->type_name("RUN.h5");
+    sub->add_option("--deme", opt->deme, "with --from: the champion of deme k instead of the run's")
+        ->type_name("k");
+    add_config_options(*sub, opt->config);
     sub->add_option("--seconds", opt->seconds,
                     "simulate this long instead of T (may be far longer than T, up to a day)")
         ->type_name("S");

@@ -8,3 +8,8 @@ add_test(NAME cli_replay
   COMMAND ${STRIDER_PYTHON} -m unittest -v test_replay_cli
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_replay PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
+
+add_test(NAME cli_evolve
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_evolve_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_evolve PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")

@@ -1,0 +1,59 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Formatting and pacing of the progress line.
+
+#include "app/progress.hpp"
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace strider::app {
+
+Progress::Progress(std::int64_t done, std::int64_t total)
+    : terminal_(::isatty(STDERR_FILENO) == 1), start_done_(done), total_(total) {}
+
+std::string Progress::line(std::int64_t done, std::int64_t evaluations, double best,
+                           double mean) const {
+    const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double rate =
+        seconds > 0 ? static_cast<double>(evaluations - start_evaluations_) / seconds : 0.0;
+    const double per_tournament =
+        done > start_done_ ? seconds / static_cast<double>(done - start_done_) : 0.0;
+    const double left = per_tournament * static_cast<double>(total_ - done);
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "tournament %lld/%lld  %.1f eval/s  best %.1f  mean %.1f  %02d:%02d:%02d left",
+                  static_cast<long long>(done), static_cast<long long>(total_), rate, best, mean,
+                  static_cast<int>(left / 3600), static_cast<int>(left / 60) % 60,
+                  static_cast<int>(left) % 60);
+    return text;
+}
+
+void Progress::update(std::int64_t done, std::int64_t evaluations, double best, double mean) {
+    if (start_evaluations_ < 0) {
+        start_evaluations_ = evaluations;
+        start_ = Clock::now();
+    }
+    const auto now = Clock::now();
+    const auto every = terminal_ ? std::chrono::milliseconds(250) : std::chrono::seconds(10);
+    if (shown_ && now - last_ < every && done < total_) {
+        return;
+    }
+    last_ = now;
+    shown_ = true;
+    const std::string text = line(done, evaluations, best, mean);
+    if (terminal_) {
+        std::fprintf(stderr, "\r%s\033[K", text.c_str());
+    } else {
+        std::fprintf(stderr, "%s\n", text.c_str());
+    }
+    std::fflush(stderr);
+}
+
+void Progress::finish() {
+    if (terminal_ && shown_) {
+        std::fprintf(stderr, "\n");
+    }
+}
+
+} // namespace strider::app

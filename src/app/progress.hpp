@@ -1,0 +1,36 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// Progress of a run on stderr: one line rewritten in place on a terminal, a line
+// every few seconds otherwise (logs of batch jobs).
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace strider::app {
+
+class Progress {
+public:
+    // `done` at start (a resumed run starts part way), of `total` tournaments.
+    Progress(std::int64_t done, std::int64_t total);
+
+    // Shows the state if it is time to: on a terminal every 0.25 s, else every 10 s.
+    void update(std::int64_t done, std::int64_t evaluations, double best, double mean);
+    // Ends the in-place line, if any.
+    void finish();
+
+private:
+    std::string line(std::int64_t done, std::int64_t evaluations, double best, double mean) const;
+
+    using Clock = std::chrono::steady_clock;
+    bool terminal_;
+    std::int64_t start_done_;
+    std::int64_t total_;
+    std::int64_t start_evaluations_ = -1;
+    Clock::time_point start_ = Clock::now();
+    Clock::time_point last_{};
+    bool shown_ = false;
+};
+
+} // namespace strider::app

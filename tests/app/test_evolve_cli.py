@@ -1,0 +1,171 @@
+"""`strider evolve`, `strider config show` and `replay --from` end to end: real episodes,
+real HDF5 run files read back with h5py, real signals."""
+
+import json
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import h5py
+
+STRIDER = os.environ["STRIDER_BIN"]
+CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
+# A small but real run: P = 8, 60 tournaments, 6 s episodes.
+SMALL = ["--set", "population.size=8", "--set", "run.tournaments=60",
+         "--set", "termination.duration_s=6", "--set", "run.stats_interval=10",
+         "--set", "run.checkpoint_interval=20", "--set", "population.initial_length=32"]
+
+
+def strider(*args, **kw):
+    return subprocess.run([STRIDER, *args], capture_output=True, text=True, timeout=600, **kw)
+
+
+class EvolveTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+
+    def path(self, name):
+        return os.path.join(self.dir.name, name)
+
+    def evolve(self, out, *extra):
+        r = strider("evolve", "--out", out, *SMALL, *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def test_a_run_writes_a_complete_run_file_that_h5py_reads(self):
+        out = self.path("run.h5")
+        r = self.evolve(out)
+        self.assertIn("run complete: 60 tournaments", r.stdout)
+        self.assertIn(f"strider replay --from {out}", r.stdout)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["format"], "strider-run")
+            self.assertEqual(f.attrs["status"], "complete")
+            self.assertIn("size = 8", f.attrs["config"])
+            stats = f["demes/0/stats"][:]
+            self.assertEqual(list(stats["tournament"]), [0, 10, 20, 30, 40, 50, 60])
+            best = list(stats["best"])
+            self.assertEqual(best, sorted(best), "the best never gets worse in a steady state")
+            self.assertTrue(all(stats["mean"] <= stats["best"]))
+            self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * 60)
+            champions = f["demes/0/champions"][:]
+            self.assertEqual(list(champions["fitness"]), sorted(champions["fitness"]))
+            self.assertAlmostEqual(float(f["champion"].attrs["fitness"]), float(best[-1]))
+
+    def test_same_seed_same_run_and_replay_reproduces_the_champion(self):
+        a, b = self.path("a.h5"), self.path("b.h5")
+        self.evolve(a)
+        self.evolve(b)
+        with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+            for field in ["best", "mean", "median", "std", "worst", "mean_effective_length"]:
+                self.assertEqual(list(fa["demes/0/stats"][field]), list(fb["demes/0/stats"][field]))
+        r = strider("replay", "--from", a, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        replay = json.loads(r.stdout)
+        self.assertTrue(replay["reproduced"], replay)
+        self.assertEqual(replay["fitness"], replay["recorded_fitness"])
+
+    def test_an_existing_run_file_is_never_overwritten_silently(self):
+        out = self.path("run.h5")
+        self.evolve(out)
+        before = os.path.getmtime(out), os.path.getsize(out)
+        r = strider("evolve", "--out", out, *SMALL)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--overwrite", r.stderr)
+        self.assertEqual((os.path.getmtime(out), os.path.getsize(out)), before)
+        self.evolve(out, "--overwrite")
+
+    def test_bad_config_exits_2_with_one_line_and_no_file(self):
+        out = self.path("run.h5")
+        for bad in (["--set", "population.size=2"], ["--set", "popluation.size=8"],
+                    ["--set", "evolution.crossover=1.5"], ["--config", self.path("none.toml")]):
+            with self.subTest(bad=bad):
+                r = strider("evolve", "--out", out, *bad)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+                self.assertFalse(os.path.exists(out))
+
+    def test_sigterm_stops_cleanly_and_resume_ends_as_an_uninterrupted_run(self):
+        whole, cut = self.path("whole.h5"), self.path("cut.h5")
+        longer = SMALL + ["--set", "run.tournaments=600"]
+        r = strider("evolve", "--out", whole, *longer)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+        p = subprocess.Popen([STRIDER, "evolve", "--out", cut, *longer],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(1.0)
+        p.send_signal(signal.SIGTERM)
+        stdout, stderr = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 0, stderr)
+        # The whole run takes several seconds here: the signal comes part way.
+        self.assertNotIn("run complete", stdout)
+        self.assertIn("--resume", stdout)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            stopped_at = int(f["demes/0/stats"]["tournament"][-1])
+        self.assertLess(stopped_at, 600)
+        r = strider("evolve", "--out", cut, "--resume", *longer)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(f"resuming {cut} at tournament", r.stderr)
+        with h5py.File(whole, "r") as fw, h5py.File(cut, "r") as fc:
+            self.assertEqual(fc.attrs["status"], "complete")
+            sw, sc = fw["demes/0/stats"][-1], fc["demes/0/stats"][-1]
+            for field in ["tournament", "evaluations", "best", "mean", "median", "std", "worst",
+                          "mean_length", "mean_effective_length"]:
+                self.assertEqual(sw[field], sc[field], field)
+            t = list(fc["demes/0/stats"]["tournament"])
+            self.assertEqual(t, sorted(set(t)), "strictly increasing, no duplicates")
+            self.assertEqual(fw["champion"].attrs["program"], fc["champion"].attrs["program"])
+
+    def test_after_kill_9_the_run_file_opens_and_resume_completes_the_run(self):
+        whole, cut = self.path("whole.h5"), self.path("cut.h5")
+        longer = SMALL + ["--set", "run.tournaments=600"]
+        self.assertEqual(strider("evolve", "--out", whole, *longer).returncode, 0)
+        p = subprocess.Popen([STRIDER, "evolve", "--out", cut, *longer],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(1.5)
+        p.kill()
+        p.wait(timeout=60)
+        with h5py.File(cut, "r") as f:  # the last flushed file, complete as such
+            self.assertEqual(f.attrs["status"], "running")
+            t = list(f["demes/0/stats"]["tournament"])
+            self.assertEqual(t, sorted(set(t)))
+        r = strider("evolve", "--out", cut, "--resume", *longer)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with h5py.File(whole, "r") as fw, h5py.File(cut, "r") as fc:
+            self.assertEqual(fc.attrs["status"], "complete")
+            self.assertEqual(list(fw["demes/0/stats"]["tournament"]),
+                             list(fc["demes/0/stats"]["tournament"]), "no gap, no duplicate")
+            for field in ["best", "mean", "median", "std", "worst", "mean_effective_length"]:
+                self.assertEqual(list(fw["demes/0/stats"][field]),
+                                 list(fc["demes/0/stats"][field]), field)
+
+    def test_resume_refuses_another_configuration_unless_forced(self):
+        out = self.path("run.h5")
+        self.evolve(out)
+        r = strider("evolve", "--out", out, "--resume", *SMALL, "--set", "evolution.mutation=0.5")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("another configuration", r.stderr)
+
+    def test_config_show_prints_a_config_that_reads_back(self):
+        r = strider("config", "show", os.path.join(CONFIGS, "quick.toml"), "--set", "run.seed=99")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("seed = 99", r.stdout)
+        shown = self.path("shown.toml")
+        with open(shown, "w") as f:
+            f.write(r.stdout)
+        again = strider("config", "show", shown)
+        self.assertEqual(again.stdout, r.stdout)
+        paper = strider("config", "show", os.path.join(CONFIGS, "paper-ode.toml"))
+        for line in ["size = 128", "initial_length = 128", "crossover = 0.8", "mutation = 0.2",
+                     "tournaments = 25000", "energy_budget = 256.0", "kappa = 0.12",
+                     "interval_steps = 8", "max_torque = 10.0", "dt = 0.009",
+                     "duration_s = 36.0", "early_stop_fc = 20.0", "early_stop_ic = 1000"]:
+            self.assertIn(line, paper.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
