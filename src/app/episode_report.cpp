@@ -17,6 +17,10 @@ std::string hash_text(std::uint64_t hash) {
 }
 
 std::string episode_json(const control::EpisodeResult& r) {
+    return episode_json_object(r).str();
+}
+
+JsonObject episode_json_object(const control::EpisodeResult& r) {
     return JsonObject()
         .add("fitness", r.fitness)
         .add("steps", r.steps)
@@ -27,8 +31,7 @@ std::string episode_json(const control::EpisodeResult& r) {
         .add("termination", sim::termination_name(r.termination))
         .add("fell", r.fell)
         .add("blew_up", r.blew_up)
-        .add("state_hash", hash_text(r.state_hash))
-        .str();
+        .add("state_hash", hash_text(r.state_hash));
 }
 
 std::string episode_text(const control::EpisodeResult& r) {

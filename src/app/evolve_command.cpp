@@ -113,8 +113,10 @@ public:
             if (t % c == 0) {
                 save();
             }
-            const deme::StatsRecord now = deme_.stats(wall_seconds());
-            progress.update(t, deme_.counters().evaluations, deme_.champion().fitness(), now.mean);
+            if (progress.due(t)) {
+                progress.show(t, deme_.counters().evaluations, deme_.champion().fitness(),
+                              deme_.stats(wall_seconds()).mean);
+            }
         }
         progress.finish();
         const std::int64_t t = deme_.counters().tournaments;

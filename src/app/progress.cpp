@@ -29,17 +29,17 @@ std::string Progress::line(std::int64_t done, std::int64_t evaluations, double b
     return text;
 }
 
-void Progress::update(std::int64_t done, std::int64_t evaluations, double best, double mean) {
+bool Progress::due(std::int64_t done) const {
+    const auto every = terminal_ ? std::chrono::milliseconds(250) : std::chrono::seconds(10);
+    return !shown_ || Clock::now() - last_ >= every || done >= total_;
+}
+
+void Progress::show(std::int64_t done, std::int64_t evaluations, double best, double mean) {
     if (start_evaluations_ < 0) {
         start_evaluations_ = evaluations;
         start_ = Clock::now();
     }
-    const auto now = Clock::now();
-    const auto every = terminal_ ? std::chrono::milliseconds(250) : std::chrono::seconds(10);
-    if (shown_ && now - last_ < every && done < total_) {
-        return;
-    }
-    last_ = now;
+    last_ = Clock::now();
     shown_ = true;
     const std::string text = line(done, evaluations, best, mean);
     if (terminal_) {

@@ -15,8 +15,10 @@ public:
     // `done` at start (a resumed run starts part way), of `total` tournaments.
     Progress(std::int64_t done, std::int64_t total);
 
-    // Shows the state if it is time to: on a terminal every 0.25 s, else every 10 s.
-    void update(std::int64_t done, std::int64_t evaluations, double best, double mean);
+    // Whether it is time to show the state: on a terminal every 0.25 s, else every
+    // 10 s, and at the end. Asked first, so that the numbers are computed only then.
+    bool due(std::int64_t done) const;
+    void show(std::int64_t done, std::int64_t evaluations, double best, double mean);
     // Ends the in-place line, if any.
     void finish();
 

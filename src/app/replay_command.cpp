@@ -128,11 +128,11 @@ void run_replay(const ReplayOptions& opt) {
         const bool same = std::bit_cast<std::uint64_t>(result.fitness) ==
                           std::bit_cast<std::uint64_t>(*subject.recorded_fitness);
         if (opt.json) {
-            std::string json = episode_json(result);
-            json.pop_back(); // the closing brace
-            json += ", \"recorded_fitness\": " + json_number(*subject.recorded_fitness) +
-                    ", \"reproduced\": " + (same ? "true" : "false") + "}";
-            std::cout << json << "\n";
+            std::cout << episode_json_object(result)
+                             .add("recorded_fitness", *subject.recorded_fitness)
+                             .add("reproduced", same)
+                             .str()
+                      << "\n";
         } else {
             std::cout << episode_text(result) << "recorded     "
                       << json_number(*subject.recorded_fitness)
