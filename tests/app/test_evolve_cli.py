@@ -3,6 +3,7 @@ real HDF5 run files read back with h5py, real signals."""
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -142,6 +143,21 @@ class EvolveTest(unittest.TestCase):
             for field in ["best", "mean", "median", "std", "worst", "mean_effective_length"]:
                 self.assertEqual(list(fw["demes/0/stats"][field]),
                                  list(fc["demes/0/stats"][field]), field)
+
+    @unittest.skipUnless(shutil.which("mpirun"), "Open MPI's mpirun is not installed")
+    def test_under_mpirun_with_one_rank_the_run_is_the_same(self):
+        direct, launched = self.path("direct.h5"), self.path("mpirun.h5")
+        self.evolve(direct)
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        r = subprocess.run(["mpirun", "-np", "1", "--oversubscribe", STRIDER, "evolve",
+                            "--out", launched, *SMALL], capture_output=True, text=True,
+                           timeout=600, env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with h5py.File(direct, "r") as fd, h5py.File(launched, "r") as fm:
+            self.assertEqual(fm.attrs["status"], "complete")
+            for field in ["tournament", "best", "mean", "median", "worst"]:
+                self.assertEqual(list(fd["demes/0/stats"][field]),
+                                 list(fm["demes/0/stats"][field]), field)
 
     def test_resume_refuses_another_configuration_unless_forced(self):
         out = self.path("run.h5")
