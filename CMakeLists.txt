@@ -43,6 +43,7 @@ add_subdirectory(src/lgp)
 add_subdirectory(sim)
 add_subdirectory(src/control)
 add_subdirectory(deme)
+add_subdirectory(migration)
 add_subdirectory(src/io)
 add_subdirectory(src/app)
 

@@ -3,6 +3,7 @@ add_library(strider_deme
   deme.cpp
   evaluation_cache.cpp
   evaluator.cpp
+  individual.cpp
   statistics.cpp
 )
 target_include_directories(strider_deme PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,9 +5,12 @@
 
 #include "control/episode.hpp"
 #include "lgp/program.hpp"
+#include "lgp/register_layout.hpp"
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace strider::deme {
@@ -25,5 +28,24 @@ struct Individual {
 
     double fitness() const { return result.fitness; }
 };
+
+// A number of an individual that is not finite: its name ("fitness", "real 2") and value.
+struct NonFinite {
+    std::string name;
+    double value = 0.0;
+};
+
+// The first of the episode's real metrics, then of the reals, that is not finite.
+std::optional<NonFinite> first_non_finite(const Individual& individual);
+
+// What is wrong with an individual's numbers, or "" when nothing is: a number not
+// finite ("fitness is not finite", "real 2 is not finite") or a termination code out
+// of range ("termination code 9 is not one of 0…4"). For writers without a layout.
+std::string numbers_problem(const Individual& individual);
+
+// The same, then its program checked for `layout` ("program: instruction N: ...", see
+// lgp::validate): the gate for every individual read from outside (checkpoints, run
+// files, migrants) before it is evaluated or enters a population.
+std::string individual_problem(const Individual& individual, const lgp::RegisterLayout& layout);
 
 } // namespace strider::deme

@@ -6,6 +6,7 @@ add_subdirectory(lgp)
 add_subdirectory(sim)
 add_subdirectory(control)
 add_subdirectory(deme)
+add_subdirectory(migration)
 add_subdirectory(io)
 add_subdirectory(app)
 

@@ -5,10 +5,10 @@
 
 #include "io/checkpoint.hpp"
 
+#include "deme/archive_bytes.hpp"
+#include "deme/individual.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_serialization.hpp"
-#include "lgp/errors.hpp"
-#include "lgp/validate.hpp"
 
 #include <boost/archive/archive_exception.hpp>
 #include <boost/archive/basic_archive.hpp>
@@ -38,43 +38,6 @@ namespace fs = std::filesystem;
 // payload (u64), all little-endian, then the payload.
 constexpr std::string_view magic = "STRIDERC";
 constexpr std::size_t frame_bytes = 8 + 4 + 8 + 8;
-
-std::uint64_t fnv1a(std::string_view bytes) {
-    std::uint64_t hash = 14695981039346656037ULL;
-    for (const char c : bytes) {
-        hash ^= static_cast<unsigned char>(c);
-        hash *= 1099511628211ULL;
-    }
-    return hash;
-}
-
-void put_le(std::string& out, std::uint64_t value, int bytes) {
-    for (int i = 0; i < bytes; ++i) {
-        out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
-    }
-}
-
-std::uint64_t get_le(const char* in, int bytes) {
-    std::uint64_t value = 0;
-    for (int i = 0; i < bytes; ++i) {
-        value |= std::uint64_t{static_cast<unsigned char>(in[i])} << (8 * i);
-    }
-    return value;
-}
-
-// The bytes a Boost binary archive of this build starts with: the signature, behind
-// its length. Boost reads that length and resizes a string to it before it checks
-// anything, so these bytes are compared first: a forged length cannot allocate.
-const std::string& archive_signature() {
-    static const std::string signature = [] {
-        std::ostringstream stream(std::ios::binary);
-        { boost::archive::binary_oarchive archive(stream); }
-        const std::string header = std::move(stream).str();
-        const std::string_view name = boost::archive::BOOST_ARCHIVE_SIGNATURE();
-        return header.substr(0, header.find(name) + name.size());
-    }();
-    return signature;
-}
 
 [[noreturn]] void refuse(const fs::path& path, const std::string& reason) {
     throw CheckpointError("cannot read checkpoint " + path.string() + ": " + reason);
@@ -139,28 +102,10 @@ void write_bytes(const fs::path& temporary, const fs::path& shown, std::string_v
     }
 }
 
-// What is wrong with an individual's numbers or program, or "" when nothing is.
+// What is wrong with an individual, or "" when nothing is (deme/individual.hpp).
 // Without a layout (writing) the program is not checked.
 std::string individual_problem(const deme::Individual& in, const lgp::RegisterLayout* layout) {
-    const control::EpisodeResult& r = in.result;
-    for (const auto& [name, value] : control::real_metrics(r)) {
-        if (!std::isfinite(value)) {
-            return std::string(name) + " is not finite";
-        }
-    }
-    for (std::size_t i = 0; i < in.reals.size(); ++i) {
-        if (!std::isfinite(in.reals[i])) {
-            return "real " + std::to_string(i + 1) + " is not finite";
-        }
-    }
-    if (layout != nullptr) {
-        try {
-            lgp::validate(in.program, *layout);
-        } catch (const lgp::ProgramError& e) {
-            return std::string("program: ") + e.what();
-        }
-    }
-    return {};
+    return layout != nullptr ? deme::individual_problem(in, *layout) : deme::numbers_problem(in);
 }
 
 // What is wrong with a checkpoint's contents, or "" when nothing is.
@@ -203,7 +148,7 @@ std::string state_problem(const Checkpoint& c, const lgp::RegisterLayout* layout
 } // namespace
 
 std::uint64_t config_hash(const std::string& config_toml) {
-    return fnv1a(config_toml);
+    return deme::fnv1a(config_toml);
 }
 
 fs::path checkpoint_path(const fs::path& run_file, int deme) {
@@ -223,9 +168,9 @@ void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
     const std::string payload = std::move(stream).str();
 
     std::string bytes(magic);
-    put_le(bytes, checkpoint_format_version, 4);
-    put_le(bytes, payload.size(), 8);
-    put_le(bytes, fnv1a(payload), 8);
+    deme::put_le(bytes, checkpoint_format_version, 4);
+    deme::put_le(bytes, payload.size(), 8);
+    deme::put_le(bytes, deme::fnv1a(payload), 8);
     bytes += payload;
 
     // The folder RUN.checkpoint/ is made on the first checkpoint (its parent must exist).
@@ -253,26 +198,26 @@ Checkpoint read_checkpoint(const fs::path& path, const lgp::RegisterLayout& layo
         refuse(path, "truncated: " + std::to_string(bytes.size()) + " bytes, the frame alone is " +
                          std::to_string(frame_bytes));
     }
-    const auto version = static_cast<std::uint32_t>(get_le(bytes.data() + 8, 4));
+    const auto version = static_cast<std::uint32_t>(deme::get_le(bytes.data() + 8, 4));
     if (version != checkpoint_format_version) {
         refuse(path, "format version " + std::to_string(version) + ", this Strider reads " +
                          std::to_string(checkpoint_format_version));
     }
-    const std::uint64_t length = get_le(bytes.data() + 12, 8);
-    const std::uint64_t checksum = get_le(bytes.data() + 20, 8);
+    const std::uint64_t length = deme::get_le(bytes.data() + 12, 8);
+    const std::uint64_t checksum = deme::get_le(bytes.data() + 20, 8);
     const std::size_t have = bytes.size() - frame_bytes;
     if (length != have) {
         refuse(path, (length > have ? "truncated: " : "trailing bytes: ") + std::to_string(have) +
                          " payload bytes, the frame says " + std::to_string(length));
     }
     const std::string_view payload = std::string_view(bytes).substr(frame_bytes);
-    if (fnv1a(payload) != checksum) {
+    if (deme::fnv1a(payload) != checksum) {
         refuse(path, "corrupt: the payload's checksum does not match");
     }
 
     // The payload is what this build wrote (or an equal-checksum forgery): any failure
     // to read it is still an error to report, never a crash.
-    if (!payload.starts_with(archive_signature())) {
+    if (!payload.starts_with(deme::archive_signature())) {
         refuse(path, "the payload is not a Boost binary archive");
     }
     Checkpoint checkpoint;

@@ -1,140 +1,25 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// Boost.Serialization of a deme's state: free serialize functions, one class version each.
-//
-// A class's version is stored in the archive; a reader gets it as `version` and can
-// read older layouts. When a struct gains a member: raise its BOOST_CLASS_VERSION and
-// read the member only `if (version >= N)`. Boost refuses an archive whose version of
-// a class is newer than the reader's (archive_exception unsupported_class_version).
-//
-// Vectors and strings are not Boost's: a loaded count is never used to allocate. They
-// grow element by element (strings chunk by chunk) as the bytes arrive, so a forged
-// count fails at the end of the payload (input_stream_error) instead of allocating
-// gigabytes first. Only binary archives are used (save_binary, load_binary).
+// Boost.Serialization of a checkpoint: its header and the deme's state, one class
+// version each. Individuals and deme states are deme/serialization.hpp's, the same
+// code that migrants use; the rules for versions and bounded loading are written there.
 
-#include "control/episode.hpp"
-#include "deme/deme.hpp"
-#include "deme/individual.hpp"
-#include "deme/statistics.hpp"
+#include "deme/serialization.hpp"
 #include "io/checkpoint.hpp"
-#include "lgp/instruction.hpp"
 
-#include <boost/serialization/array.hpp>
-#include <boost/serialization/level.hpp>
-#include <boost/serialization/tracking.hpp>
 #include <boost/serialization/version.hpp>
 
-#include <algorithm>
-#include <array>
-#include <cstdint>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
-namespace strider::io::serialization {
-
-// A vector as its size (u64), then its elements; loaded one at a time.
-template <class Archive, class T>
-void sequence(Archive& ar, std::vector<T>& values) {
-    std::uint64_t size = values.size();
-    ar& size;
-    if constexpr (Archive::is_loading::value) {
-        values.clear();
-        for (std::uint64_t i = 0; i < size; ++i) {
-            T value{};
-            ar& value;
-            values.push_back(std::move(value));
-        }
-    } else {
-        for (T& value : values) {
-            ar& value;
-        }
-    }
-}
-
-// A string as its size (u64), then its bytes; loaded in chunks.
-template <class Archive>
-void text(Archive& ar, std::string& value) {
-    std::uint64_t size = value.size();
-    ar& size;
-    if constexpr (Archive::is_loading::value) {
-        value.clear();
-        std::array<char, 4096> chunk{};
-        while (size > 0) {
-            const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(size, chunk.size()));
-            ar.load_binary(chunk.data(), n);
-            value.append(chunk.data(), n);
-            size -= n;
-        }
-    } else if (size > 0) {
-        ar.save_binary(value.data(), value.size());
-    }
-}
-
-} // namespace strider::io::serialization
-
-// An instruction is the paper's four bytes and never changes: no class information.
-BOOST_CLASS_IMPLEMENTATION(strider::lgp::Instruction, boost::serialization::object_serializable)
-BOOST_CLASS_TRACKING(strider::lgp::Instruction, boost::serialization::track_never)
-
-BOOST_CLASS_VERSION(strider::control::EpisodeResult, 0)
-BOOST_CLASS_VERSION(strider::deme::Individual, 0)
-BOOST_CLASS_VERSION(strider::deme::Counters, 0)
-BOOST_CLASS_VERSION(strider::deme::DemeState, 0)
 BOOST_CLASS_VERSION(strider::io::CheckpointHeader, 0)
 BOOST_CLASS_VERSION(strider::io::Checkpoint, 0)
 
 namespace boost::serialization {
 
 template <class Archive>
-void serialize(Archive& ar, strider::lgp::Instruction& ins, const unsigned int /*version*/) {
-    ar& ins.src1& ins.src2& ins.op& ins.dst;
-}
-
-template <class Archive>
-void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned int /*version*/) {
-    ar& r.fitness& r.steps& r.duration_s& r.distance_m& r.mean_speed_mps& r.energy_j;
-    // The code, not the enum: its numbers are fixed (sim/termination.hpp), and a loaded
-    // one is checked before it becomes an enum value.
-    auto termination = static_cast<std::uint8_t>(r.termination);
-    ar& termination;
-    if constexpr (Archive::is_loading::value) {
-        if (termination >= strider::sim::termination_count) {
-            throw std::out_of_range("termination code " + std::to_string(termination) +
-                                    " is not one of 0…" +
-                                    std::to_string(strider::sim::termination_count - 1));
-        }
-        r.termination = static_cast<strider::sim::Termination>(termination);
-    }
-    ar& r.fell& r.blew_up& r.state_hash;
-}
-
-template <class Archive>
-void serialize(Archive& ar, strider::deme::Individual& in, const unsigned int /*version*/) {
-    using strider::io::serialization::sequence;
-    ar& in.id& in.parents& in.birth_tournament& in.origin_deme;
-    sequence(ar, in.program);
-    sequence(ar, in.reals);
-    ar& in.result;
-}
-
-template <class Archive>
-void serialize(Archive& ar, strider::deme::Counters& c, const unsigned int /*version*/) {
-    ar& c.tournaments& c.evaluations& c.simulated& c.cache_hits& c.simulated_steps& c
-        .terminations& c.migrants_in& c.migrants_out;
-}
-
-template <class Archive>
-void serialize(Archive& ar, strider::deme::DemeState& s, const unsigned int /*version*/) {
-    ar& s.deme_id;
-    strider::io::serialization::sequence(ar, s.population);
-    ar& s.rng& s.counters& s.next_serial& s.champion;
-}
-
-template <class Archive>
 void serialize(Archive& ar, strider::io::CheckpointHeader& h, const unsigned int /*version*/) {
-    using strider::io::serialization::text;
+    using strider::deme::serialization::text;
     ar& h.format_version;
     text(ar, h.strider_version);
     text(ar, h.git_hash);

@@ -390,7 +390,8 @@ std::vector<ConfigKey> make_keys() {
         "migration.migrants", 1, 1000, "individuals sent per migration event",
         [](auto& c) -> auto& { return c.migration.migrants; }));
     keys.push_back(choice<std::string>(
-        "migration.topology", {{"ring", "ring"}}, "\"ring\": deme r sends to deme r + 1 mod N",
+        "migration.topology", {{"ring", "ring"}, {"full", "full"}},
+        "\"ring\": deme r sends to deme r + 1 mod N; \"full\": to every other deme",
         [](auto& c) -> auto& { return c.migration.topology; }));
     keys.push_back(choice<std::string>(
         "migration.selection",

@@ -10,12 +10,12 @@
 #include "lgp/errors.hpp"
 #include "lgp/register_layout.hpp"
 #include "lgp/text_format.hpp"
-#include "lgp/validate.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -72,23 +72,13 @@ void check_stats(std::string_view verb, const fs::path& path, const std::string&
 // The individual's numbers are finite and its program is valid for the run's layout.
 void check_individual(std::string_view verb, const fs::path& path, const std::string& where,
                       const deme::Individual& individual, const lgp::RegisterLayout& layout) {
-    const control::EpisodeResult& r = individual.result;
-    for (const auto& [name, value] : control::real_metrics(r)) {
-        require_finite(verb, path, where, name, value);
+    // A run file names the bad value (nan, inf); the other problems read as everywhere.
+    if (const std::optional<deme::NonFinite> bad = deme::first_non_finite(individual)) {
+        require_finite(verb, path, where, bad->name, bad->value);
     }
-    for (std::size_t i = 0; i < individual.reals.size(); ++i) {
-        require_finite(verb, path, where, "real " + std::to_string(i + 1), individual.reals[i]);
-    }
-    if (static_cast<int>(r.termination) >= sim::termination_count) {
-        throw IoError("cannot " + std::string(verb) + " " + path.string() + ": " + where +
-                      ": termination code " + std::to_string(static_cast<int>(r.termination)) +
-                      " is not one of 0…" + std::to_string(sim::termination_count - 1));
-    }
-    try {
-        lgp::validate(individual.program, layout);
-    } catch (const lgp::ProgramError& e) {
-        throw IoError("cannot " + std::string(verb) + " " + path.string() + ": " + where +
-                      ": program: " + e.what());
+    if (std::string problem = deme::individual_problem(individual, layout); !problem.empty()) {
+        throw IoError("cannot " + std::string(verb) + " " + path.string() + ": " + where + ": " +
+                      problem);
     }
 }
 

@@ -1,0 +1,57 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// The validation of an individual from outside: finite numbers, a known termination
+// code, a program valid for the layout.
+
+#include "deme/individual.hpp"
+
+#include "lgp/errors.hpp"
+#include "lgp/validate.hpp"
+#include "sim/termination.hpp"
+
+#include <cmath>
+
+namespace strider::deme {
+
+std::optional<NonFinite> first_non_finite(const Individual& individual) {
+    for (const auto& [name, value] : control::real_metrics(individual.result)) {
+        if (!std::isfinite(value)) {
+            return NonFinite{name, value};
+        }
+    }
+    for (std::size_t i = 0; i < individual.reals.size(); ++i) {
+        if (!std::isfinite(individual.reals[i])) {
+            return NonFinite{"real " + std::to_string(i + 1), individual.reals[i]};
+        }
+    }
+    return std::nullopt;
+}
+
+std::string numbers_problem(const Individual& individual) {
+    // NaN and ±Inf make every comparison and later statistic meaningless.
+    if (const std::optional<NonFinite> bad = first_non_finite(individual)) {
+        return bad->name + " is not finite";
+    }
+    // An enum from bytes can hold any code; only the listed ones mean something.
+    const int termination = static_cast<int>(individual.result.termination);
+    if (termination < 0 || termination >= sim::termination_count) {
+        return "termination code " + std::to_string(termination) + " is not one of 0…" +
+               std::to_string(sim::termination_count - 1);
+    }
+    return {};
+}
+
+std::string individual_problem(const Individual& individual, const lgp::RegisterLayout& layout) {
+    if (std::string problem = numbers_problem(individual); !problem.empty()) {
+        return problem;
+    }
+    // A program that names registers outside the layout must never run.
+    try {
+        lgp::validate(individual.program, layout);
+    } catch (const lgp::ProgramError& e) {
+        return std::string("program: ") + e.what();
+    }
+    return {};
+}
+
+} // namespace strider::deme
