@@ -16,8 +16,10 @@
 #include "io/run_file.hpp"
 #include "lgp/register_layout.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -206,7 +208,23 @@ private:
     double earlier_seconds_ = 0.0;
 };
 
+// The number of ranks a launcher started, from its environment (1 when started directly).
+int launched_ranks() {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+        if (const char* value = std::getenv(name)) {
+            return std::max(1, std::atoi(value));
+        }
+    }
+    return 1;
+}
+
 void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
+    // Until the island model lands, N processes would each run deme 0 into one file.
+    if (const int ranks = launched_ranks(); ranks > 1) {
+        throw UsageError("launched as " + std::to_string(ranks) +
+                         " ranks, but this build evolves one deme in one process; start it "
+                         "directly or with mpirun -np 1");
+    }
     if (opt.resume && opt.overwrite) {
         throw UsageError("--resume and --overwrite exclude each other: continue the run, or "
                          "start it again");
