@@ -37,6 +37,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
+find_package(MPI REQUIRED COMPONENTS C) # Debian's Open MPI; only migration/ and src/app use it
 
 # One library per folder; the arrows in docs/design.md are the only includes allowed.
 add_subdirectory(src/lgp)

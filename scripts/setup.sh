@@ -22,7 +22,8 @@ packages=(
   libhdf5-dev       # run files and trajectories
   libtomlplusplus-dev # configuration files
   libboost-serialization-dev # checkpoints and migrants
-  openmpi-bin       # mpirun: strider runs under it (island model: libopenmpi-dev later)
+  openmpi-bin       # mpirun
+  libopenmpi-dev    # the island model's MPI transport
   python3           # command-line tests
   python3-h5py      # tests read HDF5 files back as a user's notebook does
   python3-numpy

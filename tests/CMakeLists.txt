@@ -7,6 +7,7 @@ add_subdirectory(sim)
 add_subdirectory(control)
 add_subdirectory(deme)
 add_subdirectory(migration)
+add_subdirectory(migration_mpi)
 add_subdirectory(io)
 add_subdirectory(app)
 

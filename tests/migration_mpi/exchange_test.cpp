@@ -1,0 +1,142 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Migrants between real MPI ranks: the codec over the byte channel, around a ring.
+
+#include "lgp/random.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/variation.hpp"
+#include "migration/byte_channel.hpp"
+#include "migration/codec.hpp"
+#include "migration/topology.hpp"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strider::migration {
+namespace {
+
+constexpr int migrant_tag = 11;
+
+int rank() {
+    int r = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+}
+
+int size() {
+    int s = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &s);
+    return s;
+}
+
+// The migrants deme `deme` sends in this test: random programs with made-up metrics.
+// Any rank can make any deme's, so a receiver knows what it should get.
+std::vector<deme::Individual> migrants_of(int deme, int count) {
+    lgp::Rng rng(2007, static_cast<std::uint64_t>(deme));
+    std::vector<deme::Individual> out;
+    for (int k = 0; k < count; ++k) {
+        deme::Individual in;
+        in.id = (static_cast<std::uint64_t>(deme) << 48) | static_cast<std::uint64_t>(k + 1);
+        in.origin_deme = deme;
+        in.birth_tournament = 10 * k;
+        in.program = lgp::random_program(lgp::ode_layout(), 32, rng);
+        in.result.fitness = 100.0 * rng.uniform01() - 50.0;
+        in.result.steps = 4000;
+        in.result.duration_s = 36.0;
+        in.result.energy_j = rng.uniform01();
+        out.push_back(std::move(in));
+    }
+    return out;
+}
+
+void expect_same(const deme::Individual& a, const deme::Individual& b) {
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_EQ(a.origin_deme, b.origin_deme);
+    EXPECT_EQ(a.birth_tournament, b.birth_tournament);
+    EXPECT_EQ(a.program, b.program);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.result.fitness),
+              std::bit_cast<std::uint64_t>(b.result.fitness));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.result.energy_j),
+              std::bit_cast<std::uint64_t>(b.result.energy_j));
+}
+
+TEST(MpiExchange, RunsOnAtLeastTwoRanks) {
+    ASSERT_GE(size(), 2);
+}
+
+TEST(MpiExchange, MigrantsGoAroundTheRingIntactBetweenRealRanks) {
+    const RingTopology ring(size());
+    ByteChannel channel(migrant_tag);
+    for (const int destination : ring.destinations(rank())) {
+        channel.send(destination, encode(migrants_of(rank(), 3), rank(), 42));
+    }
+    for (const int source : ring.sources(rank())) {
+        const ReceivedBytes got = channel.receive(source);
+        EXPECT_EQ(got.source, source);
+        const Message message = decode(got.bytes, lgp::ode_layout(), 8);
+        EXPECT_EQ(message.source_deme, source);
+        EXPECT_EQ(message.source_tournament, 42);
+        const std::vector<deme::Individual> expected = migrants_of(source, 3);
+        ASSERT_EQ(message.migrants.size(), expected.size());
+        for (std::size_t k = 0; k < expected.size(); ++k) {
+            expect_same(message.migrants[k], expected[k]);
+        }
+    }
+    channel.finish_sends();
+    EXPECT_EQ(channel.sent(), ring.destinations(rank()).size());
+    EXPECT_EQ(channel.received(), ring.sources(rank()).size());
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(MpiExchange, PollReturnsAtOnceWhenNothingHasArrived) {
+    ByteChannel channel(migrant_tag + 1);
+    EXPECT_FALSE(channel.poll().has_value());
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(MpiExchange, AMalformedMessageIsReceivedAndRefusedNotExecuted) {
+    ByteChannel channel(migrant_tag + 2);
+    const int next = (rank() + 1) % size();
+    // Every rank sends garbage, then a real message, to the next rank.
+    channel.send(next, std::string("STRIDERM garbage that is no migrant message"));
+    channel.send(next, encode(migrants_of(rank(), 1), rank(), 7));
+    const int previous = (rank() + size() - 1) % size();
+    const ReceivedBytes garbage = channel.receive(previous);
+    EXPECT_THROW(decode(garbage.bytes, lgp::ode_layout(), 8), CodecError);
+    const ReceivedBytes real = channel.receive(previous); // in order: MPI does not overtake
+    const Message message = decode(real.bytes, lgp::ode_layout(), 8);
+    expect_same(message.migrants.at(0), migrants_of(previous, 1).at(0));
+    channel.finish_sends();
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(MpiExchange, PolledArrivalsAllComeInWithoutWaiting) {
+    ByteChannel channel(migrant_tag + 3);
+    const int next = (rank() + 1) % size();
+    constexpr int messages = 50;
+    for (int k = 0; k < messages; ++k) {
+        channel.send(next, encode(migrants_of(rank(), 1), rank(), k));
+    }
+    int arrived = 0;
+    std::int64_t last = -1;
+    while (arrived < messages) {
+        channel.progress();
+        if (const auto got = channel.poll()) {
+            const Message m = decode(got->bytes, lgp::ode_layout(), 8);
+            EXPECT_GT(m.source_tournament, last); // one sender's messages keep their order
+            last = m.source_tournament;
+            ++arrived;
+        }
+    }
+    channel.finish_sends();
+    EXPECT_EQ(channel.received(), static_cast<std::uint64_t>(messages));
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+} // namespace
+} // namespace strider::migration
