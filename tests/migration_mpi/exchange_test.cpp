@@ -7,6 +7,7 @@
 #include "lgp/variation.hpp"
 #include "migration/byte_channel.hpp"
 #include "migration/codec.hpp"
+#include "migration/epoch_exchange.hpp"
 #include "migration/topology.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,8 @@
 
 #include <bit>
 #include <cstdint>
+#include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -136,6 +139,37 @@ TEST(MpiExchange, PolledArrivalsAllComeInWithoutWaiting) {
     channel.finish_sends();
     EXPECT_EQ(channel.received(), static_cast<std::uint64_t>(messages));
     MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(EpochExchange, EveryDemeGetsExactlyItsSourcesMessagesEachEpoch) {
+    const RingTopology ring(size());
+    EpochExchange exchange(ring, rank(), migrant_tag + 4);
+    for (int epoch = 0; epoch < 20; ++epoch) {
+        // Deme r sends on even epochs only when r is even, to test empty epochs too.
+        std::map<int, std::string> outgoing;
+        if (epoch % 2 == 0 || rank() % 2 == 1) {
+            outgoing[ring.destinations(rank()).at(0)] =
+                encode(migrants_of(rank(), 1 + epoch % 3), rank(), epoch);
+        }
+        const std::vector<ReceivedBytes> arrivals = exchange.exchange(outgoing);
+        const int source = ring.sources(rank()).at(0);
+        const bool expected = epoch % 2 == 0 || source % 2 == 1;
+        ASSERT_EQ(arrivals.size(), expected ? 1u : 0u) << "epoch " << epoch;
+        if (expected) {
+            const Message m = decode(arrivals[0].bytes, lgp::ode_layout(), 8);
+            EXPECT_EQ(m.source_deme, source);
+            EXPECT_EQ(m.source_tournament, epoch); // this epoch's, never a neighbour's
+            EXPECT_EQ(m.migrants.size(), static_cast<std::size_t>(1 + epoch % 3));
+        }
+    }
+    EXPECT_EQ(exchange.epochs(), 20);
+}
+
+TEST(EpochExchange, RefusesADestinationTheTopologyDoesNotHave) {
+    const RingTopology ring(size());
+    EpochExchange exchange(ring, rank(), migrant_tag + 5);
+    std::map<int, std::string> outgoing{{rank(), "to myself"}};
+    EXPECT_THROW(exchange.exchange(outgoing), std::invalid_argument);
 }
 
 } // namespace
