@@ -3,6 +3,7 @@
 add_library(strider_migration
   byte_channel.cpp
   codec.cpp
+  drain.cpp
   epoch_exchange.cpp
   mpi_session.cpp
   replacement_policy.cpp

@@ -42,6 +42,7 @@ void ByteChannel::send(int destination, std::string bytes) {
                     MPI_COMM_WORLD, &p.request),
           "MPI_Isend");
     ++sent_;
+    ++sent_to_[destination];
 }
 
 ReceivedBytes ByteChannel::take(const MPI_Status& probed) {
@@ -54,6 +55,7 @@ ReceivedBytes ByteChannel::take(const MPI_Status& probed) {
                    MPI_STATUS_IGNORE),
           "MPI_Recv");
     ++received_;
+    ++received_from_[r.source];
     return r;
 }
 
@@ -80,6 +82,16 @@ std::size_t ByteChannel::progress() {
         it = done != 0 ? pending_.erase(it) : std::next(it);
     }
     return pending_.size();
+}
+
+std::uint64_t ByteChannel::sent_to(int destination) const {
+    const auto it = sent_to_.find(destination);
+    return it == sent_to_.end() ? 0 : it->second;
+}
+
+std::uint64_t ByteChannel::received_from(int source) const {
+    const auto it = received_from_.find(source);
+    return it == received_from_.end() ? 0 : it->second;
 }
 
 void ByteChannel::finish_sends() {

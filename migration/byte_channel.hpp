@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <list>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -43,6 +44,9 @@ public:
 
     std::uint64_t sent() const { return sent_; }
     std::uint64_t received() const { return received_; }
+    // Messages sent to `destination` and received from `source` so far (for drain()).
+    std::uint64_t sent_to(int destination) const;
+    std::uint64_t received_from(int source) const;
 
 private:
     ReceivedBytes take(const MPI_Status& probed);
@@ -55,6 +59,8 @@ private:
     std::list<Pending> pending_; // a list: buffers and requests keep their addresses
     std::uint64_t sent_ = 0;
     std::uint64_t received_ = 0;
+    std::map<int, std::uint64_t> sent_to_;
+    std::map<int, std::uint64_t> received_from_;
 };
 
 } // namespace strider::migration

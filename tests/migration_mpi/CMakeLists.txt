@@ -1,5 +1,6 @@
 # Tests across real MPI ranks: run as mpirun -np 2 (root and two cores need the flags).
 add_executable(migration_mpi_test
+  drain_test.cpp
   exchange_test.cpp
   mpi_test_main.cpp
 )
