@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 // The validation of an individual from outside: finite numbers, a known termination
-// code, a program valid for the layout.
+// code, ordered and bounded arrived ancestors, a program valid for the layout; and the
+// merging of two parents' arrived ancestors.
 
 #include "deme/individual.hpp"
 
@@ -9,7 +10,10 @@
 #include "lgp/validate.hpp"
 #include "sim/termination.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <iterator>
 
 namespace strider::deme {
 
@@ -27,6 +31,16 @@ std::optional<NonFinite> first_non_finite(const Individual& individual) {
     return std::nullopt;
 }
 
+std::vector<std::uint64_t> merged_ancestors(const Individual& a, const Individual& b) {
+    const std::vector<std::uint64_t>& x = a.arrived_ancestors;
+    const std::vector<std::uint64_t>& y = b.arrived_ancestors;
+    std::vector<std::uint64_t> out;
+    out.reserve(x.size() + y.size());
+    // Both strictly ascending, so the union is too: an id in both is kept once.
+    std::ranges::set_union(x, y, std::back_inserter(out));
+    return out;
+}
+
 std::string numbers_problem(const Individual& individual) {
     // NaN and ±Inf make every comparison and later statistic meaningless.
     if (const std::optional<NonFinite> bad = first_non_finite(individual)) {
@@ -37,6 +51,15 @@ std::string numbers_problem(const Individual& individual) {
     if (termination < 0 || termination >= sim::termination_count) {
         return "termination code " + std::to_string(termination) + " is not one of 0…" +
                std::to_string(sim::termination_count - 1);
+    }
+    // A set kept sorted is what merged_ancestors and every lookup in it rely on.
+    const std::vector<std::uint64_t>& ancestors = individual.arrived_ancestors;
+    if (ancestors.size() > max_arrived_ancestors) {
+        return std::to_string(ancestors.size()) + " arrived ancestors, at most " +
+               std::to_string(max_arrived_ancestors);
+    }
+    if (std::ranges::adjacent_find(ancestors, std::greater_equal<>()) != ancestors.end()) {
+        return "arrived ancestors are not strictly ascending";
     }
     return {};
 }

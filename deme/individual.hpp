@@ -8,6 +8,7 @@
 #include "lgp/register_layout.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,6 +18,10 @@ namespace strider::deme {
 
 inline constexpr std::uint64_t no_parent = 0; // ids start at 1
 
+// The most arrived ancestors an individual from outside may hold (individual_problem):
+// far above what a run gathers, low enough that a forged set is cheap to refuse.
+inline constexpr std::size_t max_arrived_ancestors = std::size_t{1} << 20;
+
 struct Individual {
     std::uint64_t id = 0; // unique within a run (see Deme::make_id)
     std::array<std::uint64_t, 2> parents{no_parent, no_parent};
@@ -25,6 +30,11 @@ struct Individual {
     lgp::Program program;              // the LGP chromosome
     std::vector<double> reals;         // the EvoDyn real chromosome (empty in ODE mode)
     control::EpisodeResult result;     // fitness and episode metrics
+    // Ids of the migrants that arrived in this deme and that this individual descends
+    // from (itself included when it is such an arrival), strictly ascending; empty when
+    // its line never met an arrival. It tells whether a migrant's line later produced
+    // the deme's best (the migration table's produced_best).
+    std::vector<std::uint64_t> arrived_ancestors;
 
     double fitness() const { return result.fitness; }
 };
@@ -38,9 +48,14 @@ struct NonFinite {
 // The first of the episode's real metrics, then of the reals, that is not finite.
 std::optional<NonFinite> first_non_finite(const Individual& individual);
 
+// The sorted union of two individuals' arrived ancestors: what a child of both holds.
+std::vector<std::uint64_t> merged_ancestors(const Individual& a, const Individual& b);
+
 // What is wrong with an individual's numbers, or "" when nothing is: a number not
-// finite ("fitness is not finite", "real 2 is not finite") or a termination code out
-// of range ("termination code 9 is not one of 0…4"). For writers without a layout.
+// finite ("fitness is not finite", "real 2 is not finite"), a termination code out
+// of range ("termination code 9 is not one of 0…4"), or arrived ancestors not strictly
+// ascending or more than max_arrived_ancestors ("N arrived ancestors, at most M").
+// For writers without a layout.
 std::string numbers_problem(const Individual& individual);
 
 // The same, then its program checked for `layout` ("program: instruction N: ...", see
