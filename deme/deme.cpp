@@ -164,6 +164,15 @@ TournamentOutcome Deme::tournament() {
     // The real chromosome (EvoDyn mode) is inherited from the same parent as a copy.
     child[0].reals = mother.reals;
     child[1].reals = father.reals;
+    // A child of crossover descends from both parents' arrivals, a copy from its
+    // parent's; mutation changes no line. Nothing here draws.
+    if (outcome.crossed) {
+        child[0].arrived_ancestors = merged_ancestors(mother, father);
+        child[1].arrived_ancestors = child[0].arrived_ancestors;
+    } else {
+        child[0].arrived_ancestors = mother.arrived_ancestors;
+        child[1].arrived_ancestors = father.arrived_ancestors;
+    }
 
     // 4. Mutation, child 0 first.
     for (std::size_t k = 0; k < 2; ++k) {
@@ -228,9 +237,19 @@ void Deme::restore(const DemeState& state) {
 
 void Deme::replace(std::size_t index, const Individual& arrival) {
     assert(index < state_.population.size());
-    state_.population[index] = arrival;
-    consider_champion(arrival);
+    Individual& resident = state_.population[index];
+    resident = arrival;
+    // Only arrivals into this deme count for its records: what it carried is dropped.
+    resident.arrived_ancestors = {arrival.id};
+    consider_champion(resident);
     ++state_.counters.migrants_in;
+}
+
+void Deme::note_emigrants(std::int64_t count) {
+    if (count < 0) {
+        throw std::invalid_argument("emigrant count " + std::to_string(count) + " is negative");
+    }
+    state_.counters.migrants_out += count;
 }
 
 } // namespace strider::deme

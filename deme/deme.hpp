@@ -56,7 +56,9 @@ public:
     // mutated with probability r_mut; both evaluated; they replace the two worst of
     // the four: the better child the second worst, the other the worst (on equal
     // fitness child 0 counts as the better). Ties in fitness keep draw order. The
-    // generator's draws, in their fixed order, are listed in deme.cpp.
+    // generator's draws, in their fixed order, are listed in deme.cpp. A child of
+    // crossover holds the union of both parents' arrived_ancestors, a copy its
+    // parent's; mutation does not change them.
     TournamentOutcome tournament();
 
     const std::vector<Individual>& population() const { return state_.population; }
@@ -77,8 +79,16 @@ public:
     void restore(const DemeState& state);
 
     // Puts `arrival` (already evaluated) in place of population[index], for migration;
-    // it keeps its id and origin, and becomes the champion when strictly better.
+    // it keeps its id and origin, and becomes the champion when strictly better. Its
+    // arrived_ancestors become {arrival.id}: the arrivals it carried from other demes
+    // are dropped, since only arrivals into this deme matter for this deme's records.
+    // Counts it in migrants_in.
     void replace(std::size_t index, const Individual& arrival);
+
+    // Counts `count` copies sent away to other demes in migrants_out (the island
+    // driver calls it when it sends them). Throws std::invalid_argument for a
+    // negative count.
+    void note_emigrants(std::int64_t count);
 
     // A fresh id: (deme id << 48) | serial, unique in a run of up to 65,536 demes.
     std::uint64_t make_id();

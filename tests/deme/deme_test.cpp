@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <functional>
+#include <iterator>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -173,6 +175,7 @@ TEST(Deme, InitialPopulationHasPEvaluatedIndividualsWithSerialIdsAndNoParents) {
         EXPECT_GE(pop[i].program.size(), 1u);
         EXPECT_LE(pop[i].program.size(), 2u * 48 - 1);
         EXPECT_GT(pop[i].result.steps, 0); // it was simulated
+        EXPECT_TRUE(pop[i].arrived_ancestors.empty());
     }
     EXPECT_EQ(run.deme.counters().evaluations, 12);
     EXPECT_EQ(run.deme.counters().tournaments, 0);
@@ -474,6 +477,111 @@ TEST(Deme, MigrantKeepsItsIdAndOriginAndBecomesChampionOnlyWhenBetter) {
     EXPECT_EQ(run.deme.population().size(), 8u);
     EXPECT_EQ(run.deme.counters().migrants_in, 2);
     EXPECT_EQ(run.deme.counters().evaluations, 8); // migrants are not evaluated again
+}
+
+// Copies of residents as if they came from deme 7, fitter than anyone at home, each
+// carrying ids of arrivals it met in other demes.
+std::vector<Individual> strangers(const Deme& home, std::size_t n) {
+    std::vector<Individual> out;
+    for (std::size_t k = 0; k < n; ++k) {
+        Individual a = home.population()[k];
+        a.id = (std::uint64_t{7} << 48) | (k + 1);
+        a.origin_deme = 7;
+        a.result.fitness = home.champion().fitness() + 1000.0 + static_cast<double>(k);
+        a.arrived_ancestors = {5, 9};
+        out.push_back(a);
+    }
+    return out;
+}
+
+bool strictly_ascending(const std::vector<std::uint64_t>& ids) {
+    return std::ranges::adjacent_find(ids, std::greater_equal<>()) == ids.end();
+}
+
+TEST(Deme, AnArrivalHoldsOnlyItsOwnIdAsArrivedAncestor) {
+    TestDeme run(small_config(8), 0, 17);
+    run.deme.initialise();
+    const Individual arrival = strangers(run.deme, 1)[0];
+    ASSERT_EQ(arrival.arrived_ancestors, (std::vector<std::uint64_t>{5, 9}));
+    run.deme.replace(3, arrival);
+    EXPECT_EQ(run.deme.population()[3].id, arrival.id);
+    EXPECT_EQ(run.deme.population()[3].arrived_ancestors, std::vector<std::uint64_t>{arrival.id});
+    // The champion is a copy of the resident, set included.
+    ASSERT_EQ(run.deme.champion().id, arrival.id);
+    EXPECT_EQ(run.deme.champion().arrived_ancestors, std::vector<std::uint64_t>{arrival.id});
+    for (std::size_t i = 0; i < 8; ++i) {
+        if (i != 3) {
+            EXPECT_TRUE(run.deme.population()[i].arrived_ancestors.empty()) << i;
+        }
+    }
+}
+
+TEST(Deme, ChildrenInheritTheUnionOfTheirParentsArrivalsOrTheirParentsOwn) {
+    EvolutionConfig config = small_config(10);
+    config.crossover = 0.5;
+    config.mutation = 0.5;
+    TestDeme run(config, 0, 18);
+    run.deme.initialise();
+    const std::vector<Individual> incoming = strangers(run.deme, 4);
+    std::set<std::uint64_t> arrived;
+    for (std::size_t k = 0; k < incoming.size(); ++k) {
+        run.deme.replace(2 * k, incoming[k]);
+        arrived.insert(incoming[k].id);
+    }
+    int crossed_two_lines = 0;
+    int copied_a_line = 0;
+    for (int t = 0; t < 60; ++t) {
+        const std::vector<Individual> before = run.deme.population();
+        const TournamentOutcome out = run.deme.tournament();
+        const std::vector<std::uint64_t>& mother = before[out.contestants[0]].arrived_ancestors;
+        const std::vector<std::uint64_t>& father = before[out.contestants[1]].arrived_ancestors;
+        if (out.crossed) {
+            std::vector<std::uint64_t> both;
+            std::ranges::set_union(mother, father, std::back_inserter(both));
+            EXPECT_EQ(out.offspring[0].arrived_ancestors, both) << "tournament " << t;
+            EXPECT_EQ(out.offspring[1].arrived_ancestors, both) << "tournament " << t;
+            crossed_two_lines += !mother.empty() && !father.empty() && mother != father ? 1 : 0;
+        } else {
+            EXPECT_EQ(out.offspring[0].arrived_ancestors, mother) << "tournament " << t;
+            EXPECT_EQ(out.offspring[1].arrived_ancestors, father) << "tournament " << t;
+            copied_a_line += !mother.empty() || !father.empty() ? 1 : 0;
+        }
+        // What entered the population is what the outcome reports.
+        for (std::size_t k = 2; k < 4; ++k) {
+            const Individual& placed = run.deme.population()[out.contestants[k]];
+            const Individual& child = out.offspring[placed.id == out.offspring[0].id ? 0 : 1];
+            ASSERT_EQ(placed.id, child.id);
+            EXPECT_EQ(placed.arrived_ancestors, child.arrived_ancestors);
+        }
+    }
+    // Both cases were met with arrivals in the parents' lines, so the checks meant something.
+    EXPECT_GT(crossed_two_lines, 0);
+    EXPECT_GT(copied_a_line, 0);
+
+    // Every line holds only ids that arrived here: none of the {5, 9} they brought.
+    int descendants = 0;
+    for (const Individual& i : run.deme.population()) {
+        EXPECT_TRUE(strictly_ascending(i.arrived_ancestors)) << i.id;
+        for (const std::uint64_t id : i.arrived_ancestors) {
+            EXPECT_TRUE(arrived.contains(id)) << i.id << " holds " << id;
+        }
+        descendants += !i.arrived_ancestors.empty() && !arrived.contains(i.id) ? 1 : 0;
+    }
+    EXPECT_GT(descendants, 0);
+}
+
+TEST(Deme, NoteEmigrantsAddsToMigrantsOutAndRefusesANegativeCount) {
+    TestDeme run(small_config(8), 0, 19);
+    run.deme.initialise();
+    EXPECT_EQ(run.deme.counters().migrants_out, 0);
+    run.deme.note_emigrants(3);
+    run.deme.note_emigrants(0);
+    run.deme.note_emigrants(2);
+    EXPECT_EQ(run.deme.counters().migrants_out, 5);
+    EXPECT_THROW(run.deme.note_emigrants(-1), std::invalid_argument);
+    EXPECT_EQ(run.deme.counters().migrants_out, 5);
+    EXPECT_EQ(run.deme.counters().migrants_in, 0);
+    EXPECT_EQ(run.deme.state().counters.migrants_out, 5); // checkpoints carry it
 }
 
 TEST(Deme, StatsDescribeThePopulationNow) {
