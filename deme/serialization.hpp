@@ -107,7 +107,8 @@ BOOST_CLASS_IMPLEMENTATION(strider::lgp::Instruction, boost::serialization::obje
 BOOST_CLASS_TRACKING(strider::lgp::Instruction, boost::serialization::track_never)
 
 BOOST_CLASS_VERSION(strider::control::EpisodeResult, 0)
-BOOST_CLASS_VERSION(strider::deme::Individual, 0)
+// 1: arrived_ancestors.
+BOOST_CLASS_VERSION(strider::deme::Individual, 1)
 BOOST_CLASS_VERSION(strider::deme::Counters, 0)
 BOOST_CLASS_VERSION(strider::deme::DemeState, 0)
 
@@ -139,12 +140,17 @@ void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned i
 }
 
 template <class Archive>
-void serialize(Archive& ar, strider::deme::Individual& in, const unsigned int /*version*/) {
+void serialize(Archive& ar, strider::deme::Individual& in, const unsigned int version) {
     using strider::deme::serialization::sequence;
     ar& in.id& in.parents& in.birth_tournament& in.origin_deme;
     sequence(ar, in.program);
     sequence(ar, in.reals);
     ar& in.result;
+    // Version 0 recorded no arrivals: an individual loaded from it keeps an empty set.
+    if (version >= 1) {
+        sequence(ar, in.arrived_ancestors, strider::deme::max_arrived_ancestors,
+                 "arrived ancestors");
+    }
 }
 
 template <class Archive>

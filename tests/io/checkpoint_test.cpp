@@ -21,6 +21,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,6 +55,10 @@ deme::Individual individual(int i) {
     r.fell = i % 3 == 1;
     r.blew_up = i % 5 == 4;
     r.state_hash = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(i + 1);
+    // Migrants that arrived in deme 3 and that it descends from: none for the first.
+    for (int j = 0; j < i; ++j) {
+        in.arrived_ancestors.push_back((static_cast<std::uint64_t>(j + 1) << 48) | (5 * j + 1));
+    }
     return in;
 }
 
@@ -148,6 +153,12 @@ TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
     const Checkpoint read = read_checkpoint(path_, lgp::ode_layout());
     EXPECT_EQ(text(read.state), text(written.state));
     EXPECT_EQ(read.state.rng, written.state.rng);
+    // Arrived ancestors, empty or not, come back as they were.
+    EXPECT_TRUE(read.state.population[0].arrived_ancestors.empty());
+    ASSERT_EQ(written.state.population[2].arrived_ancestors.size(), 2u);
+    EXPECT_EQ(read.state.population[2].arrived_ancestors,
+              written.state.population[2].arrived_ancestors);
+    EXPECT_EQ(read.state.champion.arrived_ancestors, written.state.champion.arrived_ancestors);
     EXPECT_EQ(read.header.format_version, checkpoint_format_version);
     EXPECT_EQ(read.header.strider_version, "0.1.0");
     EXPECT_EQ(read.header.git_hash, "0123456789abcdef");
@@ -285,6 +296,11 @@ TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
          },
          "champion (id " + std::to_string(individual(4).id) + "): real 2 is not finite"},
         {[](Checkpoint& c) {
+             c.state.population[3].arrived_ancestors = {9, 4};
+         },
+         "population[3] (id " + std::to_string(individual(3).id) +
+             "): arrived ancestors are not strictly ascending"},
+        {[](Checkpoint& c) {
              c.state.rng = {0, 0, 0, 0};
          },
          "the generator state is all zero"},
@@ -298,6 +314,26 @@ TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
         write_bytes(frame(payload_of(c)));
         EXPECT_EQ(error(), reason(expected));
     }
+}
+
+TEST_F(CheckpointTest, MoreArrivedAncestorsThanTheBoundAreNeitherWrittenNorRead) {
+    Checkpoint c = sample();
+    std::vector<std::uint64_t>& ids = c.state.champion.arrived_ancestors;
+    ids.resize(deme::max_arrived_ancestors + 1);
+    std::iota(ids.begin(), ids.end(), std::uint64_t{1});
+    const std::string too_many = std::to_string(ids.size()) + " arrived ancestors, at most " +
+                                 std::to_string(deme::max_arrived_ancestors);
+    try {
+        write_checkpoint(path_, c);
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot write checkpoint " + path_.string() + ": champion (id " +
+                      std::to_string(c.state.champion.id) + "): " + too_many);
+    }
+    // A file that holds them anyway is refused as the set's size is loaded.
+    write_bytes(frame(payload_of(c)));
+    EXPECT_EQ(error(), reason("cannot deserialise the payload: a size in it is too large"));
 }
 
 TEST_F(CheckpointTest, TerminationCodeOutOfRangeIsRefused) {

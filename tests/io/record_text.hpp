@@ -48,6 +48,10 @@ inline std::string text(const deme::Individual& in) {
     for (const double x : in.reals) {
         out += hex(x) + ",";
     }
+    out += " arrived=";
+    for (const std::uint64_t id : in.arrived_ancestors) {
+        out += std::to_string(id) + ",";
+    }
     return out + " " + text(in.result);
 }
 

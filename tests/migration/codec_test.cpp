@@ -44,6 +44,10 @@ std::string text(const deme::Individual& in) {
     for (const double x : in.reals) {
         out += hex(x) + ",";
     }
+    out += " arrived=";
+    for (const std::uint64_t id : in.arrived_ancestors) {
+        out += std::to_string(id) + ",";
+    }
     const control::EpisodeResult& r = in.result;
     return out + " fitness=" + hex(r.fitness) + " steps=" + std::to_string(r.steps) +
            " duration_s=" + hex(r.duration_s) + " distance_m=" + hex(r.distance_m) +
@@ -78,7 +82,30 @@ deme::Individual individual(int i) {
     r.fell = i % 3 == 1;
     r.blew_up = i % 5 == 4;
     r.state_hash = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(i + 1);
+    // Migrants that arrived in deme 5 before it: none for the first.
+    for (int j = 0; j < i; ++j) {
+        in.arrived_ancestors.push_back((static_cast<std::uint64_t>(j) << 48) | (3 * j + 2));
+    }
     return in;
+}
+
+// A message that Strider wrote before individuals had arrived ancestors (Individual's
+// class version 0): encode({individual(1)}, 2, 77) as it was, frame included.
+std::string version_zero_message() {
+    const std::string hex = "535452494445524d01000000fb000000000000008b66069eccbf4ff316000000"
+                            "0000000073657269616c697a6174696f6e3a3a61726368697665120004080408"
+                            "010000000000000000020000004d000000000000000100000000000000000000"
+                            "0000020000000000050000000000000200000000000000650000000000000008"
+                            "00000000000000f2030000000000000100000003000000000000000143011b02"
+                            "42021c0341031d05000000000000009a9999999999b93f00000000000000802b"
+                            "e6708b681200809c7500883ce4377e555555555555d53f000000000092244992"
+                            "2449f23f9f0f00000000000004560e2db2fd4140ffffffffffffdf3ff05d1aa5"
+                            "6b758c3f00000000000280400101002af894fe72f36e3c";
+    std::string bytes;
+    for (std::size_t k = 0; k < hex.size(); k += 2) {
+        bytes.push_back(static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16)));
+    }
+    return bytes;
 }
 
 std::vector<deme::Individual> migrants(int n) {
@@ -150,6 +177,21 @@ TEST(CodecTest, RoundTripKeepsEveryFieldBitForBit) {
     // -0.0 and a subnormal survive as themselves.
     EXPECT_TRUE(std::signbit(got.migrants[1].reals[1]));
     EXPECT_EQ(got.migrants[1].reals[2], -1e-310);
+    // So do the arrived ancestors, empty or not.
+    EXPECT_TRUE(got.migrants[0].arrived_ancestors.empty());
+    EXPECT_EQ(got.migrants[3].arrived_ancestors,
+              (std::vector<std::uint64_t>{2, (1ULL << 48) | 5, (2ULL << 48) | 8}));
+}
+
+TEST(CodecTest, AMessageOfVersionZeroIndividualsDecodesWithNoArrivedAncestors) {
+    const Message got = decode(version_zero_message(), layout(), 4);
+    EXPECT_EQ(got.source_deme, 2);
+    EXPECT_EQ(got.source_tournament, 77);
+    ASSERT_EQ(got.migrants.size(), 1u);
+    deme::Individual expected = individual(1);
+    ASSERT_FALSE(expected.arrived_ancestors.empty());
+    expected.arrived_ancestors.clear();
+    EXPECT_EQ(text(got.migrants[0]), text(expected));
 }
 
 TEST(CodecTest, EncodingIsDeterministicAndFramed) {
@@ -280,6 +322,34 @@ TEST(CodecTest, NonFiniteNumbersAreRefused) {
     sent[1].result.energy_j = std::numeric_limits<double>::infinity();
     EXPECT_EQ(refusal(encode(sent, 0, 5)),
               reason("migrant 1 (id " + std::to_string(sent[1].id) + "): energy_j is not finite"));
+}
+
+TEST(CodecTest, ArrivedAncestorsNotStrictlyAscendingAreRefused) {
+    for (const std::vector<std::uint64_t>& bad :
+         {std::vector<std::uint64_t>{9, 4}, std::vector<std::uint64_t>{3, 3}}) {
+        std::vector<deme::Individual> sent = migrants(2);
+        sent[1].arrived_ancestors = bad;
+        EXPECT_EQ(refusal(encode(sent, 0, 5)),
+                  reason("migrant 1 (id " + std::to_string(sent[1].id) +
+                         "): arrived ancestors are not strictly ascending"));
+    }
+}
+
+TEST(CodecTest, AForgedHugeArrivedAncestorCountIsRefusedWhileLoading) {
+    std::vector<deme::Individual> one = migrants(1);
+    const std::string none = payload_of(encode(one, 0, 0));
+    one[0].arrived_ancestors = {1};
+    // The set's size (u64) is where the two payloads first differ: claim one too many.
+    const std::size_t at = first_difference(none, payload_of(encode(one, 0, 0)));
+    ASSERT_LE(at + 8, none.size());
+    std::string forged = none;
+    const std::uint64_t claimed = deme::max_arrived_ancestors + 1;
+    for (std::size_t i = 0; i < 8; ++i) {
+        forged[at + i] = static_cast<char>(claimed >> (8 * i));
+    }
+    EXPECT_EQ(refusal(frame(forged)),
+              reason("cannot deserialise the payload: " + std::to_string(claimed) +
+                     " arrived ancestors, at most " + std::to_string(deme::max_arrived_ancestors)));
 }
 
 TEST(CodecTest, ATerminationCodeOutOfRangeIsRefused) {
