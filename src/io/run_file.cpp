@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -35,6 +36,8 @@ static_assert(sizeof(deme::StatsRecord) == 21 * sizeof(std::int64_t),
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
 static_assert(sizeof(control::EpisodeResult) == 64,
               "a new EpisodeResult member needs a column in /demes/<k>/champions");
+static_assert(sizeof(MigrationRecord) == 48,
+              "a new MigrationRecord member needs a column in /migrations");
 
 // ---------------------------------------------------------------------------------
 // Checks, with messages that name the file, the object and the record.
@@ -98,6 +101,39 @@ std::string stats_where(int deme, std::int64_t tournament) {
 std::string champion_where(int deme, std::int64_t tournament) {
     return "/demes/" + std::to_string(deme) + "/champions: tournament " +
            std::to_string(tournament);
+}
+std::string migration_where(const MigrationRecord& m) {
+    return "/migrations: " + std::to_string(m.source) + " → " + std::to_string(m.destination) +
+           " arriving at tournament " + std::to_string(m.arrival_tournament);
+}
+
+// What is wrong with a migration's demes and tournaments (in range), or "" when nothing is.
+std::string migration_problem(const MigrationRecord& m) {
+    if (m.source == m.destination) {
+        return "source and destination are the same deme";
+    }
+    if (m.tournament < 0) {
+        return "it left at tournament " + std::to_string(m.tournament) + ", a negative count";
+    }
+    if (m.arrival_tournament < 0) {
+        return "the arrival tournament is negative";
+    }
+    return {};
+}
+
+// Per destination deme: the arrival_tournament of its last migration (0: none yet).
+std::vector<std::int64_t> last_arrivals(const RunContents& c) {
+    std::vector<std::int64_t> last(c.stats.size(), 0);
+    for (const MigrationRecord& m : c.migrations) {
+        auto& l = last[static_cast<std::size_t>(m.destination)];
+        l = std::max(l, m.arrival_tournament);
+    }
+    return last;
+}
+
+std::string out_of_order(const MigrationRecord& m, std::int64_t last) {
+    return migration_where(m) + " comes after tournament " + std::to_string(last) +
+           " (a deme's arrival tournaments must not decrease)";
 }
 
 // ---------------------------------------------------------------------------------
@@ -182,6 +218,8 @@ struct MigrationRow {
     std::int64_t destination;
     std::uint64_t id;
     double fitness;
+    std::int64_t arrival_tournament;
+    std::uint8_t produced_best; // 0 or 1
 };
 
 hdf5::CompoundType migration_type() {
@@ -190,7 +228,9 @@ hdf5::CompoundType migration_type() {
         .field<std::int64_t>("source", offsetof(MigrationRow, source))
         .field<std::int64_t>("destination", offsetof(MigrationRow, destination))
         .field<std::uint64_t>("id", offsetof(MigrationRow, id))
-        .field<double>("fitness", offsetof(MigrationRow, fitness));
+        .field<double>("fitness", offsetof(MigrationRow, fitness))
+        .field<std::int64_t>("arrival_tournament", offsetof(MigrationRow, arrival_tournament))
+        .field<std::uint8_t>("produced_best", offsetof(MigrationRow, produced_best));
     return t;
 }
 
@@ -306,13 +346,16 @@ void write_contents(const hdf5::File& file, const RunContents& c,
     const hdf5::CompoundType stats = stats_type();
     for (std::size_t k = 0; k < c.stats.size(); ++k) {
         const hdf5::Group group = demes.create_group(std::to_string(k));
+        group.write_attribute("late_migrants", c.late_migrants[k]);
+        group.write_attribute("rejected_messages", c.rejected_messages[k]);
         group.write_table("stats", stats, c.stats[k].data(), c.stats[k].size());
         write_champions(group, c.champions[k], layout);
     }
     std::vector<MigrationRow> migrations;
     migrations.reserve(c.migrations.size());
     for (const MigrationRecord& m : c.migrations) {
-        migrations.push_back({m.tournament, m.source, m.destination, m.id, m.fitness});
+        migrations.push_back({m.tournament, m.source, m.destination, m.id, m.fitness,
+                              m.arrival_tournament, static_cast<std::uint8_t>(m.produced_best)});
     }
     root.write_table("migrations", migration_type(), migrations.data(), migrations.size());
     if (c.has_champion) {
@@ -371,6 +414,17 @@ std::vector<double> read_reals(const fs::path& path, const hdf5::Group& group,
         unreadable(path, group.where().path + "/" + name + " is not one-dimensional");
     }
     return values;
+}
+
+// A per-deme count attribute: an integer ≥ `least`.
+std::int64_t read_count(const fs::path& path, const hdf5::Group& group, const std::string& name,
+                        std::int64_t least) {
+    const std::int64_t value = group.read_attribute<std::int64_t>(name);
+    if (value < least) {
+        unreadable(path, group.where().path + ": " + name + " = " + std::to_string(value) +
+                             " is below " + std::to_string(least));
+    }
+    return value;
 }
 
 std::vector<std::int64_t> read_offsets(const hdf5::Group& group, const std::string& name) {
@@ -527,7 +581,8 @@ bool better_champion(const ChampionRecord& a, const ChampionRecord& b) {
 }
 
 RunFile::RunFile(fs::path path, RunContents contents)
-    : path_(std::move(path)), contents_(std::move(contents)) {}
+    : path_(std::move(path)), contents_(std::move(contents)),
+      last_arrival_(last_arrivals(contents_)) {}
 
 RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int demes,
                         bool overwrite) {
@@ -544,8 +599,11 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
     remove_stale_temporaries(path);
     RunContents contents;
     contents.metadata = metadata;
-    contents.stats.resize(static_cast<std::size_t>(demes));
-    contents.champions.resize(static_cast<std::size_t>(demes));
+    const auto n = static_cast<std::size_t>(demes);
+    contents.stats.resize(n);
+    contents.champions.resize(n);
+    contents.late_migrants.assign(n, 0);
+    contents.rejected_messages.assign(n, 0);
     RunFile file(path, std::move(contents));
     file.flush();
     return file;
@@ -627,9 +685,52 @@ void RunFile::append_migration(const MigrationRecord& record) {
         throw std::out_of_range("RunFile::append_migration: deme " + std::to_string(record.source) +
                                 " or " + std::to_string(record.destination) + " is not in the run");
     }
-    require_finite("write", path_, "/migrations: tournament " + std::to_string(record.tournament),
-                   "fitness", record.fitness);
+    const std::string where = migration_where(record);
+    if (std::string problem = migration_problem(record); !problem.empty()) {
+        throw IoError("cannot write " + path_.string() + ": " + where + ": " + problem);
+    }
+    require_finite("write", path_, where, "fitness", record.fitness);
+    std::int64_t& last = last_arrival_[static_cast<std::size_t>(record.destination)];
+    if (record.arrival_tournament < last) {
+        throw IoError("cannot write " + path_.string() + ": " + out_of_order(record, last));
+    }
     contents_.migrations.push_back(record);
+    last = record.arrival_tournament;
+}
+
+// The deme's index after checking that the run has it; `what` names the call.
+std::size_t RunFile::deme_index(int deme, std::string_view what) const {
+    if (deme < 0 || static_cast<std::size_t>(deme) >= contents_.stats.size()) {
+        throw IoError("cannot write " + path_.string() + ": " + std::string(what) + ": deme " +
+                      std::to_string(deme) + " is not in the run (0…" +
+                      std::to_string(contents_.stats.size() - 1) + ")");
+    }
+    return static_cast<std::size_t>(deme);
+}
+
+void RunFile::set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected) {
+    const std::size_t k = deme_index(deme, "migrant totals");
+    if (late < 0 || rejected < 0) {
+        throw IoError("cannot write " + path_.string() + ": /demes/" + std::to_string(deme) +
+                      ": late_migrants = " + std::to_string(late) + ", rejected_messages = " +
+                      std::to_string(rejected) + " (totals are not negative)");
+    }
+    contents_.late_migrants[k] = late;
+    contents_.rejected_messages[k] = rejected;
+}
+
+void RunFile::mark_produced_best(int destination, std::span<const std::uint64_t> ancestors) {
+    deme_index(destination, "produced_best");
+    if (std::adjacent_find(ancestors.begin(), ancestors.end(), std::greater_equal<>()) !=
+        ancestors.end()) {
+        throw std::invalid_argument(
+            "RunFile::mark_produced_best: the ancestor ids are not strictly ascending");
+    }
+    for (MigrationRecord& m : contents_.migrations) {
+        if (m.destination == destination) {
+            m.produced_best = std::binary_search(ancestors.begin(), ancestors.end(), m.id);
+        }
+    }
 }
 
 void RunFile::flush() {
@@ -679,11 +780,16 @@ RunContents read_run_file(const fs::path& path) {
     }
     c.stats.resize(static_cast<std::size_t>(demes));
     c.champions.resize(static_cast<std::size_t>(demes));
+    c.late_migrants.resize(static_cast<std::size_t>(demes));
+    c.rejected_messages.resize(static_cast<std::size_t>(demes));
     const hdf5::Group demes_group = root.open_group("demes");
     const hdf5::CompoundType stats = stats_type();
     for (int k = 0; k < static_cast<int>(demes); ++k) {
         const hdf5::Group group = demes_group.open_group(std::to_string(k));
-        auto& records = c.stats[static_cast<std::size_t>(k)];
+        const auto i = static_cast<std::size_t>(k);
+        c.late_migrants[i] = read_count(path, group, "late_migrants", 0);
+        c.rejected_messages[i] = read_count(path, group, "rejected_messages", 0);
+        auto& records = c.stats[i];
         group.read_table<deme::StatsRecord>(
             "stats", stats, [&](const deme::StatsRecord& r) { records.push_back(r); });
         for (const deme::StatsRecord& r : records) {
@@ -692,6 +798,7 @@ RunContents read_run_file(const fs::path& path) {
         c.champions[static_cast<std::size_t>(k)] = read_champions(path, group, k, layout);
     }
 
+    std::vector<std::int64_t> last(static_cast<std::size_t>(demes), 0);
     root.read_table<MigrationRow>("migrations", migration_type(), [&](const MigrationRow& row) {
         if (row.source < 0 || row.source >= demes || row.destination < 0 ||
             row.destination >= demes) {
@@ -699,10 +806,27 @@ RunContents read_run_file(const fs::path& path) {
                                  ": deme " + std::to_string(row.source) + " → " +
                                  std::to_string(row.destination) + " is not in the run");
         }
-        c.migrations.push_back({row.tournament, static_cast<int>(row.source),
-                                static_cast<int>(row.destination), row.id, row.fitness});
-        require_finite("read", path, "/migrations: tournament " + std::to_string(row.tournament),
-                       "fitness", row.fitness);
+        const MigrationRecord m{row.tournament,
+                                static_cast<int>(row.source),
+                                static_cast<int>(row.destination),
+                                row.id,
+                                row.fitness,
+                                row.arrival_tournament,
+                                row.produced_best != 0};
+        if (std::string problem = migration_problem(m); !problem.empty()) {
+            unreadable(path, migration_where(m) + ": " + problem);
+        }
+        require_finite("read", path, migration_where(m), "fitness", m.fitness);
+        if (row.produced_best > 1) {
+            unreadable(path, migration_where(m) + ": produced_best is " +
+                                 std::to_string(row.produced_best) + " (0 or 1)");
+        }
+        std::int64_t& l = last[static_cast<std::size_t>(m.destination)];
+        if (m.arrival_tournament < l) {
+            unreadable(path, out_of_order(m, l));
+        }
+        l = m.arrival_tournament;
+        c.migrations.push_back(m);
     });
 
     c.has_champion = root.has("champion");

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,12 +47,15 @@ struct ChampionRecord {
     deme::Individual individual;
 };
 
+// A migrant's arrival, reported by its destination deme.
 struct MigrationRecord {
-    std::int64_t tournament = 0; // the source deme's tournament count when it left
+    std::int64_t tournament = 0; // the source deme's tournaments done when it left
     int source = 0;
     int destination = 0;
     std::uint64_t id = 0;
     double fitness = 0.0;
+    std::int64_t arrival_tournament = 0; // the destination's tournaments done when it arrived
+    bool produced_best = false; // the destination's best, as last reported, descends from it
 
     friend bool operator==(const MigrationRecord&, const MigrationRecord&) = default;
 };
@@ -70,7 +74,11 @@ struct RunContents {
     RunStatus status = RunStatus::running;
     std::vector<std::vector<deme::StatsRecord>> stats;  // per deme, in order
     std::vector<std::vector<ChampionRecord>> champions; // per deme, each improvement
-    std::vector<MigrationRecord> migrations;
+    std::vector<MigrationRecord> migrations;            // per destination, in arrival order
+    // Per deme: migrants that arrived after it had finished (discarded), and malformed
+    // migrant messages it refused.
+    std::vector<std::int64_t> late_migrants;
+    std::vector<std::int64_t> rejected_messages;
     bool has_champion = false;
     ChampionRecord champion; // the overall best
 };
@@ -94,14 +102,27 @@ public:
                           const std::vector<std::int64_t>& checkpoint_tournaments);
 
     // Each append checks the record and throws IoError, storing nothing, for a number
-    // that is not finite (NaN, ±Inf), an invalid program for the run's layout, a deme
-    // out of range, or records out of order (a deme's stats tournaments must increase,
-    // its champions' must not decrease).
+    // that is not finite (NaN, ±Inf), an invalid program for the run's layout, or
+    // records out of order (a deme's stats tournaments must increase, its champions'
+    // must not decrease); std::out_of_range for a deme out of range.
     void append_stats(int deme, const deme::StatsRecord& record);
     // A deme's new best; also becomes the overall champion when better than it
     // (better_champion).
     void add_champion(const ChampionRecord& record);
+    // A migrant's arrival. Also refused (IoError): a source equal to the destination, a
+    // negative tournament, and an arrival_tournament below the last one appended for the
+    // same destination.
     void append_migration(const MigrationRecord& record);
+
+    // The deme's totals of late migrants and rejected messages (non-negative), replacing
+    // the earlier ones. Throws IoError for a deme out of range or a negative total.
+    void set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected);
+    // Marks which migrants the destination deme's best descends from: every migration
+    // to `destination` gets produced_best = (its id is in `ancestors`, the best's
+    // ancestor ids in strictly ascending order). Throws IoError for a destination out
+    // of range, std::invalid_argument when `ancestors` is not strictly ascending.
+    void mark_produced_best(int destination, std::span<const std::uint64_t> ancestors);
+
     void set_status(RunStatus status) { contents_.status = status; }
 
     // Writes the file anew, atomically (temporary file, fsync, rename, fsync of the folder).
@@ -113,14 +134,19 @@ public:
 
 private:
     RunFile(std::filesystem::path path, RunContents contents);
+    std::size_t deme_index(int deme, std::string_view what) const;
+
     std::filesystem::path path_;
     RunContents contents_;
+    // Per destination deme: the arrival_tournament of its last migration (the order check).
+    std::vector<std::int64_t> last_arrival_;
 };
 
 // Reads a run file (for resume, replay --from, report). Throws IoError (one line
 // naming the file) for a missing file, a file that is not HDF5, one without
 // format = "strider-run", one of a newer schema version, and contents that break
-// the schema (a missing field, a non-finite number, an invalid program).
+// the schema (a missing field or attribute, a non-finite number, an invalid program,
+// a flag other than 0 or 1, migrations out of order).
 RunContents read_run_file(const std::filesystem::path& path);
 
 } // namespace strider::io

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strider::io::test {
@@ -100,7 +101,8 @@ inline std::string text(const ChampionRecord& c) {
 inline std::string text(const MigrationRecord& m) {
     return "t=" + std::to_string(m.tournament) + " " + std::to_string(m.source) + "->" +
            std::to_string(m.destination) + " id=" + std::to_string(m.id) +
-           " fitness=" + hex(m.fitness);
+           " fitness=" + hex(m.fitness) + " arrival=" + std::to_string(m.arrival_tournament) +
+           " produced_best=" + std::to_string(m.produced_best);
 }
 
 template <class T>
@@ -131,6 +133,16 @@ inline std::string text(const RunContents& c) {
         out += "deme " + std::to_string(k) + " champions:\n" + text(c.champions[k]);
     }
     out += "migrations:\n" + text(c.migrations);
+    const std::pair<const char*, const std::vector<std::int64_t>*> per_deme[] = {
+        {"late_migrants", &c.late_migrants}, {"rejected_messages", &c.rejected_messages}};
+    for (const auto& [name, values] : per_deme) {
+        out += std::string(name) + ":";
+        for (const std::int64_t v : *values) {
+            out += ' ';
+            out += std::to_string(v);
+        }
+        out += "\n";
+    }
     out += c.has_champion ? "champion: " + text(c.champion) + "\n" : "no champion\n";
     return out;
 }

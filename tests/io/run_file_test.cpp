@@ -115,8 +115,15 @@ ChampionRecord champion_record(int k, std::int64_t t, double fitness) {
     return c;
 }
 
+// The migrations fill() appends: 0 → 1 leaving deme 0 at 5, arriving in deme 1 at 6;
+// 1 → 0 leaving deme 1 at 7, arriving in deme 0 at 9. Deme 0's best descends from the
+// second.
+const MigrationRecord migration_a{5, 0, 1, 77, 1.5, 6, false};
+const MigrationRecord migration_b{7, 1, 0, (1ULL << 48) | 3, 2.0, 9, true};
+
 // The run the schema tests use: 2 demes, stats at 0, 10 (and 20 in deme 0), two
 // champions each, two migrations; deme 1's champion at 10 (fitness 4.5) is the best.
+// The migrant totals differ.
 void fill(RunFile& file) {
     for (const std::int64_t t : {0, 10, 20}) {
         file.append_stats(0, stats_record(0, t));
@@ -128,8 +135,18 @@ void fill(RunFile& file) {
     file.add_champion(champion_record(1, 0, 2.0));
     file.add_champion(champion_record(0, 10, 3.25));
     file.add_champion(champion_record(1, 10, 4.5));
-    file.append_migration({5, 0, 1, 77, 1.5});
-    file.append_migration({7, 1, 0, (1ULL << 48) | 3, 2.0});
+    MigrationRecord a = migration_a;
+    MigrationRecord b = migration_b;
+    a.produced_best = true; // until deme 1 reports a best without it
+    b.produced_best = false;
+    file.append_migration(a);
+    file.append_migration(b);
+    const std::uint64_t ancestors_0[] = {5, migration_b.id, 1ULL << 50};
+    file.mark_produced_best(0, ancestors_0);
+    const std::uint64_t ancestors_1[] = {76, 78};
+    file.mark_produced_best(1, ancestors_1);
+    file.set_migrant_totals(0, 2, 0);
+    file.set_migrant_totals(1, 0, 3);
 }
 
 // The error message of the IoError `action` throws, or "" when it throws none.
@@ -220,6 +237,8 @@ with h5py.File(sys.argv[1], "r") as f:
         assert np.all(s["migrants_in"] == k) and np.array_equal(s["migrants_out"], t)
 
         g = f["demes/%d" % k]
+        for name, values in [("late_migrants", [2, 0]), ("rejected_messages", [0, 3])]:
+            assert g.attrs[name] == values[k] and g.attrs[name].dtype == np.int64, (name, k)
         c = table(g["champions"], CHAMPIONS)
         assert list(g["champions"].attrs["termination_names"]) == NAMES
         assert np.array_equal(c["tournament"], [0, 10])
@@ -246,10 +265,13 @@ with h5py.File(sys.argv[1], "r") as f:
             assert np.array_equal(program, ins[off[i]:off[i + 1]]), (program, ins)
         assert list(ins[0]) == [55, 51, 3, 27 + k]
 
-    m = table(f["migrations"], ["tournament", "source", "destination", "id", "fitness"])
+    m = table(f["migrations"], ["tournament", "source", "destination", "id", "fitness",
+                                "arrival_tournament", "produced_best"])
     assert list(m["tournament"]) == [5, 7] and list(m["source"]) == [0, 1]
     assert list(m["destination"]) == [1, 0] and list(m["id"]) == [77, (1 << 48) | 3]
     assert list(m["fitness"]) == [1.5, 2.0]
+    assert list(m["arrival_tournament"]) == [6, 9] and m["arrival_tournament"].dtype == np.int64
+    assert list(m["produced_best"]) == [0, 1] and m["produced_best"].dtype == np.uint8
 
     ch = f["champion"]
     assert ch.attrs["deme"] == 1 and ch.attrs["tournament"] == 10
@@ -296,6 +318,8 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f.attrs["format"] == "strider-run" and f.attrs["status"] == "running"
     assert f.attrs["demes"] == 3 and f.attrs["mode"] == "ode"
     for k in range(3):
+        g = f["demes/%d" % k]
+        assert g.attrs["late_migrants"] == 0 and g.attrs["rejected_messages"] == 0
         assert f["demes/%d/stats" % k].shape == (0,)
         assert "tournament" in f["demes/%d/stats" % k].dtype.names
         assert f["demes/%d/champions" % k].shape == (0,)
@@ -310,6 +334,8 @@ print("ok")
     EXPECT_EQ(read.metadata, full_metadata());
     EXPECT_EQ(read.status, RunStatus::running);
     EXPECT_EQ(read.stats.size(), 3u);
+    EXPECT_EQ(read.late_migrants, (std::vector<std::int64_t>{0, 0, 0}));
+    EXPECT_EQ(read.rejected_messages, (std::vector<std::int64_t>{0, 0, 0}));
     EXPECT_FALSE(read.has_champion);
     EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
 }
@@ -332,7 +358,9 @@ TEST_F(RunFileTest, ReadRunFileRoundTripsEverythingExactly) {
     const RunContents read = read_run_file(path_);
     EXPECT_EQ(text(read), text(file.contents()));
     EXPECT_EQ(read.metadata, full_metadata());
-    EXPECT_EQ(read.migrations, file.contents().migrations);
+    EXPECT_EQ(read.migrations, (std::vector<MigrationRecord>{migration_a, migration_b}));
+    EXPECT_EQ(read.late_migrants, (std::vector<std::int64_t>{2, 0}));
+    EXPECT_EQ(read.rejected_messages, (std::vector<std::int64_t>{0, 3}));
     EXPECT_EQ(read.status, RunStatus::complete);
     ASSERT_TRUE(read.has_champion);
     EXPECT_EQ(read.champion.deme, 1);
@@ -419,7 +447,7 @@ TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCheckpoint) {
               text(std::vector{champion_record(0, 0, 1.5), champion_record(0, 10, 3.25)}));
     EXPECT_EQ(text(c.champions[1]), text(std::vector{champion_record(1, 0, 2.0)}));
     // The migration from deme 1 at 7 is after deme 1's checkpoint: it will be made again.
-    EXPECT_EQ(c.migrations, (std::vector<MigrationRecord>{{5, 0, 1, 77, 1.5}}));
+    EXPECT_EQ(c.migrations, std::vector<MigrationRecord>{migration_a});
     // The overall champion (deme 1 at 10) was dropped; the best kept is deme 0's at 10.
     ASSERT_TRUE(c.has_champion);
     EXPECT_EQ(text(c.champion), text(champion_record(0, 10, 3.25)));
@@ -436,6 +464,180 @@ TEST_F(RunFileTest, ResumeRefusesAnotherNumberOfDemes) {
     RunFile::create(path_, full_metadata(), 2, false);
     EXPECT_EQ(io_error_of([&] { RunFile::resume(path_, {0}); }),
               "cannot resume " + path_.string() + ": it has 2 demes, but 1 checkpoints were found");
+}
+
+TEST_F(RunFileTest, MigrantTotalsAreStoredAndMustNotBeNegative) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    file.set_migrant_totals(1, 4, 7);
+    file.set_migrant_totals(1, 5, 7); // replaces
+    const std::string cannot = "cannot write " + path_.string() + ": ";
+    EXPECT_EQ(io_error_of([&] { file.set_migrant_totals(0, -1, 0); }),
+              cannot + "/demes/0: late_migrants = -1, rejected_messages = 0 (totals are not "
+                       "negative)");
+    EXPECT_NE(
+        io_error_of([&] { file.set_migrant_totals(0, 0, -2); }).find("rejected_messages = -2"),
+        std::string::npos);
+    EXPECT_EQ(io_error_of([&] { file.set_migrant_totals(2, 0, 0); }),
+              cannot + "migrant totals: deme 2 is not in the run (0…1)");
+    file.flush();
+    const RunContents read = read_run_file(path_);
+    EXPECT_EQ(read.late_migrants, (std::vector<std::int64_t>{0, 5}));
+    EXPECT_EQ(read.rejected_messages, (std::vector<std::int64_t>{0, 7}));
+}
+
+TEST_F(RunFileTest, MarkProducedBestFlagsExactlyTheDestinationsAncestors) {
+    RunFile file = RunFile::create(path_, full_metadata(), 3, false);
+    // id, source → destination; arrivals increase per destination.
+    file.append_migration({1, 0, 1, 10, 1.0, 1, true});  // to 1, not an ancestor: cleared
+    file.append_migration({1, 2, 1, 20, 1.0, 2, false}); // to 1, an ancestor: set
+    file.append_migration({2, 1, 0, 20, 1.0, 2, true});  // to 0, same id: left as it is
+    file.append_migration({3, 1, 2, 30, 1.0, 3, false}); // to 2, id 30 is listed: left too
+    file.append_migration({4, 0, 1, 40, 1.0, 4, false}); // to 1, an ancestor: set
+    file.append_migration({5, 0, 1, 50, 1.0, 5, true});  // to 1, not listed: cleared
+    const std::uint64_t ancestors[] = {5, 20, 30, 40, 1ULL << 60};
+    file.mark_produced_best(1, ancestors);
+    const auto flags = [](const RunContents& c) {
+        std::vector<bool> out;
+        for (const MigrationRecord& m : c.migrations) {
+            out.push_back(m.produced_best);
+        }
+        return out;
+    };
+    EXPECT_EQ(flags(file.contents()), (std::vector<bool>{false, true, true, false, true, false}));
+    // An empty list clears the destination's flags; a deme without migrations is fine.
+    file.mark_produced_best(0, {});
+    file.mark_produced_best(2, ancestors);
+    EXPECT_EQ(flags(file.contents()), (std::vector<bool>{false, true, false, true, true, false}));
+    file.mark_produced_best(2, {});
+    const std::vector<bool> expected{false, true, false, false, true, false};
+    EXPECT_EQ(flags(file.contents()), expected);
+    // Refused: ids not strictly ascending, a destination out of range; nothing changes.
+    const std::uint64_t unsorted[] = {40, 20};
+    const std::uint64_t repeated[] = {10, 10};
+    EXPECT_THROW(file.mark_produced_best(1, unsorted), std::invalid_argument);
+    EXPECT_THROW(file.mark_produced_best(1, repeated), std::invalid_argument);
+    EXPECT_EQ(io_error_of([&] { file.mark_produced_best(3, ancestors); }),
+              "cannot write " + path_.string() + ": produced_best: deme 3 is not in the run (0…2)");
+    EXPECT_EQ(flags(file.contents()), expected);
+    // Stored as 0/1 in the table.
+    file.flush();
+    EXPECT_EQ(flags(read_run_file(path_)), expected);
+    expect_python(R"(
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    m = f["migrations"][()]
+    assert list(m["produced_best"]) == [0, 1, 0, 0, 1, 0], m["produced_best"]
+    assert list(m["destination"]) == [1, 1, 0, 2, 1, 1]
+print("ok")
+)",
+                  {path_.string()});
+}
+
+TEST_F(RunFileTest, MigrationsAreCheckedAndKeptInArrivalOrderPerDestination) {
+    RunFile file = RunFile::create(path_, full_metadata(), 3, false);
+    file.append_migration({100, 0, 1, 1, 1.0, 50, false});
+    file.append_migration({90, 2, 1, 2, 1.0, 50, false}); // the same arrival tournament
+    file.append_migration({10, 1, 0, 3, 1.0, 20, false}); // another destination: its own order
+    const std::string cannot = "cannot write " + path_.string() + ": ";
+    EXPECT_EQ(io_error_of([&] {
+                  file.append_migration({5, 2, 1, 4, 1.0, 49, false});
+              }),
+              cannot + "/migrations: 2 → 1 arriving at tournament 49 comes after tournament 50 "
+                       "(a deme's arrival tournaments must not decrease)");
+    EXPECT_EQ(io_error_of([&] {
+                  file.append_migration({5, 1, 1, 4, 1.0, 60, false});
+              }),
+              cannot + "/migrations: 1 → 1 arriving at tournament 60: source and destination "
+                       "are the same deme");
+    EXPECT_EQ(io_error_of([&] {
+                  file.append_migration(
+                      {5, 0, 2, 4, std::numeric_limits<double>::quiet_NaN(), 60, false});
+              }),
+              cannot + "/migrations: 0 → 2 arriving at tournament 60: fitness is nan (a run "
+                       "file stores finite numbers only)");
+    EXPECT_EQ(io_error_of([&] {
+                  file.append_migration({-1, 0, 2, 4, 1.0, 60, false});
+              }),
+              cannot + "/migrations: 0 → 2 arriving at tournament 60: it left at tournament -1, "
+                       "a negative count");
+    EXPECT_EQ(io_error_of([&] {
+                  file.append_migration({0, 0, 2, 4, 1.0, -1, false});
+              }),
+              cannot + "/migrations: 0 → 2 arriving at tournament -1: the arrival tournament is "
+                       "negative");
+    EXPECT_THROW(file.append_migration({5, 3, 1, 4, 1.0, 60, false}), std::out_of_range);
+    EXPECT_THROW(file.append_migration({5, 0, -1, 4, 1.0, 60, false}), std::out_of_range);
+    EXPECT_EQ(file.contents().migrations.size(), 3u);
+    // A refused record leaves the order as it was: deme 2 may still get one at 59.
+    file.append_migration({5, 0, 2, 5, 1.0, 59, false});
+    file.flush();
+    EXPECT_EQ(text(read_run_file(path_).migrations), text(file.contents().migrations));
+}
+
+TEST_F(RunFileTest, ReaderRefusesBadMigrationsAndPerDemeAttributes) {
+    {
+        RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+        fill(file);
+        file.flush();
+    }
+    const fs::path original = dir_.path() / "original.h5";
+    fs::copy_file(path_, original);
+    const std::string script = R"(
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    what = sys.argv[2]
+    if what in ("flag", "self"):
+        m = f["migrations"][()]
+        if what == "flag":
+            m["produced_best"][1] = 2
+        else:
+            m["source"][1] = 0
+        f["migrations"][...] = m
+    elif what == "negative":
+        f["demes/0"].attrs["late_migrants"] = np.int64(-1)
+    elif what == "missing":
+        del f["demes/1"].attrs["rejected_messages"]
+print("ok")
+)";
+    const std::string cannot = "cannot read " + path_.string() + ": ";
+    const std::pair<std::string, std::string> cases[] = {
+        {"flag", cannot + "/migrations: 1 → 0 arriving at tournament 9: produced_best is 2 (0 "
+                          "or 1)"},
+        {"self", cannot + "/migrations: 0 → 0 arriving at tournament 9: source and destination "
+                          "are the same deme"},
+        {"negative", cannot + "/demes/0: late_migrants = -1 is below 0"},
+    };
+    for (const auto& [what, expected] : cases) {
+        fs::copy_file(original, path_, fs::copy_options::overwrite_existing);
+        expect_python(script, {path_.string(), what});
+        EXPECT_EQ(io_error_of([&] { read_run_file(path_); }), expected) << what;
+    }
+    fs::copy_file(original, path_, fs::copy_options::overwrite_existing);
+    expect_python(script, {path_.string(), "missing"});
+    const std::string missing = io_error_of([&] { read_run_file(path_); });
+    EXPECT_NE(missing.find("rejected_messages"), std::string::npos) << missing;
+}
+
+TEST_F(RunFileTest, ReaderRefusesArrivalsOutOfOrder) {
+    {
+        RunFile file = RunFile::create(path_, full_metadata(), 3, false);
+        file.append_migration({1, 0, 2, 1, 1.0, 7, false});
+        file.append_migration({1, 1, 2, 2, 1.0, 8, false});
+        file.flush();
+    }
+    expect_python(R"(
+import sys, h5py
+with h5py.File(sys.argv[1], "r+") as f:
+    m = f["migrations"][()]
+    m["arrival_tournament"][1] = 6
+    f["migrations"][...] = m
+print("ok")
+)",
+                  {path_.string()});
+    EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
+              "cannot read " + path_.string() +
+                  ": /migrations: 1 → 2 arriving at tournament 6 comes after tournament 7 (a "
+                  "deme's arrival tournaments must not decrease)");
 }
 
 TEST_F(RunFileTest, MissingFileIsRefused) {
@@ -510,7 +712,7 @@ TEST_F(RunFileTest, NonFiniteNumbersAreRefusedAndNotStored) {
               std::string::npos);
     EXPECT_NE(io_error_of([&] {
                   file.append_migration({1, 0, 1, 5, std::numeric_limits<double>::infinity()});
-              }).find("/migrations: tournament 1: fitness is inf"),
+              }).find("/migrations: 0 → 1 arriving at tournament 0: fitness is inf"),
               std::string::npos);
 
     const RunContents& c = file.contents();
