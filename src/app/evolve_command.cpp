@@ -73,7 +73,7 @@ public:
         run_file_.emplace(io::RunFile::create(out_, metadata(), 1, overwrite));
         if (overwrite) {
             std::error_code ec;
-            fs::remove_all(io::checkpoint_path(out_, 0).parent_path(), ec);
+            fs::remove_all(io::checkpoint_folder(out_), ec);
         }
         deme_.initialise();
         run_file_->add_champion({0, 0, deme_.champion()});
@@ -82,16 +82,18 @@ public:
     }
 
     void resume(bool force) {
-        const fs::path path = io::checkpoint_path(out_, 0);
-        if (!fs::exists(path)) {
-            throw UsageError("no checkpoint to resume " + out_.string() + " (" + path.string() +
-                             "); start again with --overwrite");
+        // The checkpoint the run file commits is checked before the run file is rewritten,
+        // so that a refused resume leaves it as it was.
+        const std::int64_t committed = io::read_run_file(out_).checkpoints[0];
+        if (committed < 0) {
+            io::RunFile::resume(out_); // refuses: no checkpoint yet
         }
+        const fs::path path = io::checkpoint_path(out_, 0, committed);
         const io::Checkpoint checkpoint = io::read_checkpoint(path, lgp::ode_layout());
         check_compatible(checkpoint.header, io::config_hash(config_text_), path, force);
         deme_.restore(checkpoint.state);
         earlier_seconds_ = checkpoint.header.wall_seconds;
-        run_file_.emplace(io::RunFile::resume(out_, {checkpoint.header.tournament}));
+        run_file_.emplace(io::RunFile::resume(out_));
         std::fprintf(stderr, "strider: resuming %s at tournament %lld of %lld\n",
                      out_.string().c_str(), static_cast<long long>(checkpoint.header.tournament),
                      static_cast<long long>(config_.evolution.tournaments));
@@ -176,19 +178,23 @@ private:
         return m;
     }
 
-    // The run file first, then the checkpoint: a crash between the two leaves records
-    // beyond the checkpoint, which a resume drops and makes again (no gap, no duplicate).
+    // The checkpoint first, then the run file that commits it, then the older checkpoints
+    // go: a crash at any moment leaves a run file naming a complete checkpoint, and the
+    // records beyond it, which a resume drops and makes again (no gap, no duplicate).
     void save() {
-        run_file_->flush();
+        const std::int64_t t = deme_.counters().tournaments;
         io::Checkpoint checkpoint;
         checkpoint.header.strider_version = strider_version();
         checkpoint.header.git_hash = git_hash();
         checkpoint.header.config_hash = io::config_hash(config_text_);
         checkpoint.header.ranks = 1;
-        checkpoint.header.tournament = deme_.counters().tournaments;
+        checkpoint.header.tournament = t;
         checkpoint.header.wall_seconds = wall_seconds();
         checkpoint.state = deme_.state();
-        io::write_checkpoint(io::checkpoint_path(out_, 0), checkpoint);
+        io::write_checkpoint(io::checkpoint_path(out_, 0, t), checkpoint);
+        run_file_->commit_checkpoint(0, t);
+        run_file_->flush();
+        io::remove_checkpoints_before(out_, 0, t);
     }
 
     double wall_seconds() const {

@@ -25,9 +25,11 @@
 #include <cmath>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace strider::io {
 namespace {
@@ -145,14 +147,102 @@ std::string state_problem(const Checkpoint& c, const lgp::RegisterLayout* layout
     return {};
 }
 
+// A checkpoint's file name: "deme-<k>.t<T>.bin".
+std::string checkpoint_name(int deme, std::int64_t tournament) {
+    return "deme-" + std::to_string(deme) + ".t" + std::to_string(tournament) + ".bin";
+}
+
+struct CheckpointName {
+    int deme;
+    std::int64_t tournament;
+};
+
+// A decimal number without sign or leading zero, at most `digits` long; nullopt else.
+std::optional<std::int64_t> parse_number(std::string_view text, std::size_t digits) {
+    if (text.empty() || text.size() > digits || (text.size() > 1 && text[0] == '0') ||
+        text.find_first_not_of("0123456789") != std::string_view::npos) {
+        return std::nullopt;
+    }
+    std::int64_t value = 0;
+    for (const char c : text) {
+        value = 10 * value + (c - '0');
+    }
+    return value;
+}
+
+// The deme and tournament of a checkpoint's name, or of the name of a temporary file
+// replace_file writes it to (".deme-<k>.t<T>.bin.tmp-PID-N"); nullopt for any other name.
+std::optional<CheckpointName> parse_checkpoint_name(const fs::path& filename) {
+    std::string_view name = filename.native();
+    if (name.starts_with('.')) {
+        // A temporary: "." + the checkpoint's name + ".tmp-" + PID-N (temporary_beside).
+        const auto tmp = name.find(".tmp-");
+        if (tmp == std::string_view::npos) {
+            return std::nullopt;
+        }
+        const std::string_view suffix = name.substr(tmp + 5);
+        const auto dash = suffix.find('-');
+        if (dash == std::string_view::npos || !parse_number(suffix.substr(0, dash), 10) ||
+            !parse_number(suffix.substr(dash + 1), 10)) {
+            return std::nullopt;
+        }
+        name = name.substr(1, tmp - 1);
+    }
+    if (!name.starts_with("deme-") || !name.ends_with(".bin")) {
+        return std::nullopt;
+    }
+    name = name.substr(5, name.size() - 5 - 4); // "<k>.t<T>"
+    const auto dot = name.find(".t");
+    if (dot == std::string_view::npos) {
+        return std::nullopt;
+    }
+    const std::optional<std::int64_t> deme = parse_number(name.substr(0, dot), 9);
+    const std::optional<std::int64_t> tournament = parse_number(name.substr(dot + 2), 18);
+    if (!deme || !tournament) {
+        return std::nullopt;
+    }
+    return CheckpointName{static_cast<int>(*deme), *tournament};
+}
+
 } // namespace
 
 std::uint64_t config_hash(const std::string& config_toml) {
     return deme::fnv1a(config_toml);
 }
 
-fs::path checkpoint_path(const fs::path& run_file, int deme) {
-    return fs::path(run_file.string() + ".checkpoint") / ("deme-" + std::to_string(deme) + ".bin");
+fs::path checkpoint_folder(const fs::path& run_file) {
+    return run_file.string() + ".checkpoint";
+}
+
+fs::path checkpoint_path(const fs::path& run_file, int deme, std::int64_t tournament) {
+    if (deme < 0 || tournament < 0) {
+        throw std::invalid_argument("checkpoint_path: deme " + std::to_string(deme) +
+                                    ", tournament " + std::to_string(tournament) +
+                                    " (neither may be negative)");
+    }
+    return checkpoint_folder(run_file) / checkpoint_name(deme, tournament);
+}
+
+void remove_checkpoints_before(const fs::path& run_file, int deme, std::int64_t tournament) {
+    const fs::path folder = checkpoint_folder(run_file);
+    // The names first, then the removals: the listing is not disturbed by them.
+    std::vector<fs::path> old;
+    std::error_code ec;
+    fs::directory_iterator it(folder, ec);
+    for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
+        const std::optional<CheckpointName> name = parse_checkpoint_name(it->path().filename());
+        if (name && name->deme == deme && name->tournament < tournament) {
+            old.push_back(it->path());
+        }
+    }
+    if (ec) {
+        throw IoError("cannot remove old checkpoints in " + folder.string() + ": " + ec.message());
+    }
+    for (const fs::path& path : old) {
+        // Gone already (another process removed it) or not removable: either way harmless.
+        std::error_code ignored;
+        fs::remove(path, ignored);
+    }
 }
 
 void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {

@@ -41,8 +41,23 @@ struct Checkpoint {
 // FNV-1a of a resolved configuration's TOML text.
 std::uint64_t config_hash(const std::string& config_toml);
 
-// Where deme k's checkpoint of run file RUN lives: RUN.checkpoint/deme-<k>.bin.
-std::filesystem::path checkpoint_path(const std::filesystem::path& run_file, int deme);
+// The folder of run file RUN's checkpoints: RUN.checkpoint.
+std::filesystem::path checkpoint_folder(const std::filesystem::path& run_file);
+
+// Deme k's checkpoint after T tournaments: RUN.checkpoint/deme-<k>.t<T>.bin. The
+// tournament is in the name so that a newer checkpoint can be written while the run
+// file still names the older one as committed (docs/hdf5-layout.md). Throws
+// std::invalid_argument for a negative deme or tournament.
+std::filesystem::path checkpoint_path(const std::filesystem::path& run_file, int deme,
+                                      std::int64_t tournament);
+
+// Removes deme k's checkpoints of tournaments below `tournament`, and the temporary
+// files of such checkpoints that killed writers left; files of other demes, newer
+// ones and names it does not recognise stay. A file that vanishes meanwhile (another
+// process removed it) is no error, nor is one that cannot be removed (it does no
+// harm). Throws IoError only when the folder cannot be listed.
+void remove_checkpoints_before(const std::filesystem::path& run_file, int deme,
+                               std::int64_t tournament);
 
 // Writes atomically: a temporary file beside it, fsync, rename, fsync of the folder
 // (made when missing: RUN.checkpoint/; its parent must exist). The payload is framed

@@ -346,6 +346,7 @@ void write_contents(const hdf5::File& file, const RunContents& c,
     const hdf5::CompoundType stats = stats_type();
     for (std::size_t k = 0; k < c.stats.size(); ++k) {
         const hdf5::Group group = demes.create_group(std::to_string(k));
+        group.write_attribute("checkpoint_tournament", c.checkpoints[k]);
         group.write_attribute("late_migrants", c.late_migrants[k]);
         group.write_attribute("rejected_messages", c.rejected_messages[k]);
         group.write_table("stats", stats, c.stats[k].data(), c.stats[k].size());
@@ -416,7 +417,7 @@ std::vector<double> read_reals(const fs::path& path, const hdf5::Group& group,
     return values;
 }
 
-// A per-deme count attribute: an integer ≥ `least`.
+// A per-deme count attribute: an integer ≥ `least` (-1 for "none yet", or 0).
 std::int64_t read_count(const fs::path& path, const hdf5::Group& group, const std::string& name,
                         std::int64_t least) {
     const std::int64_t value = group.read_attribute<std::int64_t>(name);
@@ -602,6 +603,7 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
     const auto n = static_cast<std::size_t>(demes);
     contents.stats.resize(n);
     contents.champions.resize(n);
+    contents.checkpoints.assign(n, -1);
     contents.late_migrants.assign(n, 0);
     contents.rejected_messages.assign(n, 0);
     RunFile file(path, std::move(contents));
@@ -609,27 +611,32 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
     return file;
 }
 
-RunFile RunFile::resume(const fs::path& path,
-                        const std::vector<std::int64_t>& checkpoint_tournaments) {
+RunFile RunFile::resume(const fs::path& path) {
     RunContents contents = read_run_file(path);
     const std::size_t demes = contents.stats.size();
-    if (checkpoint_tournaments.size() != demes) {
-        throw IoError("cannot resume " + path.string() + ": it has " + std::to_string(demes) +
-                      " demes, but " + std::to_string(checkpoint_tournaments.size()) +
-                      " checkpoints were found");
-    }
-    // Records from after a checkpoint will be made again by the resumed run.
     for (std::size_t k = 0; k < demes; ++k) {
-        const std::int64_t last = checkpoint_tournaments[k];
+        if (contents.checkpoints[k] < 0) {
+            throw IoError("cannot resume " + path.string() + ": deme " + std::to_string(k) +
+                          " has no checkpoint yet (start again with --overwrite)");
+        }
+    }
+    // Records from after a deme's committed checkpoint will be made again by the resumed run.
+    for (std::size_t k = 0; k < demes; ++k) {
+        const std::int64_t last = contents.checkpoints[k];
         std::erase_if(contents.stats[k],
                       [last](const deme::StatsRecord& r) { return r.tournament > last; });
         std::erase_if(contents.champions[k],
                       [last](const ChampionRecord& r) { return r.tournament > last; });
     }
-    // A migrant's departure is redone only when its source is restored to before it.
+    // A migrant is in its destination's checkpoint when it arrived by then; a later
+    // arrival is undone with the destination's state and will be reported again.
     std::erase_if(contents.migrations, [&](const MigrationRecord& m) {
-        return m.tournament > checkpoint_tournaments[static_cast<std::size_t>(m.source)];
+        return m.arrival_tournament > contents.checkpoints[static_cast<std::size_t>(m.destination)];
     });
+    // The demes' bests are those of their checkpoints now; their ancestry is reported anew.
+    for (MigrationRecord& m : contents.migrations) {
+        m.produced_best = false;
+    }
     contents.has_champion = best_champion(contents.champions, contents.champion);
     if (!contents.has_champion) {
         contents.champion = ChampionRecord{};
@@ -708,6 +715,23 @@ std::size_t RunFile::deme_index(int deme, std::string_view what) const {
     return static_cast<std::size_t>(deme);
 }
 
+void RunFile::commit_checkpoint(int deme, std::int64_t tournament) {
+    const std::size_t k = deme_index(deme, "checkpoint");
+    const std::string where = "/demes/" + std::to_string(deme) + ": checkpoint of tournament " +
+                              std::to_string(tournament);
+    if (tournament < 0) {
+        throw IoError("cannot write " + path_.string() + ": " + where +
+                      ": the tournament is negative");
+    }
+    // A resume must never go back behind a checkpoint that was already committed.
+    if (tournament < contents_.checkpoints[k]) {
+        throw IoError("cannot write " + path_.string() + ": " + where +
+                      " is older than the committed one of tournament " +
+                      std::to_string(contents_.checkpoints[k]));
+    }
+    contents_.checkpoints[k] = tournament;
+}
+
 void RunFile::set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected) {
     const std::size_t k = deme_index(deme, "migrant totals");
     if (late < 0 || rejected < 0) {
@@ -780,6 +804,7 @@ RunContents read_run_file(const fs::path& path) {
     }
     c.stats.resize(static_cast<std::size_t>(demes));
     c.champions.resize(static_cast<std::size_t>(demes));
+    c.checkpoints.resize(static_cast<std::size_t>(demes));
     c.late_migrants.resize(static_cast<std::size_t>(demes));
     c.rejected_messages.resize(static_cast<std::size_t>(demes));
     const hdf5::Group demes_group = root.open_group("demes");
@@ -787,6 +812,7 @@ RunContents read_run_file(const fs::path& path) {
     for (int k = 0; k < static_cast<int>(demes); ++k) {
         const hdf5::Group group = demes_group.open_group(std::to_string(k));
         const auto i = static_cast<std::size_t>(k);
+        c.checkpoints[i] = read_count(path, group, "checkpoint_tournament", -1);
         c.late_migrants[i] = read_count(path, group, "late_migrants", 0);
         c.rejected_messages[i] = read_count(path, group, "rejected_messages", 0);
         auto& records = c.stats[i];

@@ -2,13 +2,18 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The HDF5 run file of an evolution (docs/hdf5-layout.md): metadata, per-deme
-// statistics and champions, migrations, the overall champion.
+// statistics and champions, migrations, the overall champion, and the committed
+// checkpoint of each deme.
 //
 // Crash safety by construction: the writer keeps the (small) records in memory
 // and flush() writes the whole file anew to a temporary file beside it, fsyncs it
 // and renames it over the old one. A kill -9 at any moment leaves the previous
 // complete file (or none, before the first flush) under the name: every record up
 // to the last flush is there and the file always opens. No SWMR is needed.
+//
+// The rename is also the commit of checkpoints: the file names each deme's committed
+// checkpoint (commit_checkpoint), and a resume uses exactly those, dropping the
+// records made after them.
 
 #include "deme/individual.hpp"
 #include "deme/statistics.hpp"
@@ -75,6 +80,9 @@ struct RunContents {
     std::vector<std::vector<deme::StatsRecord>> stats;  // per deme, in order
     std::vector<std::vector<ChampionRecord>> champions; // per deme, each improvement
     std::vector<MigrationRecord> migrations;            // per destination, in arrival order
+    // Per deme: the tournament of its committed checkpoint, the one a resume starts
+    // from (-1: none yet).
+    std::vector<std::int64_t> checkpoints;
     // Per deme: migrants that arrived after it had finished (discarded), and malformed
     // migrant messages it refused.
     std::vector<std::int64_t> late_migrants;
@@ -92,14 +100,15 @@ public:
     // layout (ode, evodyn). Removes temporaries beside `path` left by killed writers.
     static RunFile create(const std::filesystem::path& path, const RunMetadata& metadata, int demes,
                           bool overwrite);
-    // Continues an existing run file after a checkpoint: reads it (read_run_file), and
-    // drops each deme's stats and champions from after its checkpoint's tournament and
-    // each migration from after its source deme's checkpoint tournament (they will be
-    // made again); the overall champion is recomputed from the champions kept. The
-    // status becomes "running" and the file is written at once. Throws IoError, also
-    // when the number of tournaments is not the file's number of demes.
-    static RunFile resume(const std::filesystem::path& path,
-                          const std::vector<std::int64_t>& checkpoint_tournaments);
+    // Continues an existing run file from the checkpoints it names: reads it
+    // (read_run_file) and drops each deme's stats and champions from after its
+    // committed checkpoint's tournament, and each migration that arrived after its
+    // destination's (they will be made again); produced_best flags become false (the
+    // demes report their ancestry again) and the overall champion is recomputed from
+    // the champions kept. The status becomes "running" and the file is written at
+    // once. Throws IoError, also "cannot resume FILE: deme K has no checkpoint yet
+    // (start again with --overwrite)" when a deme has none.
+    static RunFile resume(const std::filesystem::path& path);
 
     // Each append checks the record and throws IoError, storing nothing, for a number
     // that is not finite (NaN, ±Inf), an invalid program for the run's layout, or
@@ -114,6 +123,13 @@ public:
     // same destination.
     void append_migration(const MigrationRecord& record);
 
+    // Deme `deme`'s checkpoint of tournament `tournament` becomes the one to resume
+    // from once the next flush has renamed the file into place; until then the file
+    // names the previous one. Call it after that checkpoint file is completely written
+    // and after every record of the deme up to `tournament` has been appended. Throws
+    // IoError for a deme out of range, a negative tournament, or one below the deme's
+    // committed checkpoint.
+    void commit_checkpoint(int deme, std::int64_t tournament);
     // The deme's totals of late migrants and rejected messages (non-negative), replacing
     // the earlier ones. Throws IoError for a deme out of range or a negative total.
     void set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected);

@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -23,6 +24,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace strider::io {
@@ -112,6 +114,16 @@ std::string frame(const std::string& payload, std::uint32_t version = checkpoint
     return bytes + payload;
 }
 
+// The names in `folder`, sorted.
+std::vector<std::string> names_in(const fs::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
 class CheckpointTest : public ::testing::Test {
 protected:
     void write_bytes(const std::string& bytes) const {
@@ -139,7 +151,7 @@ protected:
 
     testing::TempDir dir_{"strider_checkpoint_test"};
     fs::path run_ = dir_.path() / "run.h5";
-    fs::path path_ = checkpoint_path(run_, 3);
+    fs::path path_ = checkpoint_path(run_, 3, 1234);
 };
 
 TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
@@ -162,9 +174,14 @@ TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
     EXPECT_EQ(a(), b());
 }
 
-TEST_F(CheckpointTest, PathIsBesideTheRunFile) {
-    EXPECT_EQ(checkpoint_path("out/run.h5", 2), fs::path("out/run.h5.checkpoint/deme-2.bin"));
-    EXPECT_EQ(path_.parent_path(), fs::path(run_.string() + ".checkpoint"));
+TEST_F(CheckpointTest, PathIsBesideTheRunFileAndNamesDemeAndTournament) {
+    EXPECT_EQ(checkpoint_path("out/run.h5", 2, 1000),
+              fs::path("out/run.h5.checkpoint/deme-2.t1000.bin"));
+    EXPECT_EQ(checkpoint_path("run.h5", 0, 0), fs::path("run.h5.checkpoint/deme-0.t0.bin"));
+    EXPECT_EQ(checkpoint_folder("out/run.h5"), fs::path("out/run.h5.checkpoint"));
+    EXPECT_EQ(path_.parent_path(), checkpoint_folder(run_));
+    EXPECT_THROW(checkpoint_path(run_, -1, 0), std::invalid_argument);
+    EXPECT_THROW(checkpoint_path(run_, 0, -1), std::invalid_argument);
 }
 
 TEST_F(CheckpointTest, ConfigHashIsFnv1aOfTheText) {
@@ -176,14 +193,90 @@ TEST_F(CheckpointTest, ConfigHashIsFnv1aOfTheText) {
 TEST_F(CheckpointTest, WritingReplacesAtomicallyAndLeavesNoTemporary) {
     Checkpoint c = sample();
     write_checkpoint(path_, c); // makes RUN.checkpoint/
-    c.state.counters.tournaments = c.header.tournament = 1300;
+    c.header.wall_seconds = 60.5;
     write_checkpoint(path_, c);
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_.parent_path())) {
-        names.push_back(entry.path().filename().string());
+    EXPECT_EQ(names_in(checkpoint_folder(run_)), std::vector<std::string>{"deme-3.t1234.bin"});
+    EXPECT_EQ(read_checkpoint(path_, lgp::ode_layout()).header.wall_seconds, 60.5);
+}
+
+TEST_F(CheckpointTest, RemovingOlderCheckpointsKeepsNewerOnesOtherDemesAndOtherFiles) {
+    const fs::path folder = checkpoint_folder(run_);
+    fs::create_directories(folder);
+    std::vector<std::string> created;
+    for (const int deme : {0, 1, 10}) {
+        for (const std::int64_t t : {0, 1000, 2000, 3000}) {
+            created.push_back(checkpoint_path(run_, deme, t).filename().string());
+        }
     }
-    EXPECT_EQ(names, std::vector<std::string>{"deme-3.bin"});
-    EXPECT_EQ(read_checkpoint(path_, lgp::ode_layout()).header.tournament, 1300);
+    // Temporaries of killed writers, and names that only look like checkpoints.
+    const std::vector<std::string> others = {
+        ".deme-1.t1000.bin.tmp-4242-0", // deme 1, older: removed
+        ".deme-1.t3000.bin.tmp-4242-1", // deme 1, newer: may be being written
+        ".deme-0.t0.bin.tmp-4242-2",    // another deme's
+        "deme-1.t01000.bin",            // not a name checkpoint_path gives
+        "deme-1.t1000.bin.bak",         // nor these
+        "deme-1.t-5.bin",
+        "deme-1.bin",
+        ".deme-1.t1000.bin.tmp-x",
+        "notes.txt"};
+    created.insert(created.end(), others.begin(), others.end());
+    for (const std::string& name : created) {
+        std::ofstream(folder / name) << name;
+    }
+    // A link whose target is gone is an entry like any other.
+    fs::create_symlink(folder / "gone", folder / "deme-1.t500.bin");
+
+    remove_checkpoints_before(run_, 1, 2000);
+
+    std::vector<std::string> expected;
+    for (const std::string& name : created) {
+        if (name != "deme-1.t0.bin" && name != "deme-1.t1000.bin" &&
+            name != ".deme-1.t1000.bin.tmp-4242-0") {
+            expected.push_back(name);
+        }
+    }
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(names_in(folder), expected);
+    // Nothing older is left: a second call removes nothing and does not fail.
+    remove_checkpoints_before(run_, 1, 2000);
+    EXPECT_EQ(names_in(folder), expected);
+}
+
+TEST_F(CheckpointTest, RemovingCheckpointsThatVanishMeanwhileIsNoError) {
+    // Two processes (here threads) remove the same old files at once: each sees files
+    // in its listing that the other has removed by the time it gets to them.
+    const fs::path folder = checkpoint_folder(run_);
+    fs::create_directories(folder);
+    for (std::int64_t t = 0; t < 2000; ++t) {
+        std::ofstream(checkpoint_path(run_, 0, t)) << t;
+    }
+    std::vector<std::string> failures(4);
+    std::vector<std::thread> removers;
+    for (std::size_t i = 0; i < failures.size(); ++i) {
+        removers.emplace_back([&, i] {
+            try {
+                remove_checkpoints_before(run_, 0, 1999);
+            } catch (const std::exception& e) {
+                failures[i] = e.what();
+            }
+        });
+    }
+    for (std::thread& t : removers) {
+        t.join();
+    }
+    EXPECT_EQ(failures, std::vector<std::string>(4));
+    EXPECT_EQ(names_in(folder), std::vector<std::string>{"deme-0.t1999.bin"});
+}
+
+TEST_F(CheckpointTest, RemovingCheckpointsFromAMissingFolderIsAnIoError) {
+    try {
+        remove_checkpoints_before(run_, 0, 10);
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot remove old checkpoints in " +
+                                             checkpoint_folder(run_).string() +
+                                             ": No such file or directory");
+    }
 }
 
 TEST_F(CheckpointTest, WritingRefusesAStateThatCouldNotBeRead) {

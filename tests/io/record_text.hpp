@@ -134,7 +134,9 @@ inline std::string text(const RunContents& c) {
     }
     out += "migrations:\n" + text(c.migrations);
     const std::pair<const char*, const std::vector<std::int64_t>*> per_deme[] = {
-        {"late_migrants", &c.late_migrants}, {"rejected_messages", &c.rejected_messages}};
+        {"checkpoints", &c.checkpoints},
+        {"late_migrants", &c.late_migrants},
+        {"rejected_messages", &c.rejected_messages}};
     for (const auto& [name, values] : per_deme) {
         out += std::string(name) + ":";
         for (const std::int64_t v : *values) {

@@ -123,7 +123,7 @@ const MigrationRecord migration_b{7, 1, 0, (1ULL << 48) | 3, 2.0, 9, true};
 
 // The run the schema tests use: 2 demes, stats at 0, 10 (and 20 in deme 0), two
 // champions each, two migrations; deme 1's champion at 10 (fitness 4.5) is the best.
-// The migrant totals differ.
+// Deme 0's committed checkpoint is at 10, deme 1's at 0; the migrant totals differ.
 void fill(RunFile& file) {
     for (const std::int64_t t : {0, 10, 20}) {
         file.append_stats(0, stats_record(0, t));
@@ -145,6 +145,9 @@ void fill(RunFile& file) {
     file.mark_produced_best(0, ancestors_0);
     const std::uint64_t ancestors_1[] = {76, 78};
     file.mark_produced_best(1, ancestors_1);
+    file.commit_checkpoint(0, 0);
+    file.commit_checkpoint(0, 10);
+    file.commit_checkpoint(1, 0);
     file.set_migrant_totals(0, 2, 0);
     file.set_migrant_totals(1, 0, 3);
 }
@@ -237,7 +240,8 @@ with h5py.File(sys.argv[1], "r") as f:
         assert np.all(s["migrants_in"] == k) and np.array_equal(s["migrants_out"], t)
 
         g = f["demes/%d" % k]
-        for name, values in [("late_migrants", [2, 0]), ("rejected_messages", [0, 3])]:
+        for name, values in [("checkpoint_tournament", [10, 0]), ("late_migrants", [2, 0]),
+                             ("rejected_messages", [0, 3])]:
             assert g.attrs[name] == values[k] and g.attrs[name].dtype == np.int64, (name, k)
         c = table(g["champions"], CHAMPIONS)
         assert list(g["champions"].attrs["termination_names"]) == NAMES
@@ -319,6 +323,7 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f.attrs["demes"] == 3 and f.attrs["mode"] == "ode"
     for k in range(3):
         g = f["demes/%d" % k]
+        assert g.attrs["checkpoint_tournament"] == -1
         assert g.attrs["late_migrants"] == 0 and g.attrs["rejected_messages"] == 0
         assert f["demes/%d/stats" % k].shape == (0,)
         assert "tournament" in f["demes/%d/stats" % k].dtype.names
@@ -334,6 +339,7 @@ print("ok")
     EXPECT_EQ(read.metadata, full_metadata());
     EXPECT_EQ(read.status, RunStatus::running);
     EXPECT_EQ(read.stats.size(), 3u);
+    EXPECT_EQ(read.checkpoints, (std::vector<std::int64_t>{-1, -1, -1}));
     EXPECT_EQ(read.late_migrants, (std::vector<std::int64_t>{0, 0, 0}));
     EXPECT_EQ(read.rejected_messages, (std::vector<std::int64_t>{0, 0, 0}));
     EXPECT_FALSE(read.has_champion);
@@ -359,6 +365,7 @@ TEST_F(RunFileTest, ReadRunFileRoundTripsEverythingExactly) {
     EXPECT_EQ(text(read), text(file.contents()));
     EXPECT_EQ(read.metadata, full_metadata());
     EXPECT_EQ(read.migrations, (std::vector<MigrationRecord>{migration_a, migration_b}));
+    EXPECT_EQ(read.checkpoints, (std::vector<std::int64_t>{10, 0}));
     EXPECT_EQ(read.late_migrants, (std::vector<std::int64_t>{2, 0}));
     EXPECT_EQ(read.rejected_messages, (std::vector<std::int64_t>{0, 3}));
     EXPECT_EQ(read.status, RunStatus::complete);
@@ -430,15 +437,14 @@ TEST_F(RunFileTest, CreateRefusesAMissingFolderAndAnUnknownMode) {
     EXPECT_TRUE(files().empty());
 }
 
-TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCheckpoint) {
+TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCommittedCheckpoint) {
     {
         RunFile file = RunFile::create(path_, full_metadata(), 2, false);
-        fill(file);
+        fill(file); // deme 0 committed at 10, deme 1 at 0
         file.set_status(RunStatus::interrupted);
         file.flush();
     }
-    // Deme 0 checkpointed at 10, deme 1 at 0.
-    RunFile resumed = RunFile::resume(path_, {10, 0});
+    RunFile resumed = RunFile::resume(path_);
     const RunContents& c = resumed.contents();
     ASSERT_EQ(c.stats.size(), 2u);
     EXPECT_EQ(text(c.stats[0]), text(std::vector{stats_record(0, 0), stats_record(0, 10)}));
@@ -446,24 +452,79 @@ TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCheckpoint) {
     EXPECT_EQ(text(c.champions[0]),
               text(std::vector{champion_record(0, 0, 1.5), champion_record(0, 10, 3.25)}));
     EXPECT_EQ(text(c.champions[1]), text(std::vector{champion_record(1, 0, 2.0)}));
-    // The migration from deme 1 at 7 is after deme 1's checkpoint: it will be made again.
-    EXPECT_EQ(c.migrations, std::vector<MigrationRecord>{migration_a});
+    // Migrations go by their destination's checkpoint: a, which arrived in deme 1 at 6
+    // (after its checkpoint at 0), is dropped though its source's checkpoint (10) is
+    // after it left; b, which arrived in deme 0 at 9 (before 10), is kept though its
+    // source's checkpoint (0) is before it left. Its produced_best flag is reset.
+    MigrationRecord kept = migration_b;
+    kept.produced_best = false;
+    EXPECT_EQ(c.migrations, std::vector<MigrationRecord>{kept});
     // The overall champion (deme 1 at 10) was dropped; the best kept is deme 0's at 10.
     ASSERT_TRUE(c.has_champion);
     EXPECT_EQ(text(c.champion), text(champion_record(0, 10, 3.25)));
     EXPECT_EQ(c.status, RunStatus::running);
     EXPECT_EQ(c.metadata, full_metadata());
-    // Written at once, and the resumed run appends after its checkpoint.
+    // The committed checkpoints and the migrant totals are kept.
+    EXPECT_EQ(c.checkpoints, (std::vector<std::int64_t>{10, 0}));
+    EXPECT_EQ(c.late_migrants, (std::vector<std::int64_t>{2, 0}));
+    EXPECT_EQ(c.rejected_messages, (std::vector<std::int64_t>{0, 3}));
+    // Written at once, and the resumed run appends after its checkpoints: deme 1's next
+    // arrival may come before the dropped one's (6), as the order check follows what is kept.
     EXPECT_EQ(text(read_run_file(path_)), text(c));
     resumed.append_stats(1, stats_record(1, 10));
+    resumed.append_migration({3, 0, 1, 90, 1.0, 2, false});
     resumed.flush();
-    EXPECT_EQ(read_run_file(path_).stats[1].size(), 2u);
+    const RunContents again = read_run_file(path_);
+    EXPECT_EQ(again.stats[1].size(), 2u);
+    EXPECT_EQ(again.migrations.size(), 2u);
 }
 
-TEST_F(RunFileTest, ResumeRefusesAnotherNumberOfDemes) {
-    RunFile::create(path_, full_metadata(), 2, false);
-    EXPECT_EQ(io_error_of([&] { RunFile::resume(path_, {0}); }),
-              "cannot resume " + path_.string() + ": it has 2 demes, but 1 checkpoints were found");
+TEST_F(RunFileTest, ResumeRefusesADemeWithoutACheckpointAndLeavesTheFile) {
+    {
+        RunFile file = RunFile::create(path_, full_metadata(), 3, false);
+        file.append_stats(1, stats_record(1, 0));
+        file.commit_checkpoint(0, 0);
+        file.commit_checkpoint(2, 0);
+        file.set_status(RunStatus::interrupted);
+        file.flush();
+    }
+    const RunContents before = read_run_file(path_);
+    EXPECT_EQ(io_error_of([&] { RunFile::resume(path_); }),
+              "cannot resume " + path_.string() +
+                  ": deme 1 has no checkpoint yet (start again with --overwrite)");
+    EXPECT_EQ(text(read_run_file(path_)), text(before));
+    EXPECT_EQ(read_run_file(path_).status, RunStatus::interrupted);
+}
+
+TEST_F(RunFileTest, CommittedCheckpointIsWrittenAtTheNextFlush) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    file.commit_checkpoint(1, 1000);
+    EXPECT_EQ(file.contents().checkpoints, (std::vector<std::int64_t>{-1, 1000}));
+    // Until the flush the file names none: the rename is the commit.
+    EXPECT_EQ(read_run_file(path_).checkpoints, (std::vector<std::int64_t>{-1, -1}));
+    file.flush();
+    EXPECT_EQ(read_run_file(path_).checkpoints, (std::vector<std::int64_t>{-1, 1000}));
+    // The same checkpoint again (a session that ends where it checkpointed) is accepted.
+    file.commit_checkpoint(1, 1000);
+    file.commit_checkpoint(1, 2000);
+    file.flush();
+    EXPECT_EQ(read_run_file(path_).checkpoints, (std::vector<std::int64_t>{-1, 2000}));
+}
+
+TEST_F(RunFileTest, CommitCheckpointRefusesWhatAResumeCouldNotUse) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    file.commit_checkpoint(0, 500);
+    const std::string cannot = "cannot write " + path_.string() + ": ";
+    EXPECT_EQ(io_error_of([&] { file.commit_checkpoint(2, 0); }),
+              cannot + "checkpoint: deme 2 is not in the run (0…1)");
+    EXPECT_EQ(io_error_of([&] { file.commit_checkpoint(-1, 0); }),
+              cannot + "checkpoint: deme -1 is not in the run (0…1)");
+    EXPECT_EQ(io_error_of([&] { file.commit_checkpoint(1, -1); }),
+              cannot + "/demes/1: checkpoint of tournament -1: the tournament is negative");
+    EXPECT_EQ(io_error_of([&] { file.commit_checkpoint(0, 499); }),
+              cannot + "/demes/0: checkpoint of tournament 499 is older than the committed one "
+                       "of tournament 500");
+    EXPECT_EQ(file.contents().checkpoints, (std::vector<std::int64_t>{500, -1}));
 }
 
 TEST_F(RunFileTest, MigrantTotalsAreStoredAndMustNotBeNegative) {
@@ -593,6 +654,8 @@ with h5py.File(sys.argv[1], "r+") as f:
         else:
             m["source"][1] = 0
         f["migrations"][...] = m
+    elif what == "checkpoint":
+        f["demes/1"].attrs["checkpoint_tournament"] = np.int64(-2)
     elif what == "negative":
         f["demes/0"].attrs["late_migrants"] = np.int64(-1)
     elif what == "missing":
@@ -605,6 +668,7 @@ print("ok")
                           "or 1)"},
         {"self", cannot + "/migrations: 0 → 0 arriving at tournament 9: source and destination "
                           "are the same deme"},
+        {"checkpoint", cannot + "/demes/1: checkpoint_tournament = -2 is below -1"},
         {"negative", cannot + "/demes/0: late_migrants = -1 is below 0"},
     };
     for (const auto& [what, expected] : cases) {
@@ -649,7 +713,7 @@ TEST_F(RunFileTest, NonHdf5FileIsRefusedWithOneLine) {
     std::ofstream(path_) << "not an HDF5 file\n";
     const std::string expected = "cannot read " + path_.string() + ": not an HDF5 file";
     EXPECT_EQ(io_error_of([&] { read_run_file(path_); }), expected);
-    EXPECT_EQ(io_error_of([&] { RunFile::resume(path_, {0}); }), expected);
+    EXPECT_EQ(io_error_of([&] { RunFile::resume(path_); }), expected);
 }
 
 TEST_F(RunFileTest, Hdf5FileWithoutTheFormatAttributeIsRefused) {
@@ -763,7 +827,11 @@ TEST_F(RunFileTest, OverallChampionIsTheFittestAndTheEarliestOnTies) {
     file.flush();
     EXPECT_EQ(text(read_run_file(path_).champion), text(champion_record(0, 9, 7.5)));
     // Resume recomputes it by the same rule from what is kept.
-    const RunFile resumed = RunFile::resume(path_, {0, 100, 100});
+    file.commit_checkpoint(0, 0);
+    file.commit_checkpoint(1, 100);
+    file.commit_checkpoint(2, 100);
+    file.flush();
+    const RunFile resumed = RunFile::resume(path_);
     EXPECT_EQ(text(resumed.contents().champion), text(champion_record(1, 5, 7.0)));
 }
 
