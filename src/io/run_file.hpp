@@ -2,19 +2,25 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The HDF5 run file of an evolution (docs/hdf5-layout.md): metadata, per-deme
-// statistics and champions, migrations, the overall champion.
+// statistics and champions, migrations, the overall champion, and the committed
+// checkpoint of each deme.
 //
 // Crash safety by construction: the writer keeps the (small) records in memory
 // and flush() writes the whole file anew to a temporary file beside it, fsyncs it
 // and renames it over the old one. A kill -9 at any moment leaves the previous
 // complete file (or none, before the first flush) under the name: every record up
 // to the last flush is there and the file always opens. No SWMR is needed.
+//
+// The rename is also the commit of checkpoints: the file names each deme's committed
+// checkpoint (commit_checkpoint), and a resume uses exactly those, dropping the
+// records made after them.
 
 #include "deme/individual.hpp"
 #include "deme/statistics.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,12 +52,15 @@ struct ChampionRecord {
     deme::Individual individual;
 };
 
+// A migrant's arrival, reported by its destination deme.
 struct MigrationRecord {
-    std::int64_t tournament = 0; // the source deme's tournament count when it left
+    std::int64_t tournament = 0; // the source deme's tournaments done when it left
     int source = 0;
     int destination = 0;
     std::uint64_t id = 0;
     double fitness = 0.0;
+    std::int64_t arrival_tournament = 0; // the destination's tournaments done when it arrived
+    bool produced_best = false; // the destination's best, as last reported, descends from it
 
     friend bool operator==(const MigrationRecord&, const MigrationRecord&) = default;
 };
@@ -70,7 +79,14 @@ struct RunContents {
     RunStatus status = RunStatus::running;
     std::vector<std::vector<deme::StatsRecord>> stats;  // per deme, in order
     std::vector<std::vector<ChampionRecord>> champions; // per deme, each improvement
-    std::vector<MigrationRecord> migrations;
+    std::vector<MigrationRecord> migrations;            // per destination, in arrival order
+    // Per deme: the tournament of its committed checkpoint, the one a resume starts
+    // from (-1: none yet).
+    std::vector<std::int64_t> checkpoints;
+    // Per deme: migrants that arrived after it had finished (discarded), and malformed
+    // migrant messages it refused.
+    std::vector<std::int64_t> late_migrants;
+    std::vector<std::int64_t> rejected_messages;
     bool has_champion = false;
     ChampionRecord champion; // the overall best
 };
@@ -84,24 +100,45 @@ public:
     // layout (ode, evodyn). Removes temporaries beside `path` left by killed writers.
     static RunFile create(const std::filesystem::path& path, const RunMetadata& metadata, int demes,
                           bool overwrite);
-    // Continues an existing run file after a checkpoint: reads it (read_run_file), and
-    // drops each deme's stats and champions from after its checkpoint's tournament and
-    // each migration from after its source deme's checkpoint tournament (they will be
-    // made again); the overall champion is recomputed from the champions kept. The
-    // status becomes "running" and the file is written at once. Throws IoError, also
-    // when the number of tournaments is not the file's number of demes.
-    static RunFile resume(const std::filesystem::path& path,
-                          const std::vector<std::int64_t>& checkpoint_tournaments);
+    // Continues an existing run file from the checkpoints it names: reads it
+    // (read_run_file) and drops each deme's stats and champions from after its
+    // committed checkpoint's tournament, and each migration that arrived after its
+    // destination's (they will be made again); produced_best flags become false (the
+    // demes report their ancestry again) and the overall champion is recomputed from
+    // the champions kept. The status becomes "running" and the file is written at
+    // once. Throws IoError, also "cannot resume FILE: deme K has no checkpoint yet
+    // (start again with --overwrite)" when a deme has none.
+    static RunFile resume(const std::filesystem::path& path);
 
     // Each append checks the record and throws IoError, storing nothing, for a number
-    // that is not finite (NaN, ±Inf), an invalid program for the run's layout, a deme
-    // out of range, or records out of order (a deme's stats tournaments must increase,
-    // its champions' must not decrease).
+    // that is not finite (NaN, ±Inf), an invalid program for the run's layout, or
+    // records out of order (a deme's stats tournaments must increase, its champions'
+    // must not decrease); std::out_of_range for a deme out of range.
     void append_stats(int deme, const deme::StatsRecord& record);
     // A deme's new best; also becomes the overall champion when better than it
     // (better_champion).
     void add_champion(const ChampionRecord& record);
+    // A migrant's arrival. Also refused (IoError): a source equal to the destination, a
+    // negative tournament, and an arrival_tournament below the last one appended for the
+    // same destination.
     void append_migration(const MigrationRecord& record);
+
+    // Deme `deme`'s checkpoint of tournament `tournament` becomes the one to resume
+    // from once the next flush has renamed the file into place; until then the file
+    // names the previous one. Call it after that checkpoint file is completely written
+    // and after every record of the deme up to `tournament` has been appended. Throws
+    // IoError for a deme out of range, a negative tournament, or one below the deme's
+    // committed checkpoint.
+    void commit_checkpoint(int deme, std::int64_t tournament);
+    // The deme's totals of late migrants and rejected messages (non-negative), replacing
+    // the earlier ones. Throws IoError for a deme out of range or a negative total.
+    void set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected);
+    // Marks which migrants the destination deme's best descends from: every migration
+    // to `destination` gets produced_best = (its id is in `ancestors`, the best's
+    // ancestor ids in strictly ascending order). Throws IoError for a destination out
+    // of range, std::invalid_argument when `ancestors` is not strictly ascending.
+    void mark_produced_best(int destination, std::span<const std::uint64_t> ancestors);
+
     void set_status(RunStatus status) { contents_.status = status; }
 
     // Writes the file anew, atomically (temporary file, fsync, rename, fsync of the folder).
@@ -113,14 +150,19 @@ public:
 
 private:
     RunFile(std::filesystem::path path, RunContents contents);
+    std::size_t deme_index(int deme, std::string_view what) const;
+
     std::filesystem::path path_;
     RunContents contents_;
+    // Per destination deme: the arrival_tournament of its last migration (the order check).
+    std::vector<std::int64_t> last_arrival_;
 };
 
 // Reads a run file (for resume, replay --from, report). Throws IoError (one line
 // naming the file) for a missing file, a file that is not HDF5, one without
 // format = "strider-run", one of a newer schema version, and contents that break
-// the schema (a missing field, a non-finite number, an invalid program).
+// the schema (a missing field or attribute, a non-finite number, an invalid program,
+// a flag other than 0 or 1, migrations out of order).
 RunContents read_run_file(const std::filesystem::path& path);
 
 } // namespace strider::io
