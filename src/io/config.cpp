@@ -360,6 +360,20 @@ void resolve(Config& config) {
     } catch (const sim::SettingError& e) {
         throw ConfigError(std::string("config: ") + e.what());
     }
+    const MigrationConfig& migration = config.migration;
+    if (migration.migrants > config.evolution.population_size) {
+        throw ConfigError("config: migration.migrants = " + std::to_string(migration.migrants) +
+                          ": must be at most population.size = " +
+                          std::to_string(config.evolution.population_size));
+    }
+    // Sync checkpoints are global ones, taken right after an epoch's exchange.
+    if (migration.mode == "sync" && config.run.checkpoint_interval % migration.sync_interval != 0) {
+        throw ConfigError(
+            "config: run.checkpoint_interval = " + std::to_string(config.run.checkpoint_interval) +
+            ": must be a multiple of migration.sync_interval = " +
+            std::to_string(migration.sync_interval) +
+            " in sync mode (checkpoints are taken at epoch boundaries)");
+    }
 }
 
 void apply_overrides(const std::vector<std::string>& overrides, Config& config) {
