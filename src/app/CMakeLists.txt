@@ -7,15 +7,18 @@ add_executable(strider
   episode_report.cpp
   episode_setup.cpp
   evolve_command.cpp
+  island_report.cpp
+  island_run.cpp
   json.cpp
   main.cpp
   progress.cpp
   program_command.cpp
   replay_command.cpp
+  run_collector.cpp
   register_assignment.cpp
   register_dump.cpp
   stop_signal.cpp
 )
-target_link_libraries(strider PRIVATE strider_io CLI11::CLI11)
+target_link_libraries(strider PRIVATE strider_io strider_migration CLI11::CLI11)
 target_compile_definitions(strider PRIVATE STRIDER_VERSION="${PROJECT_VERSION}"
   STRIDER_GIT_HASH="${STRIDER_GIT_HASH}" STRIDER_ODE_VERSION="${ODE_VERSION}")

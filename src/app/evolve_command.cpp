@@ -1,29 +1,31 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// One deme in one process: initialise or resume, tournaments, statistics every S,
-// run file and checkpoint every C, a clean stop on SIGINT/SIGTERM/SIGUSR1.
+// `strider evolve` on N ranks (one, when started directly): the run's set-up, where
+// every rank agrees before going on, then the island model (island_run.hpp).
 
 #include "app/evolve_command.hpp"
 
 #include "app/build_info.hpp"
 #include "app/config_options.hpp"
-#include "app/progress.hpp"
+#include "app/island_run.hpp"
 #include "app/stop_signal.hpp"
 #include "app/usage_error.hpp"
-#include "deme/deme.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
-#include "lgp/register_layout.hpp"
+#include "migration/drain.hpp"
+#include "migration/mpi_session.hpp"
+
+#include <mpi.h>
 
 #include <algorithm>
-#include <chrono>
+#include <array>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
+#include <exception>
 #include <filesystem>
-#include <iostream>
+#include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,220 +43,192 @@ struct EvolveOptions {
     bool force = false;
 };
 
-// Refuses a checkpoint from another configuration or build unless --force.
-void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_hash,
-                      const fs::path& path, bool force) {
-    if (force) {
+// Runs `step` on every rank; when it throws on some, the lowest such rank rethrows its
+// error (main prints it) and every other rank leaves with PeerFailed (exit 2, silent).
+template <class Step>
+void on_every_rank(int rank, Step&& step) {
+    std::exception_ptr error;
+    try {
+        step();
+    } catch (...) {
+        error = std::current_exception();
+    }
+    const int first = migration::first_failed_rank(error != nullptr);
+    if (first < 0) {
         return;
     }
-    if (header.config_hash != config_hash) {
-        throw UsageError("checkpoint " + path.string() +
-                         " was written with another configuration; resume with the same "
-                         "--config and --set, or pass --force");
+    if (first == rank) {
+        std::rethrow_exception(error);
     }
-    if (header.git_hash != git_hash() || header.strider_version != strider_version()) {
-        throw UsageError("checkpoint " + path.string() + " was written by strider " +
-                         header.strider_version + " (" + header.git_hash + "), this is " +
-                         strider_version() + " (" + git_hash() +
-                         "); pass --force to resume anyway");
-    }
+    throw PeerFailed();
 }
 
-class SingleDemeRun {
-public:
-    SingleDemeRun(const io::Config& config, fs::path out, std::string command_line,
-                  std::string resume_command)
-        : config_(config), out_(std::move(out)), command_line_(std::move(command_line)),
-          resume_command_(std::move(resume_command)), config_text_(io::format_config(config_)),
-          evaluator_(config_.episode),
-          deme_(config_.evolution, lgp::ode_layout(), 0, config_.run.seed, evaluator_) {}
-
-    void start(bool overwrite) {
-        run_file_.emplace(io::RunFile::create(out_, metadata(), 1, overwrite));
-        if (overwrite) {
-            std::error_code ec;
-            fs::remove_all(io::checkpoint_folder(out_), ec);
-        }
-        deme_.initialise();
-        run_file_->add_champion({0, 0, deme_.champion()});
-        run_file_->append_stats(0, deme_.stats(wall_seconds()));
-        save();
+// Every rank's host name, on rank 0 (empty elsewhere).
+std::vector<std::string> gather_hosts(int rank, int ranks) {
+    std::array<char, 256> mine{};
+    const std::string name = host_name();
+    std::copy_n(name.begin(), std::min(name.size(), mine.size() - 1), mine.begin());
+    std::vector<char> all(rank == 0 ? mine.size() * static_cast<std::size_t>(ranks) : 0);
+    MPI_Gather(mine.data(), static_cast<int>(mine.size()), MPI_CHAR, all.data(),
+               static_cast<int>(mine.size()), MPI_CHAR, 0, MPI_COMM_WORLD);
+    std::vector<std::string> hosts;
+    for (std::size_t k = 0; rank == 0 && k < static_cast<std::size_t>(ranks); ++k) {
+        hosts.emplace_back(all.data() + k * mine.size());
     }
-
-    void resume(bool force) {
-        // The checkpoint the run file commits is checked before the run file is rewritten,
-        // so that a refused resume leaves it as it was.
-        const std::int64_t committed = io::read_run_file(out_).checkpoints[0];
-        if (committed < 0) {
-            io::RunFile::resume(out_); // refuses: no checkpoint yet
-        }
-        const fs::path path = io::checkpoint_path(out_, 0, committed);
-        const io::Checkpoint checkpoint = io::read_checkpoint(path, lgp::ode_layout());
-        check_compatible(checkpoint.header, io::config_hash(config_text_), path, force);
-        deme_.restore(checkpoint.state);
-        earlier_seconds_ = checkpoint.header.wall_seconds;
-        run_file_.emplace(io::RunFile::resume(out_));
-        std::fprintf(stderr, "strider: resuming %s at tournament %lld of %lld\n",
-                     out_.string().c_str(), static_cast<long long>(checkpoint.header.tournament),
-                     static_cast<long long>(config_.evolution.tournaments));
-    }
-
-    // Tournaments until the budget is spent or a stop is asked for; true when complete.
-    bool run() {
-        const std::int64_t total = config_.evolution.tournaments;
-        const std::int64_t s = config_.run.stats_interval;
-        const std::int64_t c = config_.run.checkpoint_interval;
-        Progress progress(deme_.counters().tournaments, total);
-        while (deme_.counters().tournaments < total && !stop_requested()) {
-            const deme::TournamentOutcome outcome = deme_.tournament();
-            const std::int64_t t = deme_.counters().tournaments;
-            if (outcome.new_champion) {
-                run_file_->add_champion({0, t, deme_.champion()});
-            }
-            if (t % s == 0) {
-                run_file_->append_stats(0, deme_.stats(wall_seconds()));
-            }
-            if (t % c == 0) {
-                save();
-            }
-            if (progress.due(t)) {
-                progress.show(t, deme_.counters().evaluations, deme_.champion().fitness(),
-                              deme_.stats(wall_seconds()).mean);
-            }
-        }
-        progress.finish();
-        const std::int64_t t = deme_.counters().tournaments;
-        const bool complete = t >= total;
-        const auto& rows = run_file_->contents().stats[0];
-        if (rows.empty() || rows.back().tournament != t) {
-            run_file_->append_stats(0, deme_.stats(wall_seconds()));
-        }
-        run_file_->set_status(complete ? io::RunStatus::complete : io::RunStatus::interrupted);
-        save();
-        return complete;
-    }
-
-    void print_summary(bool complete) const {
-        const deme::Counters& n = deme_.counters();
-        const deme::Individual& best = deme_.champion();
-        const control::EpisodeResult& r = best.result;
-        if (!complete) {
-            std::printf("strider: stopped by signal %d at tournament %lld of %lld; the run file "
-                        "and a checkpoint are written.\nresume with: %s\n",
-                        stop_signal(), static_cast<long long>(n.tournaments),
-                        static_cast<long long>(config_.evolution.tournaments),
-                        resume_command_.c_str());
-            return;
-        }
-        std::printf("strider: run complete: %lld tournaments, %lld evaluations (%lld from the "
-                    "cache), %.1f s\n",
-                    static_cast<long long>(n.tournaments), static_cast<long long>(n.evaluations),
-                    static_cast<long long>(n.cache_hits), wall_seconds());
-        std::printf("champion: fitness %.6g (id %llu, born in tournament %lld)\n", best.fitness(),
-                    static_cast<unsigned long long>(best.id),
-                    static_cast<long long>(best.birth_tournament));
-        std::printf("          distance %.4f m, mean speed %.4f m/s, energy %.2f J, %lld steps, "
-                    "ended by %s\n",
-                    r.distance_m, r.mean_speed_mps, r.energy_j, static_cast<long long>(r.steps),
-                    std::string(sim::termination_name(r.termination)).c_str());
-        std::printf("run file: %s\nreplay:   strider replay --from %s --json\n",
-                    out_.string().c_str(), out_.string().c_str());
-    }
-
-private:
-    io::RunMetadata metadata() const {
-        io::RunMetadata m;
-        m.strider_version = strider_version();
-        m.git_hash = git_hash();
-        m.created = utc_now();
-        m.command_line = command_line_;
-        m.config_toml = config_text_;
-        m.mode = config_.run.mode;
-        m.seed = config_.run.seed;
-        m.ranks = 1;
-        m.hosts = {host_name()};
-        m.ode_version = ode_version();
-        m.hdf5_version = hdf5_version();
-        return m;
-    }
-
-    // The checkpoint first, then the run file that commits it, then the older checkpoints
-    // go: a crash at any moment leaves a run file naming a complete checkpoint, and the
-    // records beyond it, which a resume drops and makes again (no gap, no duplicate).
-    void save() {
-        const std::int64_t t = deme_.counters().tournaments;
-        io::Checkpoint checkpoint;
-        checkpoint.header.strider_version = strider_version();
-        checkpoint.header.git_hash = git_hash();
-        checkpoint.header.config_hash = io::config_hash(config_text_);
-        checkpoint.header.ranks = 1;
-        checkpoint.header.tournament = t;
-        checkpoint.header.wall_seconds = wall_seconds();
-        checkpoint.state = deme_.state();
-        io::write_checkpoint(io::checkpoint_path(out_, 0, t), checkpoint);
-        run_file_->commit_checkpoint(0, t);
-        run_file_->flush();
-        io::remove_checkpoints_before(out_, 0, t);
-    }
-
-    double wall_seconds() const {
-        return earlier_seconds_ +
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    }
-
-    io::Config config_;
-    fs::path out_;
-    std::string command_line_;
-    std::string resume_command_;
-    std::string config_text_;
-    deme::OdeEvaluator evaluator_;
-    deme::Deme deme_;
-    std::optional<io::RunFile> run_file_;
-    std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
-    double earlier_seconds_ = 0.0;
-};
-
-// The number of ranks a launcher started, from its environment (1 when started directly).
-int launched_ranks() {
-    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
-        if (const char* value = std::getenv(name)) {
-            return std::max(1, std::atoi(value));
-        }
-    }
-    return 1;
+    return hosts;
 }
 
-void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
-    // Until the island model lands, N processes would each run deme 0 into one file.
-    if (const int ranks = launched_ranks(); ranks > 1) {
-        throw UsageError("launched as " + std::to_string(ranks) +
-                         " ranks, but this build evolves one deme in one process; start it "
-                         "directly or with mpirun -np 1");
-    }
-    if (opt.resume && opt.overwrite) {
-        throw UsageError("--resume and --overwrite exclude each other: continue the run, or "
-                         "start it again");
-    }
-    io::Config config = opt.config.load();
-    if (!opt.out.empty()) {
-        config.run.output = opt.out;
-    }
-    // The same command with --resume instead of --overwrite, to print on a stop.
-    std::string resume = "strider evolve --resume --out " + config.run.output;
+std::string mpi_library_version() {
+    std::array<char, MPI_MAX_LIBRARY_VERSION_STRING> text{};
+    int length = 0;
+    MPI_Get_library_version(text.data(), &length);
+    std::string version(text.data(), static_cast<std::size_t>(std::max(length, 0)));
+    return version.substr(0, version.find_first_of(",\n")); // "Open MPI v4.1.4"
+}
+
+io::RunMetadata metadata(const io::Config& config, const std::string& command_line, int ranks,
+                         std::vector<std::string> hosts) {
+    io::RunMetadata m;
+    m.strider_version = strider_version();
+    m.git_hash = git_hash();
+    m.created = utc_now();
+    m.command_line = command_line;
+    m.config_toml = io::format_config(config);
+    m.mode = config.run.mode;
+    m.seed = config.run.seed;
+    m.ranks = ranks;
+    m.hosts = std::move(hosts);
+    m.ode_version = ode_version();
+    m.hdf5_version = hdf5_version();
+    m.mpi_version = mpi_library_version();
+    return m;
+}
+
+// The same command with --resume instead of --overwrite, to print on a stop.
+std::string resume_command(const EvolveOptions& opt, const std::string& out, int ranks) {
+    std::string resume = ranks > 1 ? "mpirun -np " + std::to_string(ranks) + " " : "";
+    resume += "strider evolve --resume --out " + out;
     if (!opt.config.file.empty()) {
         resume += " --config " + opt.config.file;
     }
     for (const std::string& set : opt.config.sets) {
         resume += " --set " + set;
     }
-    install_stop_handlers();
-    SingleDemeRun run(config, config.run.output, command_line, resume);
-    if (opt.resume) {
-        run.resume(opt.force);
-    } else {
-        run.start(opt.overwrite);
+    return resume;
+}
+
+// Rank 0: the run file's committed checkpoints, checked against this launch.
+std::vector<std::int64_t> resumable_checkpoints(const fs::path& out, int ranks, bool sync) {
+    if (!fs::exists(out)) {
+        throw UsageError("no run to resume: " + out.string() +
+                         " does not exist; start it without --resume");
     }
-    run.print_summary(run.run());
+    const io::RunContents run = io::read_run_file(out);
+    const int demes = static_cast<int>(run.checkpoints.size());
+    if (demes != ranks) {
+        throw UsageError("cannot resume " + out.string() + ": it is a run of " +
+                         std::to_string(demes) + " demes, launched now as " +
+                         std::to_string(ranks) + " ranks; resume it with mpirun -np " +
+                         std::to_string(demes));
+    }
+    for (int k = 0; k < demes; ++k) {
+        if (run.checkpoints[static_cast<std::size_t>(k)] < 0) {
+            throw UsageError("cannot resume " + out.string() + ": deme " + std::to_string(k) +
+                             " has no checkpoint yet; start again with --overwrite");
+        }
+    }
+    if (sync && std::adjacent_find(run.checkpoints.begin(), run.checkpoints.end(),
+                                   std::not_equal_to<>()) != run.checkpoints.end()) {
+        throw UsageError("cannot resume " + out.string() +
+                         " in sync mode: its demes' checkpoints are at different tournaments");
+    }
+    return run.checkpoints;
+}
+
+void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
+    int argc = 0;
+    char** argv = nullptr;
+    migration::MpiSession mpi(argc, argv);
+    const int rank = mpi.rank();
+    const int ranks = mpi.size();
+    install_stop_handlers();
+
+    io::Config config;
+    on_every_rank(rank, [&] {
+        if (opt.resume && opt.overwrite) {
+            throw UsageError("--resume and --overwrite exclude each other: continue the run, "
+                             "or start it again");
+        }
+        config = opt.config.load();
+        if (!opt.out.empty()) {
+            config.run.output = opt.out;
+        }
+    });
+    const fs::path out = config.run.output;
+    const bool sync = config.migration.mode == "sync";
+    std::unique_ptr<IslandRun> island;
+    on_every_rank(rank, [&] { island = std::make_unique<IslandRun>(config, out, rank, ranks); });
+
+    // A fault after the start is this rank's alone: say it, and take the job down.
+    const auto or_abort = [&](auto&& step) {
+        try {
+            step();
+        } catch (const std::exception& e) {
+            if (ranks == 1) {
+                throw;
+            }
+            std::fprintf(stderr, "strider: deme %d: %s\n", rank, e.what());
+            std::fflush(stderr);
+            MPI_Abort(MPI_COMM_WORLD, 2);
+        }
+    };
+
+    const std::vector<std::string> hosts = gather_hosts(rank, ranks);
+    if (!opt.resume) {
+        on_every_rank(rank, [&] {
+            if (rank == 0) {
+                io::RunFile file = io::RunFile::create(
+                    out, metadata(config, command_line, ranks, hosts), ranks, opt.overwrite);
+                std::error_code ec;
+                fs::remove_all(io::checkpoint_folder(out), ec);
+                island->keep_run_file(std::move(file));
+            }
+        });
+        or_abort([&] { island->start(); });
+    } else {
+        std::vector<std::int64_t> checkpoints(static_cast<std::size_t>(ranks));
+        on_every_rank(rank, [&] {
+            if (rank == 0) {
+                checkpoints = resumable_checkpoints(out, ranks, sync);
+            }
+        });
+        MPI_Bcast(checkpoints.data(), ranks, MPI_INT64_T, 0, MPI_COMM_WORLD);
+        on_every_rank(
+            rank, [&] { island->resume(checkpoints[static_cast<std::size_t>(rank)], opt.force); });
+        // Every deme can go on: only now is the run file rewritten for the resume.
+        on_every_rank(rank, [&] {
+            if (rank == 0) {
+                island->keep_run_file(io::RunFile::resume(out));
+                std::int64_t sum = 0;
+                for (const std::int64_t t : checkpoints) {
+                    sum += t;
+                }
+                island->set_resumed_tournaments(sum);
+                std::string at;
+                for (const std::int64_t t : checkpoints) {
+                    at += (at.empty() ? "" : ", ") + std::to_string(t);
+                }
+                std::fprintf(stderr, "strider: resuming %s at tournament%s %s of %lld\n",
+                             out.string().c_str(), ranks > 1 ? "s" : "", at.c_str(),
+                             static_cast<long long>(config.evolution.tournaments));
+            }
+        });
+    }
+    bool complete = false;
+    or_abort([&] { complete = island->run(); });
+    if (rank == 0) {
+        island->print_summary(complete, resume_command(opt, out.string(), ranks), stop_signal());
+    }
 }
 
 } // namespace
@@ -263,13 +237,19 @@ void add_evolve_command(CLI::App& app, const std::string& command_line) {
     auto opt = std::make_shared<EvolveOptions>();
     CLI::App* sub = app.add_subcommand(
         "evolve",
-        "Evolve gait controllers with the paper's steady-state EA (§3.1.4): a population of P "
-        "random programs (expected length ⟨L_i⟩) is evaluated, then each tournament takes 4 "
-        "individuals at random, the best two breed (two-point crossover with p_c, mutation "
-        "with r_mut) and their two offspring replace the worst two. Statistics every S "
-        "tournaments, the champions and the run's metadata go into an HDF5 run file; a "
-        "checkpoint every C tournaments lets --resume continue after a kill. SIGINT, SIGTERM "
-        "and SIGUSR1 stop cleanly (run file and checkpoint written, exit 0).");
+        "Evolve gait controllers with the paper's steady-state EA (§3.1.4) as an island "
+        "model: started as N MPI ranks (mpirun -np N strider evolve ...; directly: one rank), "
+        "rank k evolves deme k in its own ODE world with its own random stream (run.seed, k). "
+        "Each deme starts from P random programs (expected length ⟨L_i⟩); each tournament "
+        "takes 4 individuals at random, the best two breed (two-point crossover with p_c, "
+        "mutation with r_mut) and their two offspring replace the worst two. With probability "
+        "migration.probability per tournament, copies of migration.migrants individuals go "
+        "to the next deme on the ring (migration.mode: async sends at once; sync exchanges "
+        "every migration.sync_interval tournaments, so that a seed gives one run). Rank 0 "
+        "writes every deme's statistics (every S tournaments), champions and migrations into "
+        "one HDF5 run file; checkpoints every C tournaments let --resume (with the same N) "
+        "continue after a kill. SIGINT, SIGTERM and SIGUSR1 (mpirun forwards SIGUSR1; Slurm: "
+        "--signal) stop every deme cleanly: run file and checkpoints written, exit 0.");
     add_config_options(*sub, opt->config);
     sub->add_option("--out", opt->out, "the HDF5 run file (default: run.output of the config)")
         ->type_name("run.h5");

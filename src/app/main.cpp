@@ -124,6 +124,8 @@ int main(int argc, char** argv) {
         return fail(e.what()); // already "FILE:LINE: what" or "cannot read FILE: why"
     } catch (const strider::lgp::LayoutError& e) {
         return fail(e.what());
+    } catch (const strider::app::PeerFailed&) {
+        return error_exit_code; // the failing rank printed the line
     } catch (const strider::app::UsageError& e) {
         return fail(e.what());
     } catch (const strider::sim::SettingError& e) {

@@ -14,4 +14,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Another MPI rank failed and has printed why: this one exits 2 without a word, so
+// that a run prints one line, not one per rank.
+class PeerFailed : public std::runtime_error {
+public:
+    PeerFailed() : std::runtime_error("another rank failed") {}
+};
+
 } // namespace strider::app

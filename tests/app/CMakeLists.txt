@@ -13,3 +13,10 @@ add_test(NAME cli_evolve
   COMMAND ${STRIDER_PYTHON} -m unittest -v test_evolve_cli
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_evolve PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
+
+# Two real ranks under mpirun (as root in CI: Open MPI's flags are set by the test).
+add_test(NAME cli_island_2_ranks
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_island_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_island_2_ranks PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>"
+  TIMEOUT 900)

@@ -159,17 +159,6 @@ class EvolveTest(unittest.TestCase):
                 self.assertEqual(list(fd["demes/0/stats"][field]),
                                  list(fm["demes/0/stats"][field]), field)
 
-    @unittest.skipUnless(shutil.which("mpirun"), "Open MPI's mpirun is not installed")
-    def test_two_ranks_are_refused_until_the_island_model_exists(self):
-        out = self.path("two.h5")
-        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        r = subprocess.run(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
-                            "--out", out, *SMALL], capture_output=True, text=True,
-                           timeout=600, env=env)
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("launched as 2 ranks", r.stderr)
-        self.assertFalse(os.path.exists(out))
-
     def test_resume_refuses_another_configuration_unless_forced(self):
         out = self.path("run.h5")
         self.evolve(out)

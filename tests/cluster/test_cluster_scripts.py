@@ -313,7 +313,7 @@ class RealRunTest(unittest.TestCase):
         out = os.path.join(self.sweep, "pc-0.0", "run-1.h5")
         p = self.start_long_task(PC_00_RUN_1, SLURM_JOB_ID="4242",
                                  PATH=self.bin + os.pathsep + os.environ["PATH"])
-        self.wait_for(out + ".checkpoint/deme-0.bin", p)
+        self.wait_for(out + ".checkpoint/deme-0.t0.bin", p)
         p.send_signal(signal.SIGUSR1)  # what --signal=B:USR1@300 does
         stdout, stderr = p.communicate(timeout=60)
         self.assertEqual(p.returncode, 0, stderr)
@@ -329,7 +329,7 @@ class RealRunTest(unittest.TestCase):
         out = os.path.join(self.sweep, "pc-0.0", "run-1.h5")
         p = self.start_long_task(PC_00_RUN_1, SLURM_JOB_ID="4242",
                                  PATH=self.bin + os.pathsep + os.environ["PATH"])
-        self.wait_for(out + ".checkpoint/deme-0.bin", p)
+        self.wait_for(out + ".checkpoint/deme-0.t0.bin", p)
         p.send_signal(signal.SIGTERM)  # what scancel does
         stdout, stderr = p.communicate(timeout=60)
         self.assertEqual(p.returncode, 0, stderr)
@@ -356,6 +356,34 @@ class RealRunTest(unittest.TestCase):
                 with h5py.File(out, "r") as f:
                     self.assertEqual(f.attrs["status"], "complete")
                     self.assertEqual(int(f.attrs["seed"]), 7)  # quick.toml's
+
+    @unittest.skipUnless(shutil.which("mpirun"), "Open MPI's mpirun is not installed")
+    def test_the_run_script_on_two_ranks_through_mpirun_stops_on_sigusr1_and_requeues(self):
+        out = os.path.join(self.dir.name, "runs", "two.h5")
+        env = clean_env(STRIDER_LAUNCHER="mpirun", STRIDER_LAUNCHER_ARGS="--oversubscribe",
+                        SLURM_NTASKS="2", SLURM_JOB_ID="4242", STRIDER_OUT=out,
+                        STRIDER_SETS=LONG, OMPI_ALLOW_RUN_AS_ROOT="1",
+                        OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                        PATH=self.bin + os.pathsep + os.environ["PATH"],
+                        STRIDER_CONFIG=os.path.join(ROOT, "configs", "quick.toml"))
+        p = subprocess.Popen(["bash", os.path.join(CLUSTER, "strider-run.sbatch")],
+                             cwd=self.dir.name, text=True, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, env=env)
+        self.addCleanup(lambda: p.poll() is None and p.kill())
+        for k in (0, 1):
+            self.wait_for(f"{out}.checkpoint/deme-{k}.t2.bin", p)
+        p.send_signal(signal.SIGUSR1)  # what --signal=B:USR1@300 does
+        stdout, stderr = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 0, stderr)
+        self.assertIn("stopped by signal", stdout)
+        self.assertIn("mpirun -np 2 strider evolve --resume", stdout)
+        with open(self.scontrol_log) as f:
+            self.assertEqual(f.read().split(), ["requeue", "4242"])
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            self.assertEqual(int(f.attrs["ranks"]), 2)
+            for k in (0, 1):
+                self.assertGreaterEqual(int(f[f"demes/{k}"].attrs["checkpoint_tournament"]), 2)
 
 
 if __name__ == "__main__":

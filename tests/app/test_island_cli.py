@@ -1,0 +1,191 @@
+"""The island model end to end: `mpirun -np 2 strider evolve` with real ranks, real
+episodes, real migrants, one HDF5 run file written by rank 0 and read back with h5py."""
+
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import h5py
+import numpy as np
+
+STRIDER = os.environ["STRIDER_BIN"]
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+# Small but real: P = 8 per deme, 6 s episodes, 80 tournaments per deme.
+SMALL = ["--set", "population.size=8", "--set", "run.tournaments=80",
+         "--set", "termination.duration_s=6", "--set", "run.stats_interval=10",
+         "--set", "run.checkpoint_interval=20", "--set", "population.initial_length=32"]
+# Migration often enough that a short run sees plenty of it.
+BUSY = ["--set", "migration.probability=0.5"]
+SYNC = ["--set", "migration.mode=sync", "--set", "migration.sync_interval=10"]
+# Stats fields that depend only on the seed (not on timing or on the evaluation cache,
+# which starts empty after a resume).
+SEEDED = ["tournament", "evaluations", "best", "mean", "median", "std", "worst",
+          "mean_length", "mean_effective_length", "migrants_in", "migrants_out"]
+
+
+def mpirun(np_, *args, **kw):
+    return subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", STRIDER, *args],
+                          capture_output=True, text=True, timeout=900, env=ENV, **kw)
+
+
+def strider_lines(stderr):
+    return [line for line in stderr.splitlines() if line.startswith("strider:")]
+
+
+class IslandTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+
+    def path(self, name):
+        return os.path.join(self.dir.name, name)
+
+    def evolve(self, out, *extra):
+        r = mpirun(2, "evolve", "--out", out, *SMALL, *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def assert_same_run(self, a, b, stats_fields=SEEDED):
+        with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+            for k in ("0", "1"):
+                for field in stats_fields:
+                    self.assertEqual(list(fa[f"demes/{k}/stats"][field]),
+                                     list(fb[f"demes/{k}/stats"][field]), f"deme {k} {field}")
+                ca, cb = fa[f"demes/{k}/champions"], fb[f"demes/{k}/champions"]
+                for field in ca.dtype.names:
+                    self.assertEqual(list(ca[field]), list(cb[field]), f"champions {field}")
+            ma, mb = fa["migrations"], fb["migrations"]
+            self.assertGreater(len(ma), 0)
+            for field in ma.dtype.names:
+                self.assertEqual(list(ma[field]), list(mb[field]), f"migrations {field}")
+            self.assertEqual(fa["champion"].attrs["program"], fb["champion"].attrs["program"])
+
+    def test_two_ranks_write_both_demes_and_exchange_migrants(self):
+        out = self.path("two.h5")
+        r = self.evolve(out, *BUSY)
+        self.assertEqual(r.stdout.count("run complete: 2 demes"), 1, "rank 0 alone prints")
+        self.assertIn("deme 1:", r.stdout)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["status"], "complete")
+            self.assertEqual(int(f.attrs["ranks"]), 2)
+            self.assertEqual(len(f.attrs["hosts"]), 2)
+            self.assertIn("Open MPI", str(f.attrs["mpi_version"]))
+            champions = []
+            for k in (0, 1):
+                stats = f[f"demes/{k}/stats"]
+                self.assertEqual(list(stats["tournament"]), list(range(0, 81, 10)))
+                self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * 80)
+                self.assertGreater(int(stats["migrants_in"][-1]), 0, f"deme {k} received")
+                self.assertGreater(int(stats["migrants_out"][-1]), 0, f"deme {k} sent")
+                champions.append(float(f[f"demes/{k}/champions"]["fitness"][-1]))
+            m = f["migrations"]
+            self.assertEqual(set(m["destination"]), {0, 1})
+            self.assertTrue(all(m["source"] != m["destination"]))
+            # Every migrant that entered a deme is in the table (none is refused here).
+            for k in (0, 1):
+                arrived = int(np.sum(m["destination"] == k))
+                self.assertEqual(arrived, int(f[f"demes/{k}/stats"]["migrants_in"][-1]))
+                self.assertEqual(int(f[f"demes/{k}"].attrs["rejected_messages"]), 0)
+            # The overall champion is the better of the demes' last champions.
+            self.assertEqual(float(f["champion"].attrs["fitness"]), max(champions))
+            # A migrant's line became a deme's best: with p_mig = 0.5 and the best
+            # leaving, the weaker deme's best descends from the stronger one's.
+            self.assertTrue(any(m["produced_best"]), "some migrant's line produced a best")
+            for k in (0, 1):
+                best = f[f"demes/{k}/champions"][-1]
+                if int(best["origin_deme"]) != k:  # the best is itself an arrival
+                    ids = m["id"][(m["destination"] == k) & (m["produced_best"] == 1)]
+                    self.assertIn(int(best["id"]), list(ids))
+
+    def test_sync_mode_gives_one_run_per_seed(self):
+        a, b, c = self.path("a.h5"), self.path("b.h5"), self.path("c.h5")
+        self.evolve(a, *BUSY, *SYNC)
+        self.evolve(b, *BUSY, *SYNC)
+        self.assert_same_run(a, b)
+        self.evolve(c, *BUSY, *SYNC, "--set", "run.seed=2")
+        with h5py.File(a, "r") as fa, h5py.File(c, "r") as fc:
+            self.assertNotEqual(list(fa["demes/1/stats"]["mean"]),
+                                list(fc["demes/1/stats"]["mean"]), "another seed, another run")
+
+    def test_sync_run_stopped_by_sigusr1_resumes_into_the_uninterrupted_run(self):
+        whole, cut = self.path("whole.h5"), self.path("cut.h5")
+        longer = [*BUSY, *SYNC, "--set", "run.tournaments=400"]
+        self.evolve(whole, *longer)
+        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
+                              "--out", cut, *SMALL, *longer], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=ENV)
+        time.sleep(2.5)
+        p.send_signal(signal.SIGUSR1)  # what Slurm's --signal=B:USR1 passes on
+        stdout, stderr = p.communicate(timeout=300)
+        self.assertEqual(p.returncode, 0, stderr)
+        self.assertIn("mpirun -np 2 strider evolve --resume", stdout)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            stops = [int(f[f"demes/{k}"].attrs["checkpoint_tournament"]) for k in (0, 1)]
+        self.assertEqual(stops[0], stops[1], "one global checkpoint")
+        self.assertLess(stops[0], 400)
+        self.assertEqual(stops[0] % 10, 0, "at an epoch boundary")
+        r = mpirun(2, "evolve", "--out", cut, "--resume", *SMALL, *longer)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("resuming", r.stderr)
+        self.assert_same_run(whole, cut)
+
+    def test_async_run_killed_resumes_with_no_gap_and_no_duplicate(self):
+        cut = self.path("cut.h5")
+        longer = [*BUSY, "--set", "run.tournaments=400"]
+        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
+                              "--out", cut, *SMALL, *longer], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=ENV, start_new_session=True)
+        time.sleep(3.0)
+        os.killpg(p.pid, signal.SIGKILL)  # mpirun and both ranks, at once
+        p.wait(timeout=60)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "running")
+            committed = [int(f[f"demes/{k}"].attrs["checkpoint_tournament"]) for k in (0, 1)]
+        r = mpirun(2, "evolve", "--out", cut, "--resume", *SMALL, *longer)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "complete")
+            for k in (0, 1):
+                t = list(f[f"demes/{k}/stats"]["tournament"])
+                self.assertEqual(t, list(range(0, 401, 10)), f"deme {k}: no gap, no duplicate")
+                self.assertEqual(int(f[f"demes/{k}/stats"]["evaluations"][-1]), 8 + 2 * 400)
+                fitness = list(f[f"demes/{k}/champions"]["fitness"])
+                self.assertEqual(fitness, sorted(fitness))
+            arrival = f["migrations"]["arrival_tournament"]
+            for k in (0, 1):
+                into = arrival[f["migrations"]["destination"] == k]
+                self.assertEqual(list(into), sorted(into))
+        self.assertTrue(all(c >= 0 for c in committed), committed)
+
+    def test_resume_with_another_number_of_ranks_is_refused_in_one_line(self):
+        out = self.path("two.h5")
+        self.evolve(out)
+        before = os.path.getmtime(out)
+        r = subprocess.run([STRIDER, "evolve", "--out", out, "--resume", *SMALL],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 2)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertIn("mpirun -np 2", r.stderr)
+        self.assertEqual(os.path.getmtime(out), before, "the run file is untouched")
+
+    def test_bad_input_on_two_ranks_prints_one_line_and_exits_2(self):
+        out = self.path("bad.h5")
+        for bad, says in [(["--set", "migration.probability=1.5"], "migration.probability"),
+                          (["--set", "migration.migrants=9"], "population.size"),
+                          ([*SYNC, "--set", "run.checkpoint_interval=25"], "multiple")]:
+            with self.subTest(bad=bad):
+                r = mpirun(2, "evolve", "--out", out, *SMALL, *bad)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                lines = strider_lines(r.stderr)
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertIn(says, lines[0])
+                self.assertFalse(os.path.exists(out))
+
+
+if __name__ == "__main__":
+    unittest.main()
