@@ -227,7 +227,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
     bool complete = false;
     or_abort([&] { complete = island->run(); });
     if (rank == 0) {
-        island->print_summary(complete, resume_command(opt, out.string(), ranks), stop_signal());
+        island->print_summary(complete, resume_command(opt, out.string(), ranks));
     }
 }
 

@@ -55,6 +55,7 @@ void report_fields(Archive& ar, Report& r) {
         ar& r.tournament;
         break;
     case ReportKind::stop_request:
+        ar& r.signal;
         break;
     case ReportKind::finished:
         ar& r.tournament;

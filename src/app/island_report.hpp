@@ -21,7 +21,7 @@ enum class ReportKind : std::uint8_t {
     champion = 2,     // `champion`: the deme's new best
     migration = 3,    // `migration`: a migrant entered the deme
     checkpoint = 4,   // `tournament`: the deme wrote its checkpoint at that tournament
-    stop_request = 5, // the deme was asked to stop (a signal): rank 0 stops every deme
+    stop_request = 5, // `signal`: the deme got a stop signal; rank 0 stops every deme
     finished = 6,     // `tournament`, `complete`, `ancestors`: the deme's last report
 };
 
@@ -32,6 +32,7 @@ struct Report {
     io::ChampionRecord champion;
     io::MigrationRecord migration;
     std::int64_t tournament = 0;
+    int signal = 0;        // stop_request: the signal's number
     bool complete = false; // finished: the deme spent its whole budget
     // finished: the arrived ancestors of the deme's best (io::RunFile::mark_produced_best)
     std::vector<std::uint64_t> ancestors;

@@ -230,6 +230,7 @@ bool IslandRun::stop_now() {
         Report r;
         r.kind = ReportKind::stop_request;
         r.deme = rank_;
+        r.signal = stop_signal();
         report(r);
         stop_asked_ = true;
     }
@@ -401,7 +402,9 @@ double IslandRun::wall_seconds() const {
            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 
-void IslandRun::print_summary(bool complete, const std::string& resume_command, int signal) const {
+void IslandRun::print_summary(bool complete, const std::string& resume_command) const {
+    // The signal rank 0 got, or the one that reached another deme first.
+    const int signal = stop_signal() != 0 ? stop_signal() : collector_->stop_signal();
     const io::RunContents& run = collector_->file().contents();
     const auto& demes = collector_->demes();
     if (!complete) {

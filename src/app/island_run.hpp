@@ -69,7 +69,7 @@ public:
 
     // Rank 0, after run(): the summary of all demes on stdout; `resume_command` is
     // printed when the run stopped early.
-    void print_summary(bool complete, const std::string& resume_command, int signal) const;
+    void print_summary(bool complete, const std::string& resume_command) const;
 
     // Every rank's deme and tournament count at resume (rank 0 only), for the progress line.
     void set_resumed_tournaments(std::int64_t sum) { resumed_tournaments_ = sum; }

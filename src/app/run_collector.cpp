@@ -38,6 +38,9 @@ void RunCollector::apply(const Report& report) {
         }
         break;
     case ReportKind::stop_request:
+        if (!stop_requested_) {
+            stop_signal_ = report.signal;
+        }
         stop_requested_ = true;
         break;
     case ReportKind::finished:

@@ -43,8 +43,9 @@ public:
     // removes the checkpoint files that the commit replaced.
     void flush_commits();
 
-    // Some deme asked for a stop.
+    // Some deme asked for a stop, and the number of the first signal that asked.
     bool stop_requested() const { return stop_requested_; }
+    int stop_signal() const { return stop_signal_; }
     bool all_finished() const;
     bool all_complete() const;
     const std::vector<DemeView>& demes() const { return demes_; }
@@ -60,6 +61,7 @@ private:
     std::map<std::int64_t, int> written_; // sync: checkpoints written per tournament
     std::vector<std::pair<int, std::int64_t>> committed_; // since the last flush
     bool stop_requested_ = false;
+    int stop_signal_ = 0;
 };
 
 } // namespace strider::app

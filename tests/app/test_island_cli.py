@@ -2,6 +2,7 @@
 episodes, real migrants, one HDF5 run file written by rank 0 and read back with h5py."""
 
 import os
+import re
 import signal
 import subprocess
 import tempfile
@@ -161,6 +162,56 @@ class IslandTest(unittest.TestCase):
                 into = arrival[f["migrations"]["destination"] == k]
                 self.assertEqual(list(into), sorted(into))
         self.assertTrue(all(c >= 0 for c in committed), committed)
+
+    def test_a_signal_to_one_rank_alone_stops_every_deme(self):
+        out = self.path("one-signal.h5")
+        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
+                              "--out", out, *SMALL, *BUSY, "--set", "run.tournaments=100000"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+        self.addCleanup(lambda: p.poll() is None and p.kill())
+        rank_1 = None
+        deadline = time.monotonic() + 60
+        while rank_1 is None or not self.checkpointed(out, deme=1, tournament=20):
+            self.assertLess(time.monotonic(), deadline)
+            self.assertIsNone(p.poll())
+            rank_1 = rank_1 or self.pid_of_rank(1, out)
+            time.sleep(0.05)
+        os.kill(rank_1, signal.SIGUSR1)  # not through mpirun: rank 1 alone hears it
+        stdout, stderr = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 0, stderr)
+        self.assertIn(f"stopped by signal {int(signal.SIGUSR1)}", stdout)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            self.assertGreaterEqual(int(f["demes/1"].attrs["checkpoint_tournament"]), 20)
+            for k in (0, 1):
+                # Each deme stopped part way and committed a checkpoint where it stopped.
+                stopped = int(f[f"demes/{k}/stats"]["tournament"][-1])
+                self.assertLess(stopped, 100000)
+                self.assertEqual(int(f[f"demes/{k}"].attrs["checkpoint_tournament"]), stopped)
+
+    @staticmethod
+    def checkpointed(out, deme, tournament):
+        """Deme `deme` has a checkpoint file at `tournament` or later (older ones are
+        removed once a newer one is committed)."""
+        folder = out + ".checkpoint"
+        names = os.listdir(folder) if os.path.isdir(folder) else []
+        return any(m and int(m.group(1)) >= tournament
+                   for m in (re.fullmatch(rf"deme-{deme}\.t(\d+)\.bin", n) for n in names))
+
+    @staticmethod
+    def pid_of_rank(rank, out):
+        """The process of `strider evolve --out OUT` that Open MPI made rank `rank`."""
+        for pid in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                with open(f"/proc/{pid}/cmdline", "rb") as f:
+                    if out.encode() not in f.read().split(b"\0"):
+                        continue
+                with open(f"/proc/{pid}/environ", "rb") as f:
+                    if f"OMPI_COMM_WORLD_RANK={rank}".encode() in f.read().split(b"\0"):
+                        return int(pid)
+            except OSError:
+                continue
+        return None
 
     def test_resume_with_another_number_of_ranks_is_refused_in_one_line(self):
         out = self.path("two.h5")

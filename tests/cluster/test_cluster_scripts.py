@@ -302,18 +302,25 @@ class RealRunTest(unittest.TestCase):
         self.addCleanup(lambda: p.poll() is None and p.kill())
         return p
 
-    def wait_for(self, path, p):
+    def wait_for(self, run_file, p, deme=0, tournament=0):
+        """Until deme `deme` has a checkpoint at `tournament` or later. Older ones are
+        removed once a newer one is committed, so any file that far counts."""
+        pattern = re.compile(rf"deme-{deme}\.t(\d+)\.bin")
+        folder = run_file + ".checkpoint"
         deadline = time.monotonic() + 60
-        while not os.path.exists(path):
+        while True:
+            names = os.listdir(folder) if os.path.isdir(folder) else []
+            if any(m and int(m.group(1)) >= tournament for m in map(pattern.fullmatch, names)):
+                return
             self.assertIsNone(p.poll(), "the task ended before its first checkpoint")
-            self.assertLess(time.monotonic(), deadline, f"no {path}")
+            self.assertLess(time.monotonic(), deadline, f"no checkpoint {tournament} in {folder}")
             time.sleep(0.02)
 
     def test_sigusr1_to_the_task_checkpoints_every_rank_and_requeues_the_job(self):
         out = os.path.join(self.sweep, "pc-0.0", "run-1.h5")
         p = self.start_long_task(PC_00_RUN_1, SLURM_JOB_ID="4242",
                                  PATH=self.bin + os.pathsep + os.environ["PATH"])
-        self.wait_for(out + ".checkpoint/deme-0.t0.bin", p)
+        self.wait_for(out, p)
         p.send_signal(signal.SIGUSR1)  # what --signal=B:USR1@300 does
         stdout, stderr = p.communicate(timeout=60)
         self.assertEqual(p.returncode, 0, stderr)
@@ -329,7 +336,7 @@ class RealRunTest(unittest.TestCase):
         out = os.path.join(self.sweep, "pc-0.0", "run-1.h5")
         p = self.start_long_task(PC_00_RUN_1, SLURM_JOB_ID="4242",
                                  PATH=self.bin + os.pathsep + os.environ["PATH"])
-        self.wait_for(out + ".checkpoint/deme-0.t0.bin", p)
+        self.wait_for(out, p)
         p.send_signal(signal.SIGTERM)  # what scancel does
         stdout, stderr = p.communicate(timeout=60)
         self.assertEqual(p.returncode, 0, stderr)
@@ -371,7 +378,7 @@ class RealRunTest(unittest.TestCase):
                              stderr=subprocess.PIPE, env=env)
         self.addCleanup(lambda: p.poll() is None and p.kill())
         for k in (0, 1):
-            self.wait_for(f"{out}.checkpoint/deme-{k}.t2.bin", p)
+            self.wait_for(out, p, deme=k, tournament=2)
         p.send_signal(signal.SIGUSR1)  # what --signal=B:USR1@300 does
         stdout, stderr = p.communicate(timeout=120)
         self.assertEqual(p.returncode, 0, stderr)
