@@ -4,6 +4,9 @@
 
 #include "lgp/random.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace strider::lgp {
 
 namespace {
@@ -72,6 +75,14 @@ double Rng::uniform01() {
 
 bool Rng::bernoulli(double p) {
     return uniform01() < p;
+}
+
+double Rng::normal() {
+    // u1 in (0, 1], so that the logarithm is finite; both words are drawn first, in
+    // this order, whatever their values (no rejection: a fixed number of draws).
+    const double u1 = 1.0 - uniform01();
+    const double u2 = uniform01();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 } // namespace strider::lgp

@@ -30,6 +30,12 @@ public:
     double uniform01();
     // True with probability p (p ≤ 0 never, p ≥ 1 always).
     bool bernoulli(double p);
+    // Standard normal (mean 0, variance 1) by Box–Muller: always exactly two words of
+    // the stream, u1 = 1 − uniform01() then u2 = uniform01(), and the value
+    // √(−2 ln u1) · cos(2π u2); the sine partner is not kept, so the four words stay
+    // the whole state. The stream is the same everywhere; the value goes through
+    // std::log and std::cos, whose last bit may differ between C libraries.
+    double normal();
 
     // The whole state, for checkpoints; set_state(state()) continues the same stream.
     const State& state() const { return s_; }

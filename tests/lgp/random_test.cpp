@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <set>
 
 namespace strider::lgp {
@@ -107,6 +109,38 @@ TEST(Rng, BernoulliHonoursItsProbability) {
     EXPECT_NEAR(hits / 100'000.0, 0.2, 0.005);
     EXPECT_FALSE(rng.bernoulli(0.0));
     EXPECT_TRUE(rng.bernoulli(1.0));
+}
+
+TEST(Rng, NormalDrawsTwoWordsAndIsBoxMullerOfThem) {
+    Rng rng(17);
+    for (int k = 0; k < 100; ++k) {
+        Rng replay = rng;
+        const double u1 = 1.0 - replay.uniform01();
+        const double u2 = replay.uniform01();
+        const double expected =
+            std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+        ASSERT_EQ(rng.normal(), expected);
+        ASSERT_EQ(rng.state(), replay.state());
+    }
+}
+
+TEST(Rng, NormalHasMeanZeroVarianceOneAndItsTails) {
+    Rng rng(19);
+    constexpr int draws = 200'000;
+    double sum = 0;
+    double squares = 0;
+    int beyond_two = 0;
+    for (int k = 0; k < draws; ++k) {
+        const double z = rng.normal();
+        ASSERT_TRUE(std::isfinite(z));
+        sum += z;
+        squares += z * z;
+        beyond_two += std::abs(z) > 2.0 ? 1 : 0;
+    }
+    // Fixed seed: these are one sample's values, inside bounds of about 4 standard errors.
+    EXPECT_NEAR(sum / draws, 0.0, 0.01);
+    EXPECT_NEAR(squares / draws, 1.0, 0.015);
+    EXPECT_NEAR(beyond_two / static_cast<double>(draws), 0.0455, 0.002); // P(|Z| > 2)
 }
 
 } // namespace
