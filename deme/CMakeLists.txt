@@ -4,6 +4,7 @@ add_library(strider_deme
   evaluation_cache.cpp
   evaluator.cpp
   individual.cpp
+  real_variation.cpp
   statistics.cpp
 )
 target_include_directories(strider_deme PUBLIC ${PROJECT_SOURCE_DIR})

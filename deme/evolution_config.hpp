@@ -1,12 +1,20 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// The evolutionary algorithm's settings (Tables 3–4, §3.1.4), with the paper's defaults.
+// The evolutionary algorithm's settings (Tables 3–4, §3.1.4, §3.2.4), with the paper's defaults.
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace strider::deme {
+
+// One gene of the real chromosome: the range its initial value is drawn from and that
+// mutation keeps it in (finite, lower ≤ upper).
+struct RealGene {
+    double lower = 0.0;
+    double upper = 0.0;
+};
 
 struct EvolutionConfig {
     int population_size = 128;          // population.size: P (per deme)
@@ -18,6 +26,13 @@ struct EvolutionConfig {
     std::int64_t tournaments = 25000;   // run.tournaments: selection steps of the run
     bool cache = true;                  // evolution.cache: reuse results of equal effective code
     std::size_t cache_capacity = 65536; // evolution.cache_capacity: entries kept
+
+    // The real chromosome (EvoDyn mode, §3.2.3): one range per gene, so its length is
+    // real_genes.size(); empty (ODE mode) means no real chromosome and no draws for it.
+    // Set by the mode, not by a key: the ranges belong to the robot's joints.
+    std::vector<RealGene> real_genes;
+    double real_mutation = 0.012;     // evolution.real_mutation: per-gene rate (≈ 1/84)
+    double real_mutation_sigma = 0.1; // evolution.real_mutation_sigma: σ, share of a range
 };
 
 } // namespace strider::deme

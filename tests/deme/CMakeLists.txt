@@ -2,6 +2,7 @@ add_executable(deme_test
   deme_test.cpp
   evaluation_cache_test.cpp
   individual_test.cpp
+  real_variation_test.cpp
   statistics_test.cpp
 )
 target_link_libraries(deme_test PRIVATE strider_deme GTest::gtest_main)
