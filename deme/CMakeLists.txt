@@ -1,6 +1,7 @@
 # strider_deme: one deme's evolutionary algorithm (population, tournament, cache, state).
 add_library(strider_deme
   deme.cpp
+  deme_core.cpp
   evaluation_cache.cpp
   evaluator.cpp
   individual.cpp

@@ -18,7 +18,7 @@
 // range); whether the contents make sense is the reader's (deme::individual_problem).
 
 #include "control/episode.hpp"
-#include "deme/deme.hpp"
+#include "deme/deme_core.hpp"
 #include "deme/individual.hpp"
 #include "deme/statistics.hpp"
 #include "lgp/instruction.hpp"

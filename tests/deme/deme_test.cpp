@@ -4,15 +4,18 @@
 
 #include "deme/deme.hpp"
 
+#include "deme/deme_support.hpp"
+#include "deme/real_variation.hpp"
 #include "lgp/register_layout.hpp"
 #include "lgp/variation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
+#include <cmath>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -21,12 +24,9 @@
 namespace strider::deme {
 namespace {
 
-// Short episodes keep the suite fast; random programs mostly fall well before T anyway.
-control::EpisodeConfig short_episodes() {
-    control::EpisodeConfig config;
-    config.termination.duration_s = 2.0;
-    return config;
-}
+using test_support::CountingEvaluator;
+using test_support::evolution_hash;
+using test_support::Replay;
 
 EvolutionConfig small_config(int population_size = 12) {
     EvolutionConfig config;
@@ -35,21 +35,6 @@ EvolutionConfig small_config(int population_size = 12) {
     return config;
 }
 
-// Real episodes, counted, so that tests can see how many were simulated.
-class CountingEvaluator final : public Evaluator {
-public:
-    CountingEvaluator() : ode_(short_episodes()) {}
-    control::EpisodeResult evaluate(const lgp::Program& effective,
-                                    const std::vector<double>& reals) override {
-        ++calls;
-        return ode_.evaluate(effective, reals);
-    }
-    std::int64_t calls = 0;
-
-private:
-    OdeEvaluator ode_;
-};
-
 // A deme with its own evaluator.
 struct TestDeme {
     TestDeme(const EvolutionConfig& config, int deme_id, std::uint64_t seed)
@@ -57,54 +42,6 @@ struct TestDeme {
     CountingEvaluator evaluator;
     Deme deme;
 };
-
-class Fnv {
-public:
-    void word(std::uint64_t w) {
-        for (int b = 0; b < 8; ++b) {
-            h_ = (h_ ^ ((w >> (8 * b)) & 0xff)) * 0x100000001b3ULL;
-        }
-    }
-    void real(double x) { word(std::bit_cast<std::uint64_t>(x)); }
-    void individual(const Individual& i) {
-        word(i.id);
-        word(i.parents[0]);
-        word(i.parents[1]);
-        word(static_cast<std::uint64_t>(i.birth_tournament));
-        word(static_cast<std::uint64_t>(i.origin_deme));
-        word(i.program.size());
-        for (const lgp::Instruction& ins : i.program) {
-            word(static_cast<std::uint64_t>(ins.src1) | static_cast<std::uint64_t>(ins.src2) << 8 |
-                 static_cast<std::uint64_t>(ins.op) << 16 |
-                 static_cast<std::uint64_t>(ins.dst) << 24);
-        }
-        real(i.result.fitness);
-        word(static_cast<std::uint64_t>(i.result.steps));
-        word(static_cast<std::uint64_t>(i.result.termination));
-        word(i.result.state_hash);
-    }
-    std::uint64_t value() const { return h_; }
-
-private:
-    std::uint64_t h_ = 0xcbf29ce484222325ULL;
-};
-
-// Everything that decides a deme's future, except the counters the cache changes.
-std::uint64_t evolution_hash(const Deme& deme) {
-    const DemeState s = deme.state();
-    Fnv h;
-    for (const Individual& i : s.population) {
-        h.individual(i);
-    }
-    h.individual(s.champion);
-    for (std::uint64_t w : s.rng) {
-        h.word(w);
-    }
-    h.word(s.next_serial);
-    h.word(static_cast<std::uint64_t>(s.counters.tournaments));
-    h.word(static_cast<std::uint64_t>(s.counters.evaluations));
-    return h.value();
-}
 
 std::uint64_t run_hash(const EvolutionConfig& config, std::uint64_t seed, int tournaments) {
     TestDeme run(config, 0, seed);
@@ -123,41 +60,9 @@ std::size_t instructions_differing(const lgp::Program& a, const lgp::Program& b)
     return n;
 }
 
-// One tournament's draws replayed on a copy of the generator, as deme.cpp documents them.
-struct Replay {
-    std::array<std::size_t, 4> contestants{};
-    bool crossed = false;
-    std::array<lgp::Program, 2> children;
-    std::array<bool, 2> mutated{};
-    lgp::Rng after{0};
-};
-
-Replay replay(lgp::Rng rng, const std::vector<Individual>& population,
+Replay replay(const lgp::Rng& rng, const std::vector<Individual>& population,
               const EvolutionConfig& config) {
-    Replay r;
-    std::vector<std::size_t> index(population.size());
-    std::iota(index.begin(), index.end(), std::size_t{0});
-    for (std::size_t k = 0; k < 4; ++k) {
-        std::swap(index[k], index[k + rng.below(index.size() - k)]);
-        r.contestants[k] = index[k];
-    }
-    std::ranges::stable_sort(r.contestants, [&](std::size_t a, std::size_t b) {
-        return population[a].fitness() > population[b].fitness();
-    });
-    const lgp::Program& mother = population[r.contestants[0]].program;
-    const lgp::Program& father = population[r.contestants[1]].program;
-    r.crossed = rng.bernoulli(config.crossover);
-    if (r.crossed) {
-        std::tie(r.children[0], r.children[1]) = lgp::two_point_crossover(
-            mother, father, static_cast<std::size_t>(config.max_length), rng);
-    } else {
-        r.children = {mother, father};
-    }
-    for (std::size_t k = 0; k < 2; ++k) {
-        r.mutated[k] = lgp::mutate(r.children[k], lgp::ode_layout(), config.mutation, rng);
-    }
-    r.after = rng;
-    return r;
+    return test_support::replay(rng, population, config, lgp::ode_layout());
 }
 
 TEST(Deme, InitialPopulationHasPEvaluatedIndividualsWithSerialIdsAndNoParents) {
@@ -323,7 +228,7 @@ TEST(Deme, WithCertainCrossoverAndNoMutationChildrenAreTheParentsTwoPointCrossov
     }
 }
 
-TEST(Deme, TournamentDrawsFollowTheOrderDocumentedInDemeCpp) {
+TEST(Deme, TournamentDrawsFollowTheOrderDocumentedInDemeCoreCpp) {
     EvolutionConfig config = small_config(10);
     config.crossover = 0.5;
     config.mutation = 0.5;
@@ -633,6 +538,180 @@ TEST(Deme, ConstructorRejectsSettingsItCannotRun) {
     EXPECT_THROW(make(c), std::invalid_argument);
     EXPECT_THROW(make(small_config(8), -1), std::invalid_argument);
     EXPECT_THROW(make(small_config(8), 65536), std::invalid_argument);
+}
+
+// ---- the real chromosome (EvoDyn mode) --------------------------------------------
+
+// A steady-state deme whose individuals carry `genes` reals, evaluated by the fake
+// RealsEvaluator (no episode: these tests are about operators and draws).
+struct RealsDeme {
+    RealsDeme(EvolutionConfig config, std::size_t genes, int deme_id, std::uint64_t seed)
+        : evaluator(test_support::real_genes(genes)),
+          deme(with_genes(std::move(config), genes), lgp::ode_layout(), deme_id, seed, evaluator) {}
+    static EvolutionConfig with_genes(EvolutionConfig config, std::size_t genes) {
+        config.real_genes = test_support::real_genes(genes);
+        return config;
+    }
+    test_support::RealsEvaluator evaluator;
+    Deme deme;
+};
+
+TEST(Deme, EachInitialIndividualDrawsItsRealsInTheirRangesRightAfterItsProgram) {
+    RealsDeme run(small_config(10), 84, 0, 30);
+    lgp::Rng replay = run.deme.rng();
+    run.deme.initialise();
+    const std::vector<RealGene>& genes = run.deme.config().real_genes;
+    for (const Individual& i : run.deme.population()) {
+        EXPECT_EQ(i.program, lgp::random_program(lgp::ode_layout(), 48, replay));
+        EXPECT_EQ(i.reals, random_reals(genes, replay));
+        ASSERT_EQ(i.reals.size(), 84u);
+        for (std::size_t g = 0; g < genes.size(); ++g) {
+            EXPECT_GE(i.reals[g], genes[g].lower);
+            EXPECT_LE(i.reals[g], genes[g].upper);
+        }
+    }
+    EXPECT_EQ(run.deme.rng().state(), replay.state());
+    EXPECT_EQ(run.evaluator.calls, 10);
+}
+
+TEST(Deme, TournamentDrawsWithRealsFollowTheOrderDocumentedInDemeCoreCpp) {
+    EvolutionConfig config = small_config(10);
+    config.crossover = 0.5;
+    config.mutation = 0.5;
+    config.real_mutation = 0.1;
+    RealsDeme run(config, 84, 1, 31);
+    run.deme.initialise();
+    int crossed = 0;
+    for (int t = 0; t < 40; ++t) {
+        const Replay expected = test_support::replay(run.deme.rng(), run.deme.population(),
+                                                     run.deme.config(), lgp::ode_layout());
+        const TournamentOutcome out = run.deme.tournament();
+        EXPECT_EQ(out.contestants, expected.contestants);
+        EXPECT_EQ(out.crossed, expected.crossed);
+        for (std::size_t k = 0; k < 2; ++k) {
+            EXPECT_EQ(out.offspring[k].program, expected.children[k]);
+            EXPECT_EQ(out.offspring[k].reals, expected.reals[k]);
+        }
+        ASSERT_EQ(run.deme.rng().state(), expected.after.state());
+        crossed += out.crossed ? 1 : 0;
+    }
+    EXPECT_GT(crossed, 0);
+    EXPECT_LT(crossed, 40);
+}
+
+TEST(Deme, CrossoverCutsBothParentsRealsAtOnePointAndCopiesKeepThem) {
+    EvolutionConfig config = small_config(8);
+    config.mutation = 0.0;
+    config.real_mutation = 0.0;
+    for (const double p_c : {0.0, 1.0}) {
+        config.crossover = p_c;
+        RealsDeme run(config, 12, 0, 32);
+        run.deme.initialise();
+        for (int t = 0; t < 20; ++t) {
+            const std::vector<Individual> before = run.deme.population();
+            const TournamentOutcome out = run.deme.tournament();
+            ASSERT_EQ(out.crossed, p_c == 1.0);
+            const std::vector<double>& mother = before[out.contestants[0]].reals;
+            const std::vector<double>& father = before[out.contestants[1]].reals;
+            const std::vector<double>& first = out.offspring[0].reals;
+            const std::vector<double>& second = out.offspring[1].reals;
+            ASSERT_EQ(first.size(), 12u);
+            ASSERT_EQ(second.size(), 12u);
+            if (!out.crossed) {
+                EXPECT_EQ(first, mother);
+                EXPECT_EQ(second, father);
+                continue;
+            }
+            // Some cut c in 1 … 11 makes child 0 mother | father and child 1 father | mother.
+            bool found = false;
+            for (std::size_t c = 1; c < 12 && !found; ++c) {
+                bool fits = true;
+                for (std::size_t g = 0; g < 12; ++g) {
+                    fits = fits && first[g] == (g < c ? mother[g] : father[g]) &&
+                           second[g] == (g < c ? father[g] : mother[g]);
+                }
+                found = fits;
+            }
+            EXPECT_TRUE(found) << "tournament " << t;
+        }
+    }
+}
+
+TEST(Deme, SelectionOnTheRealsImprovesTheChampion) {
+    EvolutionConfig config = small_config(16);
+    config.real_mutation = 0.1;
+    RealsDeme run(config, 20, 0, 33);
+    run.deme.initialise();
+    const double first = run.deme.champion().fitness();
+    for (int t = 0; t < 300; ++t) {
+        run.deme.tournament();
+    }
+    // The fake fitness is 100 minus the reals' distance to their targets, up to ~0.1.
+    EXPECT_GT(run.deme.champion().fitness(), first + 1.0);
+}
+
+TEST(Deme, CacheWithRealsChangesNoResultAndKeysOnThem) {
+    EvolutionConfig config = small_config(10);
+    config.crossover = 0.2;
+    config.mutation = 0.2;
+    config.real_mutation = 0.02;
+    EvolutionConfig uncached = config;
+    uncached.cache = false;
+    RealsDeme on(config, 6, 0, 34);
+    RealsDeme off(uncached, 6, 0, 34);
+    on.deme.initialise();
+    off.deme.initialise();
+    for (int t = 0; t < 60; ++t) {
+        on.deme.tournament();
+        off.deme.tournament();
+    }
+    EXPECT_EQ(evolution_hash(on.deme), evolution_hash(off.deme));
+    EXPECT_GT(on.deme.counters().cache_hits, 0);
+    EXPECT_EQ(on.deme.counters().simulated, on.evaluator.calls);
+    EXPECT_EQ(off.evaluator.calls, off.deme.counters().evaluations);
+}
+
+TEST(Deme, RefusesAnArrivalOrAStateWhoseRealsAreNotOnePerGene) {
+    RealsDeme run(small_config(8), 5, 0, 35);
+    run.deme.initialise();
+    Individual arrival = run.deme.population()[0];
+    arrival.id = (std::uint64_t{7} << 48) | 1;
+    arrival.reals.pop_back();
+    const std::uint64_t resident = run.deme.population()[3].id;
+    EXPECT_THROW(run.deme.replace(3, arrival), std::invalid_argument);
+    EXPECT_EQ(run.deme.population()[3].id, resident);
+    EXPECT_EQ(run.deme.counters().migrants_in, 0);
+
+    DemeState state = run.deme.state();
+    state.population[2].reals.push_back(0.0);
+    RealsDeme other(small_config(8), 5, 0, 35);
+    EXPECT_THROW(other.deme.restore(state), std::invalid_argument);
+    // ODE mode's empty chromosome is the same rule with no genes.
+    TestDeme ode(small_config(8), 0, 35);
+    EXPECT_THROW(ode.deme.restore(run.deme.state()), std::invalid_argument);
+}
+
+TEST(Deme, ConstructorRejectsRealGenesAndRatesItCannotRun) {
+    test_support::RealsEvaluator evaluator(test_support::real_genes(3));
+    const auto make = [&](const EvolutionConfig& config) {
+        Deme deme(config, lgp::ode_layout(), 0, 1, evaluator);
+    };
+    EvolutionConfig c = small_config(8);
+    c.real_genes = test_support::real_genes(3);
+    EXPECT_NO_THROW(make(c));
+    c.real_genes[1] = {2.0, 1.0};
+    EXPECT_THROW(make(c), std::invalid_argument);
+    c.real_genes[1] = {0.0, std::nan("")};
+    EXPECT_THROW(make(c), std::invalid_argument);
+    c.real_genes[1] = {1.0, 1.0}; // a single point is a fixed gene
+    EXPECT_NO_THROW(make(c));
+    c.real_mutation = 1.5;
+    EXPECT_THROW(make(c), std::invalid_argument);
+    c.real_mutation = 0.5;
+    c.real_mutation_sigma = -0.1;
+    EXPECT_THROW(make(c), std::invalid_argument);
+    c.real_mutation_sigma = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(make(c), std::invalid_argument);
 }
 
 } // namespace
