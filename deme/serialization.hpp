@@ -109,7 +109,8 @@ BOOST_CLASS_TRACKING(strider::lgp::Instruction, boost::serialization::track_neve
 BOOST_CLASS_VERSION(strider::control::EpisodeResult, 0)
 // 1: arrived_ancestors.
 BOOST_CLASS_VERSION(strider::deme::Individual, 1)
-BOOST_CLASS_VERSION(strider::deme::Counters, 0)
+// 1: generations.
+BOOST_CLASS_VERSION(strider::deme::Counters, 1)
 BOOST_CLASS_VERSION(strider::deme::DemeState, 0)
 
 namespace boost::serialization {
@@ -154,9 +155,13 @@ void serialize(Archive& ar, strider::deme::Individual& in, const unsigned int ve
 }
 
 template <class Archive>
-void serialize(Archive& ar, strider::deme::Counters& c, const unsigned int /*version*/) {
+void serialize(Archive& ar, strider::deme::Counters& c, const unsigned int version) {
     ar& c.tournaments& c.evaluations& c.simulated& c.cache_hits& c.simulated_steps& c
         .terminations& c.migrants_in& c.migrants_out;
+    // Version 0 was written by steady-state demes only: no generation was done.
+    if (version >= 1) {
+        ar& c.generations;
+    }
 }
 
 // The generator's state is a std::array (boost/serialization/array.hpp).

@@ -17,6 +17,7 @@ StatsRecord make_stats(std::span<const Individual> population,
     assert(effective_lengths.size() == population.size());
     StatsRecord s;
     s.tournament = counters.tournaments;
+    s.generation = counters.generations;
     s.evaluations = counters.evaluations;
     s.simulated = counters.simulated;
     s.cache_hits = counters.cache_hits;

@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// One statistics record of a deme, taken every S tournaments (a row of /demes/<k>/stats).
+// One statistics record of a deme, taken every S tournaments or generations (a row of
+// /demes/<k>/stats).
 
 #include "deme/individual.hpp"
 #include "sim/termination.hpp"
@@ -22,10 +23,12 @@ struct Counters {
     std::array<std::int64_t, sim::termination_count> terminations{}; // by reason, all evaluations
     std::int64_t migrants_in = 0;
     std::int64_t migrants_out = 0;
+    std::int64_t generations = 0; // generations done (generational replacement, §3.2.4; else 0)
 };
 
 struct StatsRecord {
     std::int64_t tournament = 0; // tournaments done when taken
+    std::int64_t generation = 0; // generations done when taken (0 in steady state)
     std::int64_t evaluations = 0;
     std::int64_t simulated = 0;
     std::int64_t cache_hits = 0;

@@ -31,7 +31,7 @@ constexpr std::string_view format_name = "strider-run";
 constexpr std::int64_t max_demes = 65536;
 
 // Every member of these is a column (or checkpoint field): a new member needs one.
-static_assert(sizeof(deme::StatsRecord) == 21 * sizeof(std::int64_t),
+static_assert(sizeof(deme::StatsRecord) == 22 * sizeof(std::int64_t),
               "a new StatsRecord member needs a column in /demes/<k>/stats");
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
 static_assert(sizeof(control::EpisodeResult) == 64,
@@ -139,11 +139,16 @@ std::string out_of_order(const MigrationRecord& m, std::int64_t last) {
 // ---------------------------------------------------------------------------------
 // Row types of the tables: what the file stores, field by field.
 
-hdf5::CompoundType stats_type() {
+// The stats row of schema `schema`: version 1 had no generation column (its rows
+// read with generation 0: every run then was steady state).
+hdf5::CompoundType stats_type(int schema = run_file_schema_version) {
     using deme::StatsRecord;
     hdf5::CompoundType t(sizeof(StatsRecord));
-    t.field<std::int64_t>("tournament", offsetof(StatsRecord, tournament))
-        .field<std::int64_t>("evaluations", offsetof(StatsRecord, evaluations))
+    t.field<std::int64_t>("tournament", offsetof(StatsRecord, tournament));
+    if (schema >= 2) {
+        t.field<std::int64_t>("generation", offsetof(StatsRecord, generation));
+    }
+    t.field<std::int64_t>("evaluations", offsetof(StatsRecord, evaluations))
         .field<std::int64_t>("simulated", offsetof(StatsRecord, simulated))
         .field<std::int64_t>("cache_hits", offsetof(StatsRecord, cache_hits))
         .field<std::int64_t>("simulated_steps", offsetof(StatsRecord, simulated_steps))
@@ -642,6 +647,9 @@ RunFile RunFile::resume(const fs::path& path) {
         contents.champion = ChampionRecord{};
     }
     contents.status = RunStatus::running;
+    // The next flush writes the file anew, in this Strider's schema (older rows read
+    // with the defaults of the columns they lacked).
+    contents.schema_version = run_file_schema_version;
     remove_stale_temporaries(path);
     RunFile file(path, std::move(contents));
     file.flush();
@@ -808,7 +816,7 @@ RunContents read_run_file(const fs::path& path) {
     c.late_migrants.resize(static_cast<std::size_t>(demes));
     c.rejected_messages.resize(static_cast<std::size_t>(demes));
     const hdf5::Group demes_group = root.open_group("demes");
-    const hdf5::CompoundType stats = stats_type();
+    const hdf5::CompoundType stats = stats_type(c.schema_version);
     for (int k = 0; k < static_cast<int>(demes); ++k) {
         const hdf5::Group group = demes_group.open_group(std::to_string(k));
         const auto i = static_cast<std::size_t>(k);

@@ -27,7 +27,7 @@
 
 namespace strider::io {
 
-inline constexpr int run_file_schema_version = 1;
+inline constexpr int run_file_schema_version = 2;
 
 struct RunMetadata {
     std::string strider_version;

@@ -88,10 +88,12 @@ TEST(Statistics, CountersAndWallTimeAreCopiedAndBlowUpsAreTheirTerminations) {
     c.terminations = {11, 22, 33, 44, 55};
     c.migrants_in = 6;
     c.migrants_out = 7;
+    c.generations = 195;
     const std::vector<Individual> population = {individual(1.0, 1)};
     const std::vector<std::size_t> effective = {1};
     const StatsRecord s = make_stats(population, effective, c, 12.5);
     EXPECT_EQ(s.tournament, 25000);
+    EXPECT_EQ(s.generation, 195);
     EXPECT_EQ(s.evaluations, 50128);
     EXPECT_EQ(s.simulated, 40000);
     EXPECT_EQ(s.cache_hits, 10128);

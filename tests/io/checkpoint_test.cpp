@@ -12,6 +12,7 @@
 #include "record_text.hpp"
 #include "support/temp_dir.hpp"
 
+#include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
 
 #include <gtest/gtest.h>
@@ -80,7 +81,7 @@ Checkpoint sample() {
     lgp::Rng rng(42, 3);
     rng();
     s.rng = rng.state();
-    s.counters = {1234, 2470, 2000, 470, 8000000, {1500, 700, 200, 60, 10}, 12, 9};
+    s.counters = {1234, 2470, 2000, 470, 8000000, {1500, 700, 200, 60, 10}, 12, 9, 617};
     s.next_serial = 2475;
     s.champion = individual(4);
     return c;
@@ -183,6 +184,28 @@ TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
     a.set_state(written.state.rng);
     b.set_state(read.state.rng);
     EXPECT_EQ(a(), b());
+}
+
+TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerations) {
+    // Counters {7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3} as Strider wrote them before
+    // generational replacement (class version 0, without `generations`).
+    const std::string hex = "160000000000000073657269616c697a6174696f6e3a3a617263686976651200"
+                            "04080408010000000000000000070000000000000015000000000000000f0000"
+                            "00000000000600000000000000a00f0000000000000000000000050000000000"
+                            "0000010000000000000002000000000000000300000000000000040000000000"
+                            "0000050000000000000002000000000000000300000000000000";
+    std::string bytes;
+    for (std::size_t k = 0; k < hex.size(); k += 2) {
+        bytes.push_back(static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16)));
+    }
+    std::istringstream stream(bytes, std::ios::binary);
+    deme::Counters c;
+    {
+        boost::archive::binary_iarchive archive(stream);
+        archive >> c;
+    }
+    deme::Counters expected{7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3, 0};
+    EXPECT_EQ(text(c), text(expected));
 }
 
 TEST_F(CheckpointTest, PathIsBesideTheRunFileAndNamesDemeAndTournament) {
@@ -398,6 +421,7 @@ TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
          },
          "the generator state is all zero"},
         {[](Checkpoint& c) { c.state.counters.cache_hits = -1; }, "a counter is negative"},
+        {[](Checkpoint& c) { c.state.counters.generations = -1; }, "a counter is negative"},
         {[](Checkpoint& c) { c.header.tournament = 7; },
          "the header says tournament 7, the deme's counters 1234"},
     };

@@ -57,14 +57,15 @@ inline std::string text(const deme::Individual& in) {
 }
 
 inline std::string text(const deme::StatsRecord& r) {
-    std::string out =
-        "t=" + std::to_string(r.tournament) + " evaluations=" + std::to_string(r.evaluations) +
-        " simulated=" + std::to_string(r.simulated) +
-        " cache_hits=" + std::to_string(r.cache_hits) +
-        " steps=" + std::to_string(r.simulated_steps) + " wall=" + hex(r.wall_seconds) +
-        " best=" + hex(r.best) + " mean=" + hex(r.mean) + " median=" + hex(r.median) +
-        " std=" + hex(r.std) + " worst=" + hex(r.worst) + " length=" + hex(r.mean_length) +
-        " effective=" + hex(r.mean_effective_length) + " terminations=";
+    std::string out = "t=" + std::to_string(r.tournament) + " g=" + std::to_string(r.generation) +
+                      " evaluations=" + std::to_string(r.evaluations) +
+                      " simulated=" + std::to_string(r.simulated) +
+                      " cache_hits=" + std::to_string(r.cache_hits) +
+                      " steps=" + std::to_string(r.simulated_steps) +
+                      " wall=" + hex(r.wall_seconds) + " best=" + hex(r.best) +
+                      " mean=" + hex(r.mean) + " median=" + hex(r.median) + " std=" + hex(r.std) +
+                      " worst=" + hex(r.worst) + " length=" + hex(r.mean_length) +
+                      " effective=" + hex(r.mean_effective_length) + " terminations=";
     for (const std::int64_t n : r.terminations) {
         out += std::to_string(n) + ",";
     }
@@ -74,6 +75,7 @@ inline std::string text(const deme::StatsRecord& r) {
 
 inline std::string text(const deme::Counters& c) {
     std::string out = "tournaments=" + std::to_string(c.tournaments) +
+                      " generations=" + std::to_string(c.generations) +
                       " evaluations=" + std::to_string(c.evaluations) +
                       " simulated=" + std::to_string(c.simulated) +
                       " cache_hits=" + std::to_string(c.cache_hits) +

@@ -67,6 +67,7 @@ deme::StatsRecord stats_record(int k, std::int64_t t) {
     deme::StatsRecord r;
     const double base = k + 0.125 * static_cast<double>(t);
     r.tournament = t;
+    r.generation = t / 5;
     r.evaluations = 128 + 2 * t;
     r.simulated = 100 + t;
     r.cache_hits = 28 + t;
@@ -168,7 +169,7 @@ import sys
 import h5py
 import numpy as np
 
-STATS = ["tournament", "evaluations", "simulated", "cache_hits", "simulated_steps",
+STATS = ["tournament", "generation", "evaluations", "simulated", "cache_hits", "simulated_steps",
          "wall_seconds", "best", "mean", "median", "std", "worst", "mean_length",
          "mean_effective_length", "terminations_time_limit", "terminations_fall",
          "terminations_energy", "terminations_early_stop", "terminations_blow_up",
@@ -202,7 +203,7 @@ def table(ds, fields):
 with h5py.File(sys.argv[1], "r") as f:
     a = f.attrs
     assert a["format"] == "strider-run"
-    assert a["schema_version"] == 1 and a["schema_version"].dtype == np.int64
+    assert a["schema_version"] == 2 and a["schema_version"].dtype == np.int64
     assert a["strider_version"] == "0.1.0"
     assert a["git_hash"] == "0123456789abcdef0123456789abcdef01234567"
     assert a["created"] == "2026-03-01T12:34:56Z"
@@ -224,6 +225,7 @@ with h5py.File(sys.argv[1], "r") as f:
         t = np.array(ts)
         base = k + 0.125 * t
         assert np.array_equal(s["tournament"], t), s["tournament"]
+        assert np.array_equal(s["generation"], t // 5) and s["generation"].dtype == np.int64
         assert s["tournament"].dtype == np.int64 and s["best"].dtype == np.float64
         assert np.array_equal(s["evaluations"], 128 + 2 * t)
         assert np.array_equal(s["simulated"], 100 + t)
@@ -728,13 +730,52 @@ TEST_F(RunFileTest, NewerSchemaVersionIsRefused) {
     expect_python(R"(
 import sys, h5py, numpy as np
 with h5py.File(sys.argv[1], "r+") as f:
-    f.attrs["schema_version"] = np.int64(2)
+    f.attrs["schema_version"] = np.int64(3)
 print("ok")
 )",
                   {path_.string()});
     EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
               "cannot read " + path_.string() +
-                  ": schema version 2 is newer than this Strider reads (1); use a newer Strider");
+                  ": schema version 3 is newer than this Strider reads (2); use a newer Strider");
+}
+
+TEST_F(RunFileTest, SchemaOneFileReadsWithGenerationZeroAndResumesAsSchemaTwo) {
+    {
+        RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+        fill(file);
+        file.set_status(RunStatus::interrupted);
+        file.flush();
+    }
+    // What Strider wrote before generational replacement: no generation column.
+    expect_python(R"(
+import sys, h5py, numpy as np
+import numpy.lib.recfunctions as rf
+with h5py.File(sys.argv[1], "r+") as f:
+    f.attrs["schema_version"] = np.int64(1)
+    for k in range(2):
+        rows = rf.drop_fields(f["demes/%d/stats" % k][()], "generation", usemask=False)
+        del f["demes/%d/stats" % k]
+        f.create_dataset("demes/%d/stats" % k, data=rows, maxshape=(None,), chunks=True)
+print("ok")
+)",
+                  {path_.string()});
+    const RunContents old = read_run_file(path_);
+    EXPECT_EQ(old.schema_version, 1);
+    std::vector<deme::StatsRecord> expected{stats_record(0, 0), stats_record(0, 10),
+                                            stats_record(0, 20)};
+    for (deme::StatsRecord& r : expected) {
+        r.generation = 0;
+    }
+    EXPECT_EQ(text(old.stats[0]), text(expected));
+
+    RunFile resumed = RunFile::resume(path_);
+    EXPECT_EQ(resumed.contents().schema_version, 2);
+    resumed.append_stats(1, stats_record(1, 10));
+    resumed.flush();
+    const RunContents again = read_run_file(path_);
+    EXPECT_EQ(again.schema_version, 2);
+    EXPECT_EQ(again.stats[1].back().generation, 2); // the new row's, 10 / 5
+    EXPECT_EQ(again.stats[1].front().generation, 0);
 }
 
 TEST_F(RunFileTest, FileMissingAFieldIsRefusedNamingIt) {
@@ -748,7 +789,7 @@ print("ok")
 )",
                   {path_.string()});
     EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
-              "cannot read " + path_.string() + ": /demes/0/stats: no field 'evaluations'");
+              "cannot read " + path_.string() + ": /demes/0/stats: no field 'generation'");
 }
 
 TEST_F(RunFileTest, NonFiniteNumbersAreRefusedAndNotStored) {
