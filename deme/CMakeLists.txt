@@ -1,9 +1,11 @@
-# strider_deme: one deme's evolutionary algorithm (population, tournament, cache, state).
+# strider_deme: one deme's evolutionary algorithm (population, steady-state and generational
+# replacement, real chromosome, cache, state).
 add_library(strider_deme
   deme.cpp
   deme_core.cpp
   evaluation_cache.cpp
   evaluator.cpp
+  generational_deme.cpp
   individual.cpp
   real_variation.cpp
   statistics.cpp

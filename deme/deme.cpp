@@ -5,6 +5,7 @@
 
 #include "deme/deme.hpp"
 
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -12,7 +13,14 @@ namespace strider::deme {
 
 Deme::Deme(const EvolutionConfig& config, const lgp::RegisterLayout& layout, int deme_id,
            std::uint64_t seed, Evaluator& evaluator)
-    : DemeCore(config, layout, deme_id, seed, evaluator) {}
+    : DemeCore(config, layout, deme_id, seed, evaluator) {
+    // A generational config run by tournaments would be another EA than it says.
+    if (config.replacement != ReplacementScheme::steady_state) {
+        throw std::invalid_argument("evolution.replacement_scheme = \"generational\": that is "
+                                    "GenerationalDeme's; the steady-state Deme needs "
+                                    "\"steady_state\"");
+    }
+}
 
 TournamentOutcome Deme::tournament() {
     Brood brood = breed();

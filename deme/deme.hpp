@@ -27,8 +27,9 @@ struct TournamentOutcome {
 class Deme final : public DemeCore {
 public:
     // The deme's generator is Rng(seed, deme_id): one stream per deme. Throws
-    // std::invalid_argument for a config DemeCore refuses (deme_core.hpp) or a deme id
-    // outside 0 … 65535.
+    // std::invalid_argument for a config DemeCore refuses (deme_core.hpp), one whose
+    // replacement scheme is generational (GenerationalDeme's), or a deme id outside
+    // 0 … 65535.
     Deme(const EvolutionConfig& config, const lgp::RegisterLayout& layout, int deme_id,
          std::uint64_t seed, Evaluator& evaluator);
 

@@ -16,14 +16,25 @@ struct RealGene {
     double upper = 0.0;
 };
 
+// How offspring enter the population.
+enum class ReplacementScheme {
+    steady_state, // §3.1.4: a tournament's two children replace its two worst (Deme)
+    generational, // §3.2.4: P − E children replace all but the E best (GenerationalDeme)
+};
+
 struct EvolutionConfig {
-    int population_size = 128;          // population.size: P (per deme)
-    int initial_length = 128;           // population.initial_length: ⟨L_i⟩
-    int max_length = 512;               // population.max_length: bound of two-point crossover
-    double crossover = 0.8;             // evolution.crossover: p_c
-    double mutation = 0.2;              // evolution.mutation: r_mut, per offspring
-    int tournament_size = 4;            // evolution.tournament_size (the paper: 4)
-    std::int64_t tournaments = 25000;   // run.tournaments: selection steps of the run
+    int population_size = 128;        // population.size: P (per deme)
+    int initial_length = 128;         // population.initial_length: ⟨L_i⟩
+    int max_length = 512;             // population.max_length: bound of two-point crossover
+    double crossover = 0.8;           // evolution.crossover: p_c
+    double mutation = 0.2;            // evolution.mutation: r_mut, per offspring
+    int tournament_size = 4;          // evolution.tournament_size (the paper: 4)
+    std::int64_t tournaments = 25000; // run.tournaments: selection steps of the run
+    ReplacementScheme replacement = ReplacementScheme::steady_state; // evolution.replacement_scheme
+    // evolution.elitism: E, the best individuals a generation copies unchanged into the
+    // next (generational only; the paper does not say whether it kept any).
+    int elitism = 1;
+    std::int64_t generations = 400;     // run.generations: generations of a generational run
     bool cache = true;                  // evolution.cache: reuse results of equal effective code
     std::size_t cache_capacity = 65536; // evolution.cache_capacity: entries kept
 

@@ -15,7 +15,7 @@ namespace strider::deme {
 
 // Counters a deme keeps over its whole run.
 struct Counters {
-    std::int64_t tournaments = 0;     // tournaments done
+    std::int64_t tournaments = 0;     // tournaments done (generational: ⌈(P − E)/2⌉ each)
     std::int64_t evaluations = 0;     // episodes asked for (cache hits included)
     std::int64_t simulated = 0;       // episodes actually simulated
     std::int64_t cache_hits = 0;      // episodes answered by the cache

@@ -56,7 +56,7 @@ std::unique_ptr<ReplacementPolicy> make_replacement_policy(std::string_view name
     throw detail::unknown_name("replacement policy", name, replacement_policy_names);
 }
 
-void receive(deme::Deme& deme, const std::vector<deme::Individual>& arrivals,
+void receive(deme::DemeCore& deme, const std::vector<deme::Individual>& arrivals,
              const ReplacementPolicy& policy) {
     // All places are chosen against the population as it stands before any arrival,
     // so that an arrival is never itself replaced by the next one.

@@ -4,7 +4,7 @@
 // Which residents the arrivals replace: the island model's replacement policy, and
 // receive(), the one place where arrivals enter a deme.
 
-#include "deme/deme.hpp"
+#include "deme/deme_core.hpp"
 #include "deme/individual.hpp"
 #include "lgp/random.hpp"
 
@@ -88,9 +88,10 @@ std::unique_ptr<ReplacementPolicy> make_replacement_policy(std::string_view name
 // Puts the arrivals (already evaluated) into `deme`: the policy chooses the places
 // with the deme's own generator, then arrival k replaces the k-th place chosen (with
 // "worst", the first arrival takes the least fit resident's place) through
-// Deme::replace, which counts it in migrants_in. Throws std::invalid_argument, before
+// DemeCore::replace, which counts it in migrants_in; a steady-state or a generational
+// deme alike (the latter between generations). Throws std::invalid_argument, before
 // changing anything, when there are more arrivals than residents.
-void receive(deme::Deme& deme, const std::vector<deme::Individual>& arrivals,
+void receive(deme::DemeCore& deme, const std::vector<deme::Individual>& arrivals,
              const ReplacementPolicy& policy);
 
 } // namespace strider::migration

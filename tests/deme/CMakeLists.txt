@@ -1,6 +1,7 @@
 add_executable(deme_test
   deme_test.cpp
   evaluation_cache_test.cpp
+  generational_deme_test.cpp
   individual_test.cpp
   real_variation_test.cpp
   statistics_test.cpp

@@ -139,6 +139,7 @@ inline std::uint64_t evolution_hash(const DemeCore& deme) {
     h.word(s.next_serial);
     h.word(static_cast<std::uint64_t>(s.counters.tournaments));
     h.word(static_cast<std::uint64_t>(s.counters.evaluations));
+    h.word(static_cast<std::uint64_t>(s.counters.generations));
     return h.value();
 }
 
