@@ -360,6 +360,15 @@ void resolve(Config& config) {
     } catch (const sim::SettingError& e) {
         throw ConfigError(std::string("config: ") + e.what());
     }
+    const deme::EvolutionConfig& evolution = config.evolution;
+    // A generation must breed at least one child (checked whatever the scheme, so that
+    // a stored config never holds an elite it could not keep).
+    if (evolution.elitism >= evolution.population_size) {
+        throw ConfigError(
+            "config: evolution.elitism = " + std::to_string(evolution.elitism) +
+            ": must be below population.size = " + std::to_string(evolution.population_size) +
+            " (E best are kept, P − E children are made each generation)");
+    }
     const MigrationConfig& migration = config.migration;
     if (migration.migrants > config.evolution.population_size) {
         throw ConfigError("config: migration.migrants = " + std::to_string(migration.migrants) +

@@ -329,8 +329,13 @@ std::vector<ConfigKey> make_keys() {
         "run.seed", 0, INT64_MAX, "seed of the run; deme k draws from the stream (seed, k)",
         [](auto& c) -> auto& { return c.run.seed; }));
     keys.push_back(integer(
-        "run.tournaments", 1, 1000000000, "selection steps (tournaments) per deme (§4.1: 25,000)",
+        "run.tournaments", 1, 1000000000,
+        "selection steps (tournaments) per deme of a steady-state run (§4.1: 25,000)",
         [](auto& c) -> auto& { return c.evolution.tournaments; }));
+    keys.push_back(integer(
+        "run.generations", 1, 1000000000,
+        "generations per deme of a generational run (§3.2.4); each evaluates P − E children",
+        [](auto& c) -> auto& { return c.evolution.generations; }));
     keys.push_back(choice<std::string>(
         "run.mode", {{"ode", "ode"}},
         "\"ode\": the 26-DOF humanoid driven by motor directions (§3.1)",
@@ -358,7 +363,14 @@ std::vector<ConfigKey> make_keys() {
         "population.max_length", 1, 65535, "longest program crossover may make, instructions",
         [](auto& c) -> auto& { return c.evolution.max_length; }));
 
-    // [evolution]: the steady-state tournament EA of §3.1.4.
+    // [evolution]: the tournament EAs of §3.1.4 (steady state) and §3.2.4 (generational).
+    keys.push_back(choice<deme::ReplacementScheme>(
+        "evolution.replacement_scheme",
+        {{"steady_state", deme::ReplacementScheme::steady_state},
+         {"generational", deme::ReplacementScheme::generational}},
+        "\"steady_state\" (§3.1.4: a tournament's two children replace its two worst) or "
+        "\"generational\" (§3.2.4: each generation's P − E children replace all but the elite)",
+        [](auto& c) -> auto& { return c.evolution.replacement; }));
     keys.push_back(number(
         "evolution.crossover", closed(0.0, 1.0),
         "p_c, crossover probability (Table 4: 0.0, 0.2, 0.8, 1.0)",
@@ -370,6 +382,20 @@ std::vector<ConfigKey> make_keys() {
     keys.push_back(integer(
         "evolution.tournament_size", 4, 4, "individuals per tournament (§3.1.4: four)",
         [](auto& c) -> auto& { return c.evolution.tournament_size; }));
+    keys.push_back(integer(
+        "evolution.elitism", 0, 999999,
+        "E, the best individuals a generation copies unchanged into the next (generational "
+        "only; below P; the paper does not say whether it kept any)",
+        [](auto& c) -> auto& { return c.evolution.elitism; }));
+    keys.push_back(number(
+        "evolution.real_mutation", closed(0.0, 1.0),
+        "p_real, probability that each gene of the real chromosome (EvoDyn) gets Gaussian "
+        "noise; ≈ 1/84 hits about one gene per offspring",
+        [](auto& c) -> auto& { return c.evolution.real_mutation; }));
+    keys.push_back(number(
+        "evolution.real_mutation_sigma", closed(0.0, 100.0),
+        "σ of that noise as a share of the gene's range; the result is clamped to the range",
+        [](auto& c) -> auto& { return c.evolution.real_mutation_sigma; }));
     keys.push_back(boolean(
         "evolution.cache", "reuse the episode of an equal effective program (saves time only)",
         [](auto& c) -> auto& { return c.evolution.cache; }));

@@ -106,6 +106,58 @@ function = "eq8"
     EXPECT_EQ(c.episode.control.max_torque, control::ControlConfig{}.max_torque);
 }
 
+TEST_F(ConfigTest, GenerationalEvolutionKeysHaveTheirDefaultsAndSetTheEvolutionConfig) {
+    const deme::EvolutionConfig defaults = load_config(std::nullopt).evolution;
+    EXPECT_EQ(defaults.replacement, deme::ReplacementScheme::steady_state); // §3.1.4
+    EXPECT_EQ(defaults.elitism, 1);
+    EXPECT_EQ(defaults.generations, 400);
+    EXPECT_EQ(defaults.real_mutation, 0.012);
+    EXPECT_EQ(defaults.real_mutation_sigma, 0.1);
+    EXPECT_TRUE(defaults.real_genes.empty()); // set by the mode, not by a key
+
+    const deme::EvolutionConfig c = load_config(file(R"(
+[run]
+generations = 250
+
+[evolution]
+replacement_scheme = "generational"
+elitism = 0
+real_mutation = 0.05
+real_mutation_sigma = 0.25
+)"))
+                                        .evolution;
+    EXPECT_EQ(c.replacement, deme::ReplacementScheme::generational);
+    EXPECT_EQ(c.elitism, 0);
+    EXPECT_EQ(c.generations, 250);
+    EXPECT_EQ(c.real_mutation, 0.05);
+    EXPECT_EQ(c.real_mutation_sigma, 0.25);
+}
+
+TEST_F(ConfigTest, GenerationalEvolutionKeysRefuseValuesOutsideTheirRanges) {
+    EXPECT_EQ(set_error({"evolution.replacement_scheme=generationl"}),
+              "--set: evolution.replacement_scheme = \"generationl\": must be one of "
+              "\"steady_state\", \"generational\"");
+    EXPECT_EQ(set_error({"evolution.elitism=-1"}),
+              "--set: evolution.elitism = -1: must be in [0, 999999]");
+    EXPECT_EQ(set_error({"run.generations=0"}),
+              "--set: run.generations = 0: must be in [1, 1000000000]");
+    EXPECT_EQ(set_error({"evolution.real_mutation=1.5"}),
+              "--set: evolution.real_mutation = 1.5: must be in [0, 1]");
+    EXPECT_EQ(set_error({"evolution.real_mutation_sigma=-0.1"}),
+              "--set: evolution.real_mutation_sigma = -0.1: must be in [0, 100]");
+}
+
+TEST_F(ConfigTest, ElitismMustLeaveAChildPerGeneration) {
+    EXPECT_EQ(set_error({"population.size=8", "evolution.elitism=8"}),
+              "config: evolution.elitism = 8: must be below population.size = 8 (E best are "
+              "kept, P − E children are made each generation)");
+    EXPECT_EQ(
+        load_config(std::nullopt, {"population.size=8", "evolution.elitism=7"}).evolution.elitism,
+        7);
+    // The last value given counts: a smaller P given later is checked against E too.
+    EXPECT_NE(set_error({"evolution.elitism=20", "population.size=16"}), "");
+}
+
 TEST_F(ConfigTest, DottedKeysAndInlineTablesWorkLikeTables) {
     const Config c = load_config(file("world.dt = 0.004\nworld.contact = { max_points = 2 }\n"));
     EXPECT_EQ(c.episode.world.dt, 0.004);
@@ -401,7 +453,12 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "termination.fall_head_height=0.9",
                                                       "termination.fall_on_body_contact=false",
                                                       "termination.speed_cap=100",
-                                                      "fitness.function=eq8"});
+                                                      "fitness.function=eq8",
+                                                      "run.generations=123",
+                                                      "evolution.replacement_scheme=generational",
+                                                      "evolution.elitism=3",
+                                                      "evolution.real_mutation=0.0125",
+                                                      "evolution.real_mutation_sigma=0.05"});
     const Config again = load_config(file(format_config(changed)));
     EXPECT_EQ(format_config(again), format_config(changed));
     // Floats come back bit for bit, not merely to printed precision.
