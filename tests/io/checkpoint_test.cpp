@@ -10,6 +10,7 @@
 #include "lgp/register_layout.hpp"
 #include "lgp/validate.hpp"
 #include "record_text.hpp"
+#include "support/hex.hpp"
 #include "support/temp_dir.hpp"
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -194,11 +195,7 @@ TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerations) {
                             "00000000000600000000000000a00f0000000000000000000000050000000000"
                             "0000010000000000000002000000000000000300000000000000040000000000"
                             "0000050000000000000002000000000000000300000000000000";
-    std::string bytes;
-    for (std::size_t k = 0; k < hex.size(); k += 2) {
-        bytes.push_back(static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16)));
-    }
-    std::istringstream stream(bytes, std::ios::binary);
+    std::istringstream stream(testing::from_hex(hex), std::ios::binary);
     deme::Counters c;
     {
         boost::archive::binary_iarchive archive(stream);

@@ -6,6 +6,7 @@
 #include "migration/codec.hpp"
 
 #include "lgp/register_layout.hpp"
+#include "support/hex.hpp"
 
 #include <gtest/gtest.h>
 
@@ -101,11 +102,7 @@ std::string version_zero_message() {
                             "e6708b681200809c7500883ce4377e555555555555d53f000000000092244992"
                             "2449f23f9f0f00000000000004560e2db2fd4140ffffffffffffdf3ff05d1aa5"
                             "6b758c3f00000000000280400101002af894fe72f36e3c";
-    std::string bytes;
-    for (std::size_t k = 0; k < hex.size(); k += 2) {
-        bytes.push_back(static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16)));
-    }
-    return bytes;
+    return testing::from_hex(hex);
 }
 
 std::vector<deme::Individual> migrants(int n) {
