@@ -220,7 +220,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
                 }
                 std::fprintf(stderr, "strider: resuming %s at tournament%s %s of %lld\n",
                              out.string().c_str(), ranks > 1 ? "s" : "", at.c_str(),
-                             static_cast<long long>(config.evolution.tournaments));
+                             static_cast<long long>(island->budget_tournaments()));
             }
         });
     }

@@ -57,7 +57,15 @@ IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks
     : config_(config), out_(std::move(out)), rank_(rank), ranks_(ranks),
       epochs_(config.migration.mode == "sync" && ranks > 1),
       config_text_(io::format_config(config_)), evaluator_(config_.episode),
-      deme_(config_.evolution, lgp::ode_layout(), rank, config_.run.seed, evaluator_),
+      steady_(config_.evolution.replacement == deme::ReplacementScheme::steady_state
+                  ? std::make_unique<deme::Deme>(config_.evolution, lgp::ode_layout(), rank,
+                                                 config_.run.seed, evaluator_)
+                  : nullptr),
+      generational_(
+          steady_ ? nullptr
+                  : std::make_unique<deme::GenerationalDeme>(config_.evolution, lgp::ode_layout(),
+                                                             rank, config_.run.seed, evaluator_)),
+      deme_(steady_ ? static_cast<deme::DemeCore&>(*steady_) : *generational_),
       topology_(migration::make_topology(config_.migration.topology, ranks)),
       destinations_(topology_->destinations(rank)),
       selection_(migration::make_selection_policy(config_.migration.selection)),
@@ -272,28 +280,46 @@ void IslandRun::show_progress() {
         ++reported;
     }
     if (!progress_) {
-        progress_.emplace(resumed_tournaments_, config_.evolution.tournaments * ranks_);
+        progress_.emplace(resumed_tournaments_, budget_tournaments() * ranks_);
     }
     if (reported > 0 && progress_->due(done)) {
         progress_->show(done, evaluations, best, mean / reported);
     }
 }
 
+bool IslandRun::step() {
+    return steady_ ? steady_->tournament().new_champion : generational_->generation().new_champion;
+}
+
+bool IslandRun::budget_spent() const {
+    return steady_ ? deme_.counters().tournaments >= config_.evolution.tournaments
+                   : deme_.counters().generations >= config_.evolution.generations;
+}
+
+std::int64_t IslandRun::budget_tournaments() const {
+    return steady_ ? config_.evolution.tournaments
+                   : config_.evolution.generations * generational_->tournaments_per_generation();
+}
+
 bool IslandRun::run() {
-    const std::int64_t total = config_.evolution.tournaments;
     const std::int64_t s = config_.run.stats_interval;
     const std::int64_t c = config_.run.checkpoint_interval;
     const std::int64_t epoch = config_.migration.sync_interval;
     const double p = config_.migration.probability;
     const bool migrating = !destinations_.empty() && p > 0.0;
+    // Whether a step from `before` to `after` tournaments reached a multiple of `every`.
+    const auto due = [](std::int64_t before, std::int64_t after, std::int64_t every) {
+        return after / every > before / every;
+    };
     bool stopping = false;
-    while (deme_.counters().tournaments < total && !stopping) {
+    while (!budget_spent() && !stopping) {
         if (!epochs_ && stop_now()) {
             break;
         }
-        const deme::TournamentOutcome outcome = deme_.tournament();
+        const std::int64_t before = deme_.counters().tournaments;
+        const bool new_champion = step();
         const std::int64_t t = deme_.counters().tournaments;
-        if (outcome.new_champion) {
+        if (new_champion) {
             report_champion(t);
         }
         if (migrating && deme_.rng().bernoulli(p)) {
@@ -303,7 +329,7 @@ bool IslandRun::run() {
                 emigrate(t);
             }
         }
-        if (epochs_ && t % epoch == 0 && t < total) {
+        if (epochs_ && due(before, t, epoch) && !budget_spent()) {
             exchange_epoch(t);
             stopping = migration::any_rank(stop_requested());
         } else if (!epochs_) {
@@ -311,10 +337,10 @@ bool IslandRun::run() {
                 immigrate(*arrival, t);
             }
         }
-        if (t % s == 0) {
+        if (due(before, t, s)) {
             report_stats(t);
         }
-        if (t % c == 0) {
+        if (due(before, t, c)) {
             checkpoint(t);
         }
         if (rank_ == 0) {
@@ -328,7 +354,7 @@ bool IslandRun::run() {
 
 void IslandRun::finish() {
     const std::int64_t t = deme_.counters().tournaments;
-    const bool complete = t >= config_.evolution.tournaments;
+    const bool complete = budget_spent();
     if (last_stats_ != t) {
         report_stats(t);
     }
@@ -415,8 +441,7 @@ void IslandRun::print_summary(bool complete, const std::string& resume_command) 
         std::printf("strider: stopped by signal %d at %lld of %lld tournaments; the run file and "
                     "the checkpoints are written.\nresume with: %s\n",
                     signal, static_cast<long long>(done),
-                    static_cast<long long>(config_.evolution.tournaments * ranks_),
-                    resume_command.c_str());
+                    static_cast<long long>(budget_tournaments() * ranks_), resume_command.c_str());
         return;
     }
     std::int64_t evaluations = 0;
@@ -425,18 +450,21 @@ void IslandRun::print_summary(bool complete, const std::string& resume_command) 
         evaluations += d.latest.evaluations;
         hits += d.latest.cache_hits;
     }
+    // "80 tournaments", or for a generational run "80 tournaments (20 generations)".
+    const std::string budget =
+        std::to_string(budget_tournaments()) + " tournaments" +
+        (generational_ ? " (" + std::to_string(config_.evolution.generations) + " generations)"
+                       : std::string());
     if (ranks_ == 1) {
-        std::printf("strider: run complete: %lld tournaments, %lld evaluations (%lld from the "
+        std::printf("strider: run complete: %s, %lld evaluations (%lld from the "
                     "cache), %.1f s\n",
-                    static_cast<long long>(config_.evolution.tournaments),
-                    static_cast<long long>(evaluations), static_cast<long long>(hits),
-                    wall_seconds());
+                    budget.c_str(), static_cast<long long>(evaluations),
+                    static_cast<long long>(hits), wall_seconds());
     } else {
-        std::printf("strider: run complete: %d demes × %lld tournaments, %lld evaluations (%lld "
+        std::printf("strider: run complete: %d demes × %s, %lld evaluations (%lld "
                     "from the cache), %.1f s\n",
-                    ranks_, static_cast<long long>(config_.evolution.tournaments),
-                    static_cast<long long>(evaluations), static_cast<long long>(hits),
-                    wall_seconds());
+                    ranks_, budget.c_str(), static_cast<long long>(evaluations),
+                    static_cast<long long>(hits), wall_seconds());
         for (int k = 0; k < ranks_; ++k) {
             const deme::StatsRecord& s = demes[static_cast<std::size_t>(k)].latest;
             const DemeTotals& n = totals_[static_cast<std::size_t>(k)];

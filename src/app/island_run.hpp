@@ -6,7 +6,12 @@
 // neighbouring demes; its reports to rank 0, which also keeps the run file
 // (RunCollector); its checkpoints; and the end of the run, where every rank meets.
 //
-// Migration, per tournament, with probability p_mig:
+// A step of the deme's EA is a tournament (steady state, §3.1.4) or a generation
+// (evolution.replacement_scheme = "generational", §3.2.4). Records and checkpoints
+// are keyed by tournaments done; S, C and the sync epoch count tournaments too, and a
+// record falls due at the step that reaches or crosses a multiple of its interval.
+//
+// Migration, once per step, with probability p_mig:
 // - async: `migrants` individuals chosen by the selection policy leave at once
 //   (MPI_Isend); arrivals are polled between tournaments and placed by the
 //   replacement policy. No rank ever waits for another while it has work.
@@ -21,6 +26,7 @@
 #include "app/progress.hpp"
 #include "app/run_collector.hpp"
 #include "deme/deme.hpp"
+#include "deme/generational_deme.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
 #include "migration/byte_channel.hpp"
@@ -71,6 +77,9 @@ public:
     // printed when the run stopped early.
     void print_summary(bool complete, const std::string& resume_command) const;
 
+    // The run's budget per deme, in tournaments (for the progress line and messages).
+    std::int64_t budget_tournaments() const;
+
     // Every rank's deme and tournament count at resume (rank 0 only), for the progress line.
     void set_resumed_tournaments(std::int64_t sum) { resumed_tournaments_ = sum; }
 
@@ -93,6 +102,10 @@ private:
     void show_progress();
     void finish();
     double wall_seconds() const;
+    // One step of the EA; whether the deme's champion improved.
+    bool step();
+    // Whether the deme has spent its budget (run.tournaments or run.generations).
+    bool budget_spent() const;
 
     io::Config config_;
     std::filesystem::path out_;
@@ -101,7 +114,9 @@ private:
     bool epochs_; // sync mode with neighbours: exchanges at epoch boundaries
     std::string config_text_;
     deme::OdeEvaluator evaluator_;
-    deme::Deme deme_;
+    std::unique_ptr<deme::Deme> steady_;                   // steady state, or
+    std::unique_ptr<deme::GenerationalDeme> generational_; // generational
+    deme::DemeCore& deme_;                                 // whichever it is
     std::unique_ptr<migration::Topology> topology_;
     std::vector<int> destinations_;
     std::unique_ptr<migration::SelectionPolicy> selection_;

@@ -213,6 +213,27 @@ class IslandTest(unittest.TestCase):
                 continue
         return None
 
+    def test_generational_demes_migrate_per_generation_and_sync_gives_one_run(self):
+        a, b = self.path("ga.h5"), self.path("gb.h5")
+        generational = ["--set", "evolution.replacement_scheme=generational",
+                        "--set", "run.generations=20", "--set", "evolution.elitism=1",
+                        *BUSY, *SYNC]
+        r = self.evolve(a, *generational)
+        self.assertIn("(20 generations)", r.stdout)
+        self.evolve(b, *generational)
+        self.assert_same_run(a, b, SEEDED + ["generation"])
+        with h5py.File(a, "r") as f:
+            self.assertEqual(f.attrs["status"], "complete")
+            for k in (0, 1):
+                stats = f[f"demes/{k}/stats"]
+                # P = 8, E = 1: 7 children a generation from 4 tournaments.
+                self.assertEqual(int(stats["generation"][-1]), 20)
+                self.assertEqual(int(stats["tournament"][-1]), 20 * 4)
+                self.assertEqual(int(stats["evaluations"][-1]), 8 + 20 * 7)
+                self.assertGreater(int(stats["migrants_in"][-1]), 0)
+                best = list(stats["best"])
+                self.assertEqual(best, sorted(best), "the elite keeps the best")
+
     def test_resume_with_another_number_of_ranks_is_refused_in_one_line(self):
         out = self.path("two.h5")
         self.evolve(out)
