@@ -1,7 +1,9 @@
 # strider_sim: ODE worlds, robot models, sensors, energy, termination, fitness (no LGP).
 add_library(strider_sim
   energy.cpp
+  human_body.cpp
   humanoid26.cpp
+  model_builder.cpp
   robot.cpp
   sensors.cpp
   state_hash.cpp
