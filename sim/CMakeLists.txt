@@ -1,5 +1,6 @@
 # strider_sim: ODE worlds, robot models, sensors, energy, termination, fitness (no LGP).
 add_library(strider_sim
+  biped14.cpp
   energy.cpp
   human_body.cpp
   humanoid26.cpp

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// Eq. 4 from joint feedback torques and joint angle changes.
+// Eq. 4 from joint feedback or applied torques and joint angle changes.
 
 #include "sim/energy.hpp"
 
@@ -8,8 +8,8 @@
 
 namespace strider::sim {
 
-EnergyMeter::EnergyMeter(const Robot& robot, bool count_holding)
-    : angles_(robot.dof_count()), count_holding_(count_holding) {
+EnergyMeter::EnergyMeter(const Robot& robot, bool count_holding, TorqueSource source)
+    : angles_(robot.dof_count()), count_holding_(count_holding), source_(source) {
     for (std::size_t d = 0; d < angles_.size(); ++d) {
         angles_[d] = robot.angle(d);
     }
@@ -19,8 +19,10 @@ double EnergyMeter::step(const Robot& robot) {
     double energy = 0.0;
     for (std::size_t d = 0; d < angles_.size(); ++d) {
         const double angle = robot.angle(d);
-        if (count_holding_ || robot.motors[d].velocity != 0.0) {
-            // The torque is constant during the step (§3.1.3), so its work is |M|·|Δφ|.
+        // The torque is constant during the step (§3.1.3), so its work is |M|·|Δφ|.
+        if (source_ == TorqueSource::applied) {
+            energy += std::fabs(robot.torques[d]) * std::fabs(angle - angles_[d]);
+        } else if (count_holding_ || robot.motors[d].velocity != 0.0) {
             energy += std::fabs(robot.motor_torque(d)) * std::fabs(angle - angles_[d]);
         }
         angles_[d] = angle;

@@ -10,12 +10,21 @@
 
 namespace strider::sim {
 
+// Which torque M of Eq. 4 a DOF applies.
+enum class TorqueSource {
+    motor_feedback, // velocity motors (ODE mode): the torque ODE's joint feedback reports
+    applied,        // torques applied directly (EvoDyn mode): Robot::torques, held per step
+};
+
 class EnergyMeter {
 public:
     // Reads the start angles. With `count_holding` false, a DOF whose motor is
     // commanded to hold (velocity 0) adds nothing: what its angle does then is the
-    // iterative solver's residual jitter, not work the motor performs.
-    explicit EnergyMeter(const Robot& robot, bool count_holding = false);
+    // iterative solver's residual jitter, not work the motor performs. With applied
+    // torques every DOF counts (`count_holding` is about motors and does not apply): a
+    // torque that is held while the joint jitters still does that work.
+    explicit EnergyMeter(const Robot& robot, bool count_holding = false,
+                         TorqueSource source = TorqueSource::motor_feedback);
 
     // After each world step: adds this step's energy and returns it (J).
     double step(const Robot& robot);
@@ -25,6 +34,7 @@ public:
 private:
     std::vector<double> angles_;
     bool count_holding_;
+    TorqueSource source_;
     double total_ = 0.0;
 };
 

@@ -216,6 +216,7 @@ void ModelBuilder::add_dof(const std::string& prefix, DofSpec spec, std::size_t 
     d.lower = spec.lower * degree;
     d.upper = spec.upper * degree;
     robot_.motors.emplace_back(); // free, with the reference at the start angle 0
+    robot_.torques.push_back(0.0);
 }
 
 } // namespace strider::sim

@@ -143,7 +143,33 @@ void drive(const Robot& robot, std::size_t dof, double velocity, double max_torq
     }
 }
 
+// Adds a DOF's torque to its joint's bodies for the coming step. ODE's axes are the
+// negated DOF axes (robot.hpp) and it adds +torque·axis to body1 (the parent), so the
+// child gets +torque about the DOF's axis.
+void add_torque(const Robot& robot, std::size_t dof, double torque) {
+    const Dof& d = robot.dofs[dof];
+    const Joint& j = robot.joints[d.joint];
+    switch (j.type) {
+    case JointType::hinge:
+        dJointAddHingeTorque(j.id, torque);
+        break;
+    case JointType::universal:
+        dJointAddUniversalTorques(j.id, d.axis == 0 ? torque : 0.0, d.axis == 1 ? torque : 0.0);
+        break;
+    case JointType::ball_euler:
+        dJointAddAMotorTorques(j.motor, d.axis == 0 ? torque : 0.0, d.axis == 1 ? torque : 0.0,
+                               d.axis == 2 ? torque : 0.0);
+        break;
+    }
+}
+
 } // namespace
+
+void Robot::set_torque(std::size_t dof, double torque, double max_torque) {
+    double& held = torques.at(dof);
+    // NaN fails both comparisons and stays NaN, as robot.hpp promises.
+    held = torque > max_torque ? max_torque : torque < -max_torque ? -max_torque : torque;
+}
 
 void Robot::set_motor(std::size_t dof, double velocity, double max_torque) {
     MotorCommand& m = motors.at(dof);
@@ -166,6 +192,12 @@ void Robot::step(World& world) {
               m.max_torque);
         // Where an exact motor would have the DOF after this step.
         m.reference += m.velocity * config.dt;
+    }
+    // Held torques; a robot driven by motors alone (ODE mode) adds nothing at all.
+    for (std::size_t i = 0; i < torques.size(); ++i) {
+        if (torques[i] != 0.0) {
+            add_torque(*this, i, torques[i]);
+        }
     }
     world.step();
     angles_valid_ = false;

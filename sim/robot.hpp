@@ -3,7 +3,7 @@
 #pragma once
 // A robot built in a World: its bodies, joints and degrees of freedom (DOFs), with
 // what sensors, motors, energy, termination and fitness need to read and set.
-// Models (humanoid26.hpp, later biped14.hpp) build one; nothing here knows of LGP.
+// Models (humanoid26.hpp, biped14.hpp) build one; nothing here knows of LGP.
 
 #include <ode/ode.h>
 
@@ -94,6 +94,7 @@ public:
     std::vector<Joint> joints;
     std::vector<Dof> dofs;
     std::vector<MotorCommand> motors; // one per DOF, in the same order
+    std::vector<double> torques;      // one per DOF: the held torque of set_torque(), N·m
 
     std::size_t dof_count() const { return dofs.size(); }
 
@@ -112,6 +113,15 @@ public:
     // Velocity motor of a DOF: drive toward `velocity` (rad/s) with at most `max_torque`
     // (N·m); a positive velocity increases angle(). Holds until the next call.
     void set_motor(std::size_t dof, double velocity, double max_torque);
+    // A torque applied directly to a DOF (EvoDyn mode): `torque` clamped to
+    // [−max_torque, max_torque] N·m, added about the DOF's axis by every step() until the
+    // next call. Positive turns the child right-handedly about the axis relative to the
+    // parent, i.e. pushes angle() up; the parent gets the opposite torque. The axes are
+    // those of the current pose (for ball_euler: u0, u1 = the line of nodes, u2, as ODE's
+    // dJointAddAMotorTorques takes them). Independent of the velocity motor, which a
+    // torque-driven model leaves off (max_torque 0: no motor rows, the DOF is free).
+    // A NaN torque is held as NaN: the episode's blow-up check catches what it does.
+    void set_torque(std::size_t dof, double torque, double max_torque);
 
     // Torque (N·m) that the joint applied to the child about the DOF's axis in the
     // last step, from joint feedback (positive pushes angle() up); 0 before the first
@@ -137,6 +147,7 @@ public:
     // commanded velocity. The reference stays within world.motor_slack of the angle, so
     // a motor overpowered by its load (at max torque, where an exact motor slips too)
     // remembers at most that much of the lost ground.
+    // Then every non-zero held torque (set_torque) is added, and the world steps.
     void step(World& world);
 
     // The index of the body owning a geom, or bodies.size() when it is not the robot's.

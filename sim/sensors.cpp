@@ -19,16 +19,20 @@ std::array<double, 3> linear_velocity(dBodyID body) {
 } // namespace
 
 Sensors::Sensors(const Robot& robot, const SensorSettings& settings, double dt)
-    : inverse_dt_(1.0 / dt), accelerations_(acceleration_channels, settings.moving_average),
+    : inverse_dt_(1.0 / dt),
+      accelerations_(settings.accelerations ? acceleration_channels : 0, settings.moving_average),
       touch_(settings.touch ? touch_channels : 0, settings.moving_average),
       tilt_(settings.tilt ? tilt_channels : 0, settings.moving_average) {
-    sensed_ = {robot.body(Role::left_foot).id, robot.body(Role::right_foot).id,
-               robot.body(Role::head).id};
-    for (std::size_t k = 0; k < sensed_.size(); ++k) {
-        last_linear_[k] = linear_velocity(sensed_[k]);
+    if (settings.accelerations) {
+        // A model without a head (biped14) has no head accelerations to give.
+        sensed_ = {robot.body(Role::left_foot).id, robot.body(Role::right_foot).id,
+                   robot.body(Role::head).id};
+        for (std::size_t k = 0; k < sensed_.size(); ++k) {
+            last_linear_[k] = linear_velocity(sensed_[k]);
+        }
+        const dReal* w = dBodyGetAngularVel(sensed_[2]);
+        last_angular_ = {w[0], w[1], w[2]};
     }
-    const dReal* w = dBodyGetAngularVel(sensed_[2]);
-    last_angular_ = {w[0], w[1], w[2]};
     for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
         if (robot.bodies[b].role == Role::left_foot) {
             left_foot_ = b;
@@ -40,7 +44,9 @@ Sensors::Sensors(const Robot& robot, const SensorSettings& settings, double dt)
 }
 
 void Sensors::step(const Robot& robot, const World& world) {
-    read_accelerations(robot);
+    if (accelerations_.channels() > 0) {
+        read_accelerations(robot);
+    }
     if (touch_.channels() > 0) {
         read_touch(robot, world);
     }

@@ -21,13 +21,19 @@ struct SensorSettings {
     int moving_average = 10; // steps
     bool touch = false;
     bool tilt = false;
+    bool accelerations = true; // off for EvoDyn mode, whose registers hold only touch
 };
 
 // Channel order, which is also register order after the joint angles in ODE mode:
-// accelerations: left foot (x, y, z), right foot (x, y, z), head linear (x, y, z),
-// head angular (x, y, z) — m/s² and rad/s², world frame, gravity not included;
+// accelerations (when on): left foot (x, y, z), right foot (x, y, z), head linear
+// (x, y, z), head angular (x, y, z) — m/s² and rad/s², world frame, gravity not included;
 // touch (when on): left foot heel-outer, heel-inner, toe-outer, toe-inner, then the
-// right foot likewise — 1 while a contact point lies in that quarter of the foot;
+// right foot likewise — 1 in a step whose contacts include a point in that quarter of
+// the foot's sole (the foot body's frame: toe half x ≥ 0, heel half x < 0; outer half
+// away from the body's midline, y > 0 on the left foot, y < 0 on the right), else 0. A
+// contact of another body allowed on the ground (a toe) counts for the foot whose centre
+// is nearer in the foot's x–y plane. On a box foot the contacts are the box's corners, so
+// each channel is the contact of one corner;
 // tilt (when on): torso forward, torso sideways, head forward, head sideways — rad,
 // the angle of the body's up axis from the vertical in the x–z and y–z planes.
 inline constexpr std::size_t acceleration_channels = 12;

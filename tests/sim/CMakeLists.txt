@@ -1,4 +1,5 @@
 add_executable(sim_test
+  biped14_test.cpp
   energy_test.cpp
   humanoid26_test.cpp
   sensors_test.cpp

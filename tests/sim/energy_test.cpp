@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 // Energy of Eq. 4: zero without motion, growing with it.
 
+#include "sim/biped14.hpp"
 #include "sim/energy.hpp"
 #include "sim/humanoid26.hpp"
 #include "sim/world.hpp"
@@ -77,6 +78,33 @@ TEST(Energy, CountsTheSolversJitterOfHoldingMotorsOnlyWhenAsked) {
     }
     EXPECT_EQ(held.total(), 0.0);
     EXPECT_GT(all.total(), 0.0); // QuickStep(20) leaves joints jittering
+}
+
+TEST(Energy, OfAppliedTorquesIsTheHeldTorqueTimesTheAngleTurned) {
+    WorldConfig config;
+    config.dt = 0.002;
+    World world(config);
+    Robot robot = build_biped14(world);
+    EnergyMeter energy(robot, false, TorqueSource::applied);
+    // The knees buckle under gravity with no torque: no work is done.
+    for (int step = 0; step < 50; ++step) {
+        robot.step(world);
+        EXPECT_EQ(energy.step(robot), 0.0);
+    }
+    // Torques on two DOFs, one of each sign: Eq. 4 by hand, step by step.
+    robot.set_torque(3, 8.0, 70.0);   // right knee
+    robot.set_torque(12, -5.0, 70.0); // waist pitch
+    double expected = 0.0;
+    for (int step = 0; step < 100; ++step) {
+        const double knee = robot.angle(3);
+        const double waist = robot.angle(12);
+        robot.step(world);
+        expected +=
+            8.0 * std::fabs(robot.angle(3) - knee) + 5.0 * std::fabs(robot.angle(12) - waist);
+        energy.step(robot);
+    }
+    EXPECT_GT(energy.total(), 0.01);
+    EXPECT_NEAR(energy.total(), expected, 1e-12);
 }
 
 } // namespace

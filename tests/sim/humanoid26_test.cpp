@@ -4,6 +4,7 @@
 
 #include "sim/humanoid26.hpp"
 
+#include "robot_helpers.hpp"
 #include "sim/world.hpp"
 
 #include <gtest/gtest.h>
@@ -19,53 +20,12 @@
 namespace strider::sim {
 namespace {
 
-std::size_t dof_index(const Robot& robot, const std::string& name) {
-    for (std::size_t d = 0; d < robot.dofs.size(); ++d) {
-        if (robot.dofs[d].name == name) {
-            return d;
-        }
-    }
-    ADD_FAILURE() << "no DOF " << name;
-    return 0;
-}
-
-const Body& body_named(const Robot& robot, const std::string& name) {
-    for (const Body& b : robot.bodies) {
-        if (b.name == name) {
-            return b;
-        }
-    }
-    ADD_FAILURE() << "no body " << name;
-    return robot.bodies.front();
-}
+using namespace test; // robot_helpers.hpp
 
 void hold_all(Robot& robot, double max_torque = 10.0) {
     for (std::size_t d = 0; d < robot.dof_count(); ++d) {
         robot.set_motor(d, 0.0, max_torque);
     }
-}
-
-// Lifts the robot 0.2 m and welds its pelvis to the world, so that its limbs move freely.
-void hang(World& world, Robot& robot) {
-    for (const Body& b : robot.bodies) {
-        const dReal* p = dBodyGetPosition(b.id);
-        dBodySetPosition(b.id, p[0], p[1], p[2] + 0.2);
-    }
-    const dJointID weld = dJointCreateFixed(world.id(), nullptr);
-    dJointAttach(weld, robot.body(Role::pelvis).id, nullptr);
-    dJointSetFixed(weld);
-}
-
-double lowest_geom_point(const Robot& robot) {
-    double lowest = 1e9;
-    for (const Body& b : robot.bodies) {
-        for (dGeomID g : b.geoms) {
-            dReal aabb[6];
-            dGeomGetAABB(g, aabb);
-            lowest = std::min(lowest, static_cast<double>(aabb[4]));
-        }
-    }
-    return lowest;
 }
 
 TEST(Humanoid26, HasFifteenBodiesAndTwentySixUniquelyNamedDofs) {
@@ -117,17 +77,7 @@ TEST(Humanoid26, MassesAreWintersFractionsOfTheBodyMass) {
         {"right_toe", 0.0029},     {"left_toe", 0.0029},     {"right_upper_arm", 0.028},
         {"left_upper_arm", 0.028}, {"right_forearm", 0.022}, {"left_forearm", 0.022},
     };
-    double sum = 0.0;
-    for (const Body& b : robot.bodies) {
-        ASSERT_TRUE(fraction.contains(b.name)) << b.name;
-        EXPECT_NEAR(b.mass, fraction.at(b.name) * 45.0, 1e-12) << b.name;
-        dMass m;
-        dBodyGetMass(b.id, &m);
-        EXPECT_DOUBLE_EQ(m.mass, b.mass) << b.name;
-        sum += fraction.at(b.name);
-    }
-    EXPECT_NEAR(sum, 1.0, 1e-12);
-    EXPECT_NEAR(robot.total_mass(), 45.0, 45.0 * 1e-9);
+    expect_masses(robot, fraction, 45.0);
 }
 
 TEST(Humanoid26, ScalesWithHeightAndMass) {
