@@ -2,6 +2,7 @@
 add_library(strider_sim
   biped14.cpp
   energy.cpp
+  evodyn_termination.cpp
   human_body.cpp
   humanoid26.cpp
   model_builder.cpp

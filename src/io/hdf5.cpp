@@ -496,6 +496,18 @@ void Group::read_dataset(std::string_view name, hid_t memory_type, void* data,
     }
 }
 
+bool Group::table_has_field(std::string_view name, std::string_view field) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatatypeHandle file_type(H5Dget_type(dataset.get()));
+    if (!file_type || H5Tget_class(file_type.get()) != H5T_COMPOUND) {
+        throw IoError("cannot read " + at.file + ": " + at.path + ": not a table");
+    }
+    const bool found = H5Tget_member_index(file_type.get(), std::string(field).c_str()) >= 0;
+    H5Eclear2(H5E_DEFAULT);
+    return found;
+}
+
 std::size_t Group::table_rows(std::string_view name, const CompoundType& type) const {
     const Location at = child(name);
     const DatasetHandle dataset = open_dataset(id(), name, at);

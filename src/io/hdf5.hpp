@@ -261,6 +261,10 @@ public:
         return values;
     }
 
+    // Whether table `name` (a compound dataset) has a field called `field`; throws
+    // IoError when `name` is not a table.
+    bool table_has_field(std::string_view name, std::string_view field) const;
+
     // Reads table `name` into rows of `type` (a Row per row, as the type describes it)
     // and calls `visit(row)` for each while its strings are alive; they are freed after.
     // Throws IoError when the table lacks a field of `type`.

@@ -31,7 +31,7 @@ constexpr std::string_view format_name = "strider-run";
 constexpr std::int64_t max_demes = 65536;
 
 // Every member of these is a column (or checkpoint field): a new member needs one.
-static_assert(sizeof(deme::StatsRecord) == 21 * sizeof(std::int64_t),
+static_assert(sizeof(deme::StatsRecord) == (16 + sim::termination_count) * sizeof(std::int64_t),
               "a new StatsRecord member needs a column in /demes/<k>/stats");
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
 static_assert(sizeof(control::EpisodeResult) == 64,
@@ -139,7 +139,11 @@ std::string out_of_order(const MigrationRecord& m, std::int64_t last) {
 // ---------------------------------------------------------------------------------
 // Row types of the tables: what the file stores, field by field.
 
-hdf5::CompoundType stats_type() {
+// Files written before the EvoDyn-mode codes (5–7) have columns for the first five only.
+constexpr int first_terminations = 5;
+
+// The stats row with columns for the first `terminations` termination reasons.
+hdf5::CompoundType stats_type(int terminations = sim::termination_count) {
     using deme::StatsRecord;
     hdf5::CompoundType t(sizeof(StatsRecord));
     t.field<std::int64_t>("tournament", offsetof(StatsRecord, tournament))
@@ -156,7 +160,7 @@ hdf5::CompoundType stats_type() {
         .field<double>("mean_length", offsetof(StatsRecord, mean_length))
         .field<double>("mean_effective_length", offsetof(StatsRecord, mean_effective_length));
     // One column per termination reason: a DataFrame cannot hold an array column.
-    for (int i = 0; i < sim::termination_count; ++i) {
+    for (int i = 0; i < terminations; ++i) {
         const auto name = sim::termination_name(static_cast<sim::Termination>(i));
         t.field<std::int64_t>("terminations_" + std::string(name),
                               offsetof(StatsRecord, terminations) +
@@ -808,9 +812,13 @@ RunContents read_run_file(const fs::path& path) {
     c.late_migrants.resize(static_cast<std::size_t>(demes));
     c.rejected_messages.resize(static_cast<std::size_t>(demes));
     const hdf5::Group demes_group = root.open_group("demes");
-    const hdf5::CompoundType stats = stats_type();
     for (int k = 0; k < static_cast<int>(demes); ++k) {
         const hdf5::Group group = demes_group.open_group(std::to_string(k));
+        // A file from before the EvoDyn-mode codes reads with those counts at 0.
+        const std::string newest =
+            "terminations_" + std::string(sim::termination_name(sim::Termination::long_first_step));
+        const hdf5::CompoundType stats =
+            group.table_has_field("stats", newest) ? stats_type() : stats_type(first_terminations);
         const auto i = static_cast<std::size_t>(k);
         c.checkpoints[i] = read_count(path, group, "checkpoint_tournament", -1);
         c.late_migrants[i] = read_count(path, group, "late_migrants", 0);

@@ -443,7 +443,7 @@ TEST_F(CheckpointTest, TerminationCodeOutOfRangeIsRefused) {
     payload[at] = 9;
     write_bytes(frame(payload));
     EXPECT_EQ(error(), reason("cannot deserialise the payload: termination code 9 is not one "
-                              "of 0…4"));
+                              "of 0…7"));
 }
 
 TEST_F(CheckpointTest, ForgedHugeSizeIsRefusedWithoutAllocatingIt) {

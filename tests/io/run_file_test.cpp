@@ -172,11 +172,13 @@ STATS = ["tournament", "evaluations", "simulated", "cache_hits", "simulated_step
          "wall_seconds", "best", "mean", "median", "std", "worst", "mean_length",
          "mean_effective_length", "terminations_time_limit", "terminations_fall",
          "terminations_energy", "terminations_early_stop", "terminations_blow_up",
-         "blow_ups", "migrants_in", "migrants_out"]
+         "terminations_upper_body_below_waist", "terminations_lateral_deviation",
+         "terminations_long_first_step", "blow_ups", "migrants_in", "migrants_out"]
 CHAMPIONS = ["tournament", "fitness", "id", "parent_1", "parent_2", "birth_tournament",
              "origin_deme", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
              "termination", "fell", "blew_up", "state_hash", "program"]
-NAMES = ["time_limit", "fall", "energy", "early_stop", "blow_up"]
+NAMES = ["time_limit", "fall", "energy", "early_stop", "blow_up", "upper_body_below_waist",
+         "lateral_deviation", "long_first_step"]
 
 def as_str(x):
     return x.decode() if isinstance(x, bytes) else x
@@ -254,7 +256,7 @@ with h5py.File(sys.argv[1], "r") as f:
         assert np.array_equal(c["steps"], [4000, 3990])
         assert np.array_equal(c["duration_s"], [0.5, 10.5])
         assert np.all(c["distance_m"] == 0.25 * k + 0.125) and np.all(c["energy_j"] == 1234.5)
-        assert np.array_equal(c["termination"], [(k + 0) % 5, (k + 10) % 5])
+        assert np.array_equal(c["termination"], [(k + 0) % 8, (k + 10) % 8])
         assert np.array_equal(c["fell"], c["termination"] == 1)
         assert np.array_equal(c["blew_up"], c["termination"] == 4)
         assert np.array_equal(c["state_hash"], np.uint64(0xfedcba9876543210) + np.array([0, 10], dtype=np.uint64))
@@ -280,8 +282,8 @@ with h5py.File(sys.argv[1], "r") as f:
     ch = f["champion"]
     assert ch.attrs["deme"] == 1 and ch.attrs["tournament"] == 10
     assert ch.attrs["fitness"] == 4.5 and ch.attrs["id"] == (1 << 48) | 11
-    assert ch.attrs["termination"] == 1 and ch.attrs["termination_name"] == "fall"
-    assert ch.attrs["fell"] == 1 and ch.attrs["blew_up"] == 0
+    assert ch.attrs["termination"] == 3 and ch.attrs["termination_name"] == "early_stop"
+    assert ch.attrs["fell"] == 0 and ch.attrs["blew_up"] == 0
     assert ch.attrs["state_hash"] == 0xfedcba9876543210 + 10
     assert ch.attrs["steps"] == 3990 and ch.attrs["energy_j"] == 1234.5
     assert np.array_equal(parse_program(ch.attrs["program"]), ch["instructions"][()])
@@ -372,6 +374,44 @@ TEST_F(RunFileTest, ReadRunFileRoundTripsEverythingExactly) {
     ASSERT_TRUE(read.has_champion);
     EXPECT_EQ(read.champion.deme, 1);
     EXPECT_EQ(read.champion.individual.fitness(), 4.5);
+}
+
+TEST_F(RunFileTest, StatsWithoutTheEvoDynTerminationColumnsReadWithThoseCountsAtZero) {
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    fill(file);
+    file.flush();
+    // The stats tables as Strider wrote them before termination codes 5–7 existed.
+    expect_python(R"(
+import sys, h5py, numpy as np
+NEW = ["terminations_upper_body_below_waist", "terminations_lateral_deviation",
+       "terminations_long_first_step"]
+with h5py.File(sys.argv[1], "r+") as f:
+    for k in f["demes"]:
+        g = f["demes"][k]
+        old = g["stats"][()]
+        names = [n for n in old.dtype.names if n not in NEW]
+        rows = np.empty(len(old), dtype=[(n, old.dtype[n]) for n in names])
+        for n in names:
+            rows[n] = old[n]
+        del g["stats"]
+        g.create_dataset("stats", data=rows, maxshape=(None,), chunks=True,
+                         compression="gzip", shuffle=True)
+print("ok")
+)",
+                  {path_.string()});
+    const RunContents read = read_run_file(path_);
+    ASSERT_EQ(read.stats.size(), file.contents().stats.size());
+    for (std::size_t k = 0; k < read.stats.size(); ++k) {
+        ASSERT_EQ(read.stats[k].size(), file.contents().stats[k].size());
+        for (std::size_t i = 0; i < read.stats[k].size(); ++i) {
+            deme::StatsRecord expected = file.contents().stats[k][i];
+            for (std::size_t t = 5; t < expected.terminations.size(); ++t) {
+                expected.terminations[t] = 0;
+            }
+            EXPECT_EQ(read.stats[k][i].terminations, expected.terminations) << k << " " << i;
+            EXPECT_EQ(read.stats[k][i].best, expected.best);
+        }
+    }
 }
 
 TEST_F(RunFileTest, EvoDynChampionsKeepTheirRealsExactly) {

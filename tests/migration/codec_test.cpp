@@ -360,7 +360,7 @@ TEST(CodecTest, ATerminationCodeOutOfRangeIsRefused) {
     std::string forged = payload;
     forged[at] = 9;
     EXPECT_EQ(refusal(frame(forged)),
-              reason("cannot deserialise the payload: termination code 9 is not one of 0…4"));
+              reason("cannot deserialise the payload: termination code 9 is not one of 0…7"));
 }
 
 TEST(CodecTest, AFlagByteOtherThanZeroOrOneIsRefused) {
