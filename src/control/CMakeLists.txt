@@ -1,6 +1,10 @@
 # strider_control: the paper's control loops between LGP programs and simulated robots.
 add_library(strider_control
   episode.cpp
+  episode_loop.cpp
+  evodyn_controller.cpp
+  evodyn_episode.cpp
+  evodyn_genome.cpp
   ode_controller.cpp
 )
 target_include_directories(strider_control PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -52,6 +52,7 @@ struct EpisodeOptions {
     sim::Trajectory* record = nullptr; // when set, filled with a sample every record_every steps
     std::int64_t record_every = 1;
     std::vector<std::int8_t>* signals = nullptr; // when set, every update's motor signals appended
+    std::vector<double>* torques = nullptr; // EvoDyn mode: every update's held torques appended
     // Called before each step with the step number; tests push the robot with it.
     std::function<void(std::int64_t step, sim::Robot& robot)> before_step;
 };

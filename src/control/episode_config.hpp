@@ -1,9 +1,12 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// Everything that defines one ODE-mode episode (§3.1), with the paper's values
-// (Table 2) as defaults. Config files set these under the keys named in comments.
+// Everything that defines one episode, ODE mode (§3.1) or EvoDyn mode (§3.2), with the
+// paper's ODE-mode values (Table 2) as defaults. Config files set these under the keys
+// named in comments; run.mode = "evodyn" starts from EvoDyn mode's values instead
+// (src/io/config.cpp: dt 0.002 s, T 20 s, K 25, a 25-step filter, biped14, Eq. 8).
 
+#include "sim/evodyn_termination.hpp"
 #include "sim/fitness.hpp"
 #include "sim/humanoid26.hpp"
 #include "sim/world_config.hpp"
@@ -52,14 +55,35 @@ struct TerminationConfig {
     double speed_cap = 50.0;          // termination.speed_cap: m/s and rad/s; above is a blow-up
 };
 
+// EvoDyn mode (§3.2): torques applied directly, and §3.2.3's termination criteria.
+// T (termination.duration_s), K (control.interval_steps), the touch filter
+// (sensors.moving_average) and the speed cap are shared with ODE mode; the energy
+// budget and Eq. 2 are ODE mode's and do not apply.
+struct EvoDynConfig {
+    // evodyn.max_torque: every torque of Eq. 6 is clamped to ±this, N·m. The paper gives
+    // none. Winter's peak joint moments in normal walking are about 1.5 N·m/kg at the
+    // ankle and 1 N·m/kg at hip and knee, 68 and 45 N·m for 45 kg. From biped14's masses:
+    // one ankle holding the whole body (44.3 kg) with the centre of mass over the toes
+    // (0.114 m ahead) needs 50 N·m; a hip lifting the straight leg to horizontal 24 N·m;
+    // the waist holding the upper body (24.1 kg, 0.186 m above it) leaning 30° 22 N·m.
+    // 70 N·m covers standing on one leg and swinging the other with a margin, as a
+    // human's joints do, and no more (the larger the torque, the sooner a light foot in
+    // the air is flung against its stops).
+    double max_torque = 70.0;
+    // evodyn.fall_com_height, evodyn.upper_body_below_waist, evodyn.max_lateral_deviation,
+    // evodyn.max_first_step (sim/evodyn_termination.hpp)
+    sim::EvoDynLimits limits;
+};
+
 struct EpisodeConfig {
     sim::WorldConfig world;           // world.*
-    std::string model = "humanoid26"; // model.name
-    sim::Humanoid26Config humanoid;   // model.height, model.mass
+    std::string model = "humanoid26"; // model.name: "humanoid26" (ODE mode), "biped14" (EvoDyn)
+    sim::HumanBodyConfig humanoid;    // model.height, model.mass, model.foot_inertia_scale
     SensorConfig sensors;
     ControlConfig control;
     TerminationConfig termination;
     sim::FitnessFunction fitness = sim::FitnessFunction::eq5; // fitness.function: "eq5"|"eq8"
+    EvoDynConfig evodyn;                                      // evodyn.*
 };
 
 } // namespace strider::control

@@ -1,5 +1,6 @@
 add_executable(control_test
   episode_test.cpp
+  evodyn_test.cpp
   motor_signal_test.cpp
 )
 target_link_libraries(control_test PRIVATE strider_control GTest::gtest_main)

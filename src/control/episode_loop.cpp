@@ -1,0 +1,125 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// The parts of the episode loop that do not depend on the mode.
+
+#include "control/episode_loop.hpp"
+
+#include "sim/biped14.hpp"
+#include "sim/errors.hpp"
+#include "sim/humanoid26.hpp"
+#include "sim/state_hash.hpp"
+
+#include <cmath>
+
+namespace strider::control::detail {
+
+namespace {
+
+sim::TrajectorySample sample(const LoopState& s) {
+    const sim::Robot& robot = s.robot;
+    sim::TrajectorySample out;
+    out.step = s.world.steps();
+    out.time = s.world.time();
+    out.centre_of_mass = robot.centre_of_mass();
+    out.pelvis = position(s.pelvis);
+    out.left_foot = position(s.left);
+    out.right_foot = position(s.right);
+    out.joint_angles.resize(robot.dof_count());
+    for (std::size_t d = 0; d < robot.dof_count(); ++d) {
+        out.joint_angles[d] = robot.angle(d);
+    }
+    for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
+        const std::size_t b = robot.body_of(contact.geom);
+        if (b < robot.bodies.size() && robot.bodies[b].touches_ground_allowed) {
+            // Toes count with their foot: the nearer foot body in y.
+            const double y = contact.position[1];
+            const bool is_left = std::fabs(y - dBodyGetPosition(s.left)[1]) <=
+                                 std::fabs(y - dBodyGetPosition(s.right)[1]);
+            out.foot_contact[is_left ? 0 : 1] = 1;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+sim::Vec3 position(dBodyID body) {
+    const dReal* p = dBodyGetPosition(body);
+    return {p[0], p[1], p[2]};
+}
+
+sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std::string& mode,
+                       const std::string& model) {
+    if (config.model != model) {
+        throw sim::SettingError("model.name = \"" + config.model + "\": " + mode +
+                                " has the model " + model);
+    }
+    return model == "biped14" ? sim::build_biped14(world, config.humanoid)
+                              : sim::build_humanoid26(world, config.humanoid);
+}
+
+LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings& settings)
+    : world(world_), robot(robot_), pelvis(robot_.body(sim::Role::pelvis).id),
+      left(robot_.body(sim::Role::left_foot).id), right(robot_.body(sim::Role::right_foot).id),
+      sensors(robot_, settings.sensors, world_.config().dt),
+      energy(robot_, settings.energy_of_holding_motors, settings.torques),
+      fitness(settings.fitness, position(left), position(right)),
+      com_start(robot_.centre_of_mass()) {}
+
+bool blown_up(const sim::Robot& robot, double speed_cap) {
+    const double cap2 = speed_cap * speed_cap;
+    for (const sim::Body& body : robot.bodies) {
+        const dReal* p = dBodyGetPosition(body.id);
+        const dReal* v = dBodyGetLinearVel(body.id);
+        const dReal* w = dBodyGetAngularVel(body.id);
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) ||
+            !(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] <= cap2) ||
+            !(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] <= cap2)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void start_recording(const EpisodeOptions& options, const LoopState& s) {
+    if (options.record == nullptr) {
+        return;
+    }
+    options.record->model = s.robot.model;
+    options.record->dt = s.world.config().dt;
+    options.record->every = options.record_every;
+    options.record->dof_names.clear();
+    for (const sim::Dof& dof : s.robot.dofs) {
+        options.record->dof_names.push_back(dof.name);
+    }
+}
+
+void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
+    s.sensors.step(s.robot, s.world);
+    s.energy.step(s.robot);
+    s.fitness.step(position(s.left), position(s.right));
+    if (options.record != nullptr && step % options.record_every == 0) {
+        options.record->samples.push_back(sample(s));
+    }
+}
+
+std::uint64_t final_hash(const sim::Robot& robot) {
+    return sim::state_hash(robot);
+}
+
+EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t steps) {
+    result.steps = steps;
+    result.duration_s = static_cast<double>(steps) * s.world.config().dt;
+    result.state_hash = sim::state_hash(s.robot);
+    result.energy_j = s.energy.total();
+    if (result.blew_up) {
+        result.fitness = blow_up_fitness;
+        return result;
+    }
+    result.fitness = s.fitness.value();
+    result.distance_m = s.robot.centre_of_mass()[0] - s.com_start[0];
+    result.mean_speed_mps = result.duration_s > 0 ? result.distance_m / result.duration_s : 0.0;
+    return result;
+}
+
+} // namespace strider::control::detail

@@ -1,0 +1,124 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+#pragma once
+// The loop that both modes' episodes run (docs/episode.md): a control update every K
+// steps, one world step, the blow-up check, then sensors, energy, fitness, the
+// recording and the mode's own termination checks. Internal to src/control.
+
+#include "control/episode.hpp"
+#include "sim/energy.hpp"
+#include "sim/fitness.hpp"
+#include "sim/robot.hpp"
+#include "sim/sensors.hpp"
+#include "sim/termination.hpp"
+#include "sim/world.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace strider::control::detail {
+
+sim::Vec3 position(dBodyID body);
+
+// The robot a mode drives, in its start pose: `config.model` must be `model`, else
+// sim::SettingError "model.name = "biped14": ODE mode has the model humanoid26".
+sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std::string& mode,
+                       const std::string& model);
+
+// What one mode's loop is made of.
+struct LoopSettings {
+    sim::SensorSettings sensors;
+    bool energy_of_holding_motors = false;
+    sim::TorqueSource torques = sim::TorqueSource::motor_feedback;
+    sim::FitnessFunction fitness = sim::FitnessFunction::eq5;
+    int interval = 1;           // K, steps between control updates
+    std::int64_t max_steps = 1; // T / dt, or the replay's --seconds
+    double speed_cap = 50.0;    // m/s and rad/s; faster is a blow-up
+};
+
+// The episode's world, robot and meters, as the loop and the mode's checks see them.
+struct LoopState {
+    // Reads the start state: sensors' velocities, energy's angles, the feet for Eq. 8's
+    // y⁰, the centre of mass for the distance.
+    LoopState(sim::World& world, sim::Robot& robot, const LoopSettings& settings);
+
+    sim::World& world;
+    sim::Robot& robot;
+    dBodyID pelvis;
+    dBodyID left;
+    dBodyID right;
+    sim::Sensors sensors;
+    sim::EnergyMeter energy;
+    sim::FitnessMeter fitness;
+    sim::Vec3 com_start;
+};
+
+// A numerical blow-up: a body whose position is not finite or that moves faster
+// than the cap (m/s, rad/s). Comparisons are written so that NaN counts as too fast.
+bool blown_up(const sim::Robot& robot, double speed_cap);
+
+// The trajectory's header (model, dt, DOF names) when the options ask for one.
+void start_recording(const EpisodeOptions& options, const LoopState& s);
+// After a world step that did not blow up: sensors, energy, fitness, the recording.
+void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step);
+// sim::state_hash, for the header's templates.
+std::uint64_t final_hash(const sim::Robot& robot);
+// Steps, duration, final hash, energy, and fitness, distance, speed (or the blow-up's).
+EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t steps);
+
+// `update(LoopState&)` runs when (step − 1) is a multiple of K, before that step;
+// `check(LoopState&, step) -> std::optional<sim::Termination>` after each one (it may
+// read the filtered sensors, which computes their means).
+template <class Update, class Check>
+EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const EpisodeOptions& options,
+                       Update&& update, Check&& check) {
+    start_recording(options, s);
+    EpisodeResult result;
+    std::int64_t step = 0;
+    while (step < settings.max_steps) {
+        if (step % settings.interval == 0) {
+            update(s);
+        }
+        if (options.before_step) {
+            options.before_step(step, s.robot);
+        }
+        s.robot.step(s.world);
+        ++step;
+        if (blown_up(s.robot, settings.speed_cap)) {
+            result.termination = sim::Termination::blow_up;
+            result.blew_up = true;
+            break;
+        }
+        measure(s, options, step);
+        if (const std::optional<sim::Termination> reason = check(s, step)) {
+            result.termination = *reason;
+            result.fell = *reason == sim::Termination::fall;
+            break;
+        }
+    }
+    return finish(s, result, step);
+}
+
+// Open loop: a fresh world and robot of the mode, `apply(robot, update)` before the
+// step of each of the first `updates` control updates (every K steps), nothing else;
+// `steps` steps, then the final state's hash.
+template <class Apply>
+std::uint64_t drive_recorded(const EpisodeConfig& config, const std::string& mode,
+                             const std::string& model, std::size_t updates, std::int64_t steps,
+                             Apply&& apply) {
+    sim::World world(config.world);
+    sim::Robot robot = build_robot(world, config, mode, model);
+    const int interval = control_interval_steps(config);
+    std::size_t update = 0;
+    for (std::int64_t step = 0; step < steps; ++step) {
+        if (step % interval == 0 && update < updates) {
+            apply(robot, update);
+            ++update;
+        }
+        robot.step(world);
+    }
+    return final_hash(robot);
+}
+
+} // namespace strider::control::detail

@@ -1,0 +1,89 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// The EvoDyn-mode episode: biped14, §3.2.2's controller and §3.2.3's termination
+// criteria in the loop both modes share (episode_loop.hpp).
+
+#include "control/evodyn_episode.hpp"
+
+#include "control/episode_loop.hpp"
+#include "control/evodyn_controller.hpp"
+#include "control/evodyn_genome.hpp"
+#include "lgp/effective.hpp"
+#include "lgp/validate.hpp"
+#include "sim/biped14.hpp"
+#include "sim/errors.hpp"
+#include "sim/evodyn_termination.hpp"
+#include "sim/state_hash.hpp"
+
+#include <string>
+
+namespace strider::control {
+
+namespace {
+
+void check(const EpisodeConfig& config) {
+    if (config.sensors.tilt) {
+        throw sim::SettingError("sensors.tilt = true: the evodyn layout has no registers for it "
+                                "(r63–r70 hold the 8 touch sensors of §3.2.2)");
+    }
+    sim::validate(config.world);
+}
+
+} // namespace
+
+EpisodeResult evaluate_evodyn(const lgp::Program& program, std::span<const double> reals,
+                              const EpisodeConfig& config, const EpisodeOptions& options) {
+    const lgp::RegisterLayout& layout = lgp::evodyn_layout();
+    lgp::validate(program, layout); // the whole program: an invalid intron is still invalid
+    return evaluate_evodyn(lgp::DecodedProgram(lgp::effective_program(program, layout), layout),
+                           reals, config, options);
+}
+
+EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<const double> reals,
+                              const EpisodeConfig& config, const EpisodeOptions& options) {
+    check_evodyn_reals(reals);
+    check(config);
+    sim::World world(config.world);
+    sim::Robot robot = detail::build_robot(world, config, "EvoDyn mode", "biped14");
+    const int interval = control_interval_steps(config);
+    EvoDynController controller(program, reals, interval * config.world.dt,
+                                config.evodyn.max_torque);
+
+    detail::LoopSettings settings;
+    // Only the 8 touch sensors (r63–r70), always on in this mode.
+    settings.sensors = {config.sensors.moving_average, true, false, false};
+    settings.torques = sim::TorqueSource::applied;
+    settings.fitness = config.fitness;
+    settings.interval = interval;
+    settings.max_steps = steps_for(options.seconds.value_or(config.termination.duration_s), config);
+    settings.speed_cap = config.termination.speed_cap;
+    detail::LoopState state(world, robot, settings);
+    sim::EvoDynTermination termination(robot, config.evodyn.limits);
+
+    return detail::run_loop(
+        state, settings, options,
+        [&](detail::LoopState& s) {
+            controller.update(s.robot, s.sensors.filtered(), s.world.time());
+            if (options.torques != nullptr) {
+                options.torques->insert(options.torques->end(), s.robot.torques.begin(),
+                                        s.robot.torques.end());
+            }
+        },
+        [&](detail::LoopState& s, std::int64_t) {
+            return termination.check(s.robot, s.sensors.filtered());
+        });
+}
+
+std::uint64_t drive_open_loop_torques(const std::vector<double>& torques, std::int64_t steps,
+                                      const EpisodeConfig& config) {
+    constexpr std::size_t dofs = sim::biped14_dofs;
+    return detail::drive_recorded(config, "EvoDyn mode", "biped14", torques.size() / dofs, steps,
+                                  [&](sim::Robot& robot, std::size_t update) {
+                                      for (std::size_t d = 0; d < dofs; ++d) {
+                                          robot.set_torque(d, torques[update * dofs + d],
+                                                           config.evodyn.max_torque);
+                                      }
+                                  });
+}
+
+} // namespace strider::control

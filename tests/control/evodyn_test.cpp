@@ -1,0 +1,382 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// EvoDyn mode (§3.2): the 84 reals, Eqs. 6 and 7 by hand, the controller's registers,
+// and real episodes of biped14: collapse, termination, clamping, determinism.
+
+#include "control/evodyn_controller.hpp"
+#include "control/evodyn_episode.hpp"
+#include "control/evodyn_genome.hpp"
+
+#include "lgp/random.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/variation.hpp"
+#include "sim/biped14.hpp"
+#include "sim/errors.hpp"
+#include "sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+namespace strider::control {
+namespace {
+
+using namespace evodyn_reals;
+constexpr double pi = std::numbers::pi;
+
+// EvoDyn mode's settings (§3.2.2): dt 0.002 s, T 20 s, K 25, a 25-step filter, Eq. 8.
+EpisodeConfig evodyn_config() {
+    EpisodeConfig c;
+    c.model = "biped14";
+    c.world.dt = 0.002;
+    c.termination.duration_s = 20.0;
+    c.control.interval_steps = 25;
+    c.sensors.moving_average = 25;
+    c.fitness = sim::FitnessFunction::eq8;
+    return c;
+}
+
+// Every parameter and rate 0: no torque at all.
+std::vector<double> zero_reals() {
+    return std::vector<double>(count, 0.0);
+}
+
+std::vector<double> random_reals(std::uint64_t seed, double max_torque = 70.0) {
+    lgp::Rng rng(seed);
+    std::vector<double> reals;
+    for (const RealRange& range : evodyn_real_ranges(max_torque)) {
+        reals.push_back(range.lower + (range.upper - range.lower) * rng.uniform01());
+    }
+    return reals;
+}
+
+lgp::Program random_program(std::uint64_t seed) {
+    lgp::Rng rng(seed);
+    return lgp::random_program(lgp::evodyn_layout(), 128, rng);
+}
+
+TEST(EvoDynReals, AreAThenKThenDeltaThenTheirRatesInJointOrder) {
+    EXPECT_EQ(amplitude, 0u);
+    EXPECT_EQ(frequency, 14u);
+    EXPECT_EQ(phase, 28u);
+    EXPECT_EQ(amplitude_rate, 42u);
+    EXPECT_EQ(frequency_rate, 56u);
+    EXPECT_EQ(phase_rate, 70u);
+    EXPECT_EQ(count, 84u);
+    EXPECT_EQ(evodyn_real_name(0), "A_1");
+    EXPECT_EQ(evodyn_real_name(13), "A_14");
+    EXPECT_EQ(evodyn_real_name(14), "k_1");
+    EXPECT_EQ(evodyn_real_name(30), "δ_3");
+    EXPECT_EQ(evodyn_real_name(42), "c(A_1)");
+    EXPECT_EQ(evodyn_real_name(56), "c(k_1)");
+    EXPECT_EQ(evodyn_real_name(83), "c(δ_14)");
+    EXPECT_THROW(evodyn_real_name(84), std::out_of_range);
+}
+
+TEST(EvoDynReals, RangesFollowTheTorqueLimit) {
+    const auto ranges = evodyn_real_ranges(70.0);
+    for (std::size_t i = 0; i < evodyn_joints; ++i) {
+        EXPECT_EQ(ranges[amplitude + i], (RealRange{-35.0, 35.0})) << i;
+        EXPECT_EQ(ranges[frequency + i], (RealRange{0.0, 4.0 * pi})) << i; // 0–2 Hz
+        EXPECT_EQ(ranges[phase + i], (RealRange{-pi, pi})) << i;
+        // At its fastest a parameter crosses its whole range in 4 s.
+        EXPECT_EQ(ranges[amplitude_rate + i], (RealRange{0.0, 70.0 / 4.0})) << i;
+        EXPECT_EQ(ranges[frequency_rate + i], (RealRange{0.0, pi})) << i;
+        EXPECT_EQ(ranges[phase_rate + i], (RealRange{0.0, pi / 2.0})) << i;
+    }
+    EXPECT_EQ(evodyn_real_ranges(10.0)[0], (RealRange{-5.0, 5.0}));
+}
+
+std::string invalid_argument_of(const std::vector<double>& reals) {
+    try {
+        check_evodyn_reals(reals);
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(EvoDynReals, MustBe84FiniteNumbers) {
+    EXPECT_EQ(invalid_argument_of(zero_reals()), "");
+    EXPECT_EQ(invalid_argument_of(std::vector<double>(42, 0.0)),
+              "EvoDyn mode needs 84 reals (A_i, k_i, δ_i and their rate constants c, "
+              "i = 1 … 14), got 42");
+    std::vector<double> reals = zero_reals();
+    reals[3] = std::nan("");
+    EXPECT_EQ(invalid_argument_of(reals), "real 3 (A_4) is nan: must be finite");
+    reals[3] = 0.0;
+    reals[71] = -HUGE_VAL;
+    EXPECT_EQ(invalid_argument_of(reals), "real 71 (c(δ_2)) is -inf: must be finite");
+}
+
+TEST(EvoDynEquations, Equation6IsTheSinusoidalTorque) {
+    EXPECT_DOUBLE_EQ(sinusoid_torque(10.0, 2.0, 0.5, 0.3), 10.0 * std::sin(2.0 * 0.3 + 0.5));
+    EXPECT_EQ(sinusoid_torque(5.0, 0.0, pi / 2, 123.0), 5.0); // k = 0: a constant A sin δ
+    EXPECT_EQ(sinusoid_torque(0.0, 3.0, 1.0, 7.0), 0.0);
+}
+
+TEST(EvoDynEquations, Equation7IsOneEulerStepOfCTanhR) {
+    // dz/dt = c tanh r over K·dt = 25 × 0.002 s = 0.05 s.
+    EXPECT_DOUBLE_EQ(parameter_step(1.0, 2.0, 0.5, 0.05), 1.0 + 0.05 * 2.0 * std::tanh(0.5));
+    // tanh bounds the rate to [−c, c] however large the register.
+    EXPECT_DOUBLE_EQ(parameter_step(1.0, 2.0, 1e8, 0.05), 1.0 + 0.05 * 2.0);
+    EXPECT_DOUBLE_EQ(parameter_step(1.0, 2.0, -HUGE_VAL, 0.05), 1.0 - 0.05 * 2.0);
+    EXPECT_EQ(parameter_step(1.0, 2.0, 0.0, 0.05), 1.0);
+    EXPECT_EQ(parameter_step(1.0, 2.0, std::nan(""), 0.05), 1.0); // NaN: no change
+}
+
+// Known outputs: r15 = 0.1 + 0.01 (A_1's rate), r16 = r1 + 0.1 (A_2's: the right hip
+// pitch's angle), r29 = 0.001 − 0.1 (k_1's), r43 = 0.1 · 0.1 (δ_1's), r44 = r63 + 0.1
+// (δ_2's: the left heel-outer touch reading).
+const lgp::Program known_outputs = {
+    {60, 61, 1, 15}, {1, 60, 1, 16}, {62, 60, 2, 29}, {60, 60, 3, 43}, {63, 60, 1, 44}};
+
+TEST(EvoDynController, UpdateMatchesEquations6And7ByHand) {
+    sim::WorldConfig wc;
+    wc.dt = 0.002;
+    sim::World world(wc);
+    sim::Robot robot = sim::build_biped14(world);
+    for (int i = 0; i < 30; ++i) { // the knees start to buckle: some angles are not 0
+        robot.step(world);
+    }
+    ASSERT_NE(robot.angle(0), 0.0);
+
+    std::vector<double> reals(count);
+    for (std::size_t i = 0; i < evodyn_joints; ++i) {
+        reals[amplitude + i] = 1.0 + static_cast<double>(i);
+        reals[frequency + i] = 2.0 + 0.1 * static_cast<double>(i);
+        reals[phase + i] = 0.3;
+        reals[amplitude_rate + i] = 2.0;
+        reals[frequency_rate + i] = 0.5;
+        reals[phase_rate + i] = 0.25;
+    }
+    const lgp::DecodedProgram program(known_outputs, lgp::evodyn_layout());
+    const double h = 25 * 0.002;
+    EvoDynController controller(program, reals, h, 70.0);
+    const std::vector<double> touch = {0.4, 0.0, 1.0, 1.0, 0.04, 0.0, 0.0, 1.0};
+    const double t = 0.5;
+    controller.update(robot, touch, t);
+
+    // Registers: angles in r1–r14, touch in r63–r70, the constants in r60–r62.
+    const std::span<const double> r = controller.registers();
+    for (std::size_t d = 0; d < evodyn_joints; ++d) {
+        EXPECT_EQ(r[d], robot.angle(d)) << "r" << d + 1;
+    }
+    for (std::size_t k = 0; k < touch.size(); ++k) {
+        EXPECT_EQ(r[62 + k], touch[k]) << "r" << 63 + k;
+    }
+    EXPECT_EQ(r[59], 0.1);
+    EXPECT_EQ(r[60], 0.01);
+    EXPECT_EQ(r[61], 0.001);
+    EXPECT_EQ(r[15], robot.angle(0) + 0.1);
+
+    // Eq. 6 with the initial values at t, held.
+    for (std::size_t i = 0; i < evodyn_joints; ++i) {
+        EXPECT_EQ(robot.torques[i],
+                  reals[amplitude + i] * std::sin(reals[frequency + i] * t + reals[phase + i]))
+            << "r" << i + 1;
+    }
+    // Eq. 7 over K·dt with the rates of r15, r16, r29, r43, r44; every other register 0.
+    std::vector<double> expected(reals.begin(), reals.begin() + parameters);
+    expected[amplitude + 0] += h * (2.0 * std::tanh(0.1 + 0.01));
+    expected[amplitude + 1] += h * (2.0 * std::tanh(robot.angle(0) + 0.1));
+    expected[frequency + 0] += h * (0.5 * std::tanh(0.001 - 0.1));
+    expected[phase + 0] += h * (0.25 * std::tanh(0.1 * 0.1));
+    expected[phase + 1] += h * (0.25 * std::tanh(0.4 + 0.1));
+    ASSERT_EQ(controller.parameters().size(), parameters);
+    for (std::size_t p = 0; p < parameters; ++p) {
+        EXPECT_EQ(controller.parameters()[p], expected[p]) << evodyn_real_name(p);
+    }
+
+    // The next update's torques come from the moved parameters, at its own time.
+    controller.update(robot, touch, t + h);
+    EXPECT_EQ(robot.torques[0],
+              expected[amplitude] * std::sin(expected[frequency] * (t + h) + expected[phase]));
+    EXPECT_EQ(robot.torques[1],
+              expected[amplitude + 1] *
+                  std::sin(expected[frequency + 1] * (t + h) + expected[phase + 1]));
+}
+
+TEST(EvoDynController, TorquesAreClampedToTheLimit) {
+    sim::World world(sim::WorldConfig{});
+    sim::Robot robot = sim::build_biped14(world);
+    std::vector<double> reals = zero_reals();
+    reals[amplitude + 0] = 500.0; // sin(π/2) = 1: 500 N·m asked
+    reals[phase + 0] = pi / 2;
+    reals[amplitude + 1] = -500.0;
+    reals[phase + 1] = pi / 2;
+    reals[amplitude + 2] = 30.0;
+    reals[phase + 2] = pi / 2;
+    const lgp::DecodedProgram program({}, lgp::evodyn_layout());
+    EvoDynController controller(program, reals, 0.05, 70.0);
+    controller.update(robot, std::vector<double>(8, 0.0), 0.0);
+    EXPECT_EQ(robot.torques[0], 70.0);
+    EXPECT_EQ(robot.torques[1], -70.0);
+    EXPECT_EQ(robot.torques[2], 30.0);
+    EXPECT_EQ(robot.torques[3], 0.0);
+}
+
+TEST(EvoDynEpisode, WithoutTorquesTheBipedCollapsesAndTheFallIsDetected) {
+    const EpisodeResult r = evaluate_evodyn(lgp::Program{}, zero_reals(), evodyn_config());
+    EXPECT_EQ(r.termination, sim::Termination::fall);
+    EXPECT_TRUE(r.fell);
+    EXPECT_FALSE(r.blew_up);
+    // docs/models.md: the knees buckle; the centre of mass is below 0.5 m after 0.91 s.
+    EXPECT_EQ(r.steps, 455);
+    EXPECT_DOUBLE_EQ(r.duration_s, 0.91);
+    EXPECT_EQ(r.energy_j, 0.0); // no torque, no work
+    EXPECT_TRUE(std::isfinite(r.fitness));
+    EXPECT_LT(std::fabs(r.distance_m), 0.1);
+}
+
+TEST(EvoDynEpisode, TheTimeLimitEndsAnEpisodeThatDoesNotFall) {
+    EpisodeConfig config = evodyn_config();
+    config.termination.duration_s = 0.2;
+    const EpisodeResult r = evaluate_evodyn(lgp::Program{}, zero_reals(), config);
+    EXPECT_EQ(r.termination, sim::Termination::time_limit);
+    EXPECT_EQ(r.steps, 100);
+    EpisodeOptions longer;
+    longer.seconds = 0.3; // a replay's --seconds
+    EXPECT_EQ(evaluate_evodyn(lgp::Program{}, zero_reals(), config, longer).steps, 150);
+}
+
+// An episode of zero torques with `push` called before every step.
+EpisodeResult pushed(const EpisodeConfig& config,
+                     std::function<void(std::int64_t, sim::Robot&)> push) {
+    EpisodeOptions options;
+    options.before_step = std::move(push);
+    return evaluate_evodyn(lgp::Program{}, zero_reals(), config, options);
+}
+
+const sim::Body& body_named(const sim::Robot& robot, const std::string& name) {
+    for (const sim::Body& b : robot.bodies) {
+        if (b.name == name) {
+            return b;
+        }
+    }
+    throw std::out_of_range(name);
+}
+
+TEST(EvoDynEpisode, EveryTerminationRuleEndsItsEpisodeWithItsCode) {
+    EpisodeConfig config = evodyn_config();
+    // Upper body below the waist: at step 20 the whole robot is turned upside down about
+    // its centre of mass (a rigid turn: the joints stay as they were, the centre of mass
+    // stays at its height).
+    const EpisodeResult below = pushed(config, [](std::int64_t step, sim::Robot& robot) {
+        if (step != 20) {
+            return;
+        }
+        const auto c = robot.centre_of_mass();
+        dMatrix3 turn;
+        dRFromAxisAndAngle(turn, 1.0, 0.0, 0.0, pi);
+        for (const sim::Body& b : robot.bodies) {
+            const dReal* p = dBodyGetPosition(b.id);
+            const dVector3 from_centre = {p[0] - c[0], p[1] - c[1], p[2] - c[2], 0.0};
+            dVector3 turned;
+            dMultiply0_331(turned, turn, from_centre);
+            dBodySetPosition(b.id, c[0] + turned[0], c[1] + turned[1], c[2] + turned[2]);
+            dMatrix3 rotation;
+            dMultiply0_333(rotation, turn, dBodyGetRotation(b.id));
+            dBodySetRotation(b.id, rotation);
+        }
+        robot.state_changed();
+    });
+    EXPECT_EQ(below.termination, sim::Termination::upper_body_below_waist);
+    EXPECT_EQ(below.steps, 21);
+    EXPECT_FALSE(below.fell);
+
+    // Sideways: a push along +y on the pelvis.
+    config.evodyn.limits.max_lateral_deviation = 0.01;
+    const EpisodeResult sideways = pushed(config, [](std::int64_t, sim::Robot& robot) {
+        dBodyAddForce(robot.body(sim::Role::pelvis).id, 0.0, 300.0, 0.0);
+    });
+    EXPECT_EQ(sideways.termination, sim::Termination::lateral_deviation);
+    EXPECT_LT(sideways.steps, 455);
+
+    // A long first step: the left foot dragged forward while both feet stay down.
+    config.evodyn.limits.max_lateral_deviation.reset();
+    config.evodyn.limits.max_first_step = 0.02;
+    const EpisodeResult lunge = pushed(config, [](std::int64_t, sim::Robot& robot) {
+        dBodyAddForce(body_named(robot, "left_foot").id, 200.0, 0.0, 0.0);
+    });
+    EXPECT_EQ(lunge.termination, sim::Termination::long_first_step);
+    EXPECT_LT(lunge.steps, 455);
+}
+
+TEST(EvoDynEpisode, ABlowUpGetsTheWorstFitnessAndItsFlag) {
+    EpisodeConfig config = evodyn_config();
+    config.evodyn.max_torque = 1e7;
+    std::vector<double> reals = zero_reals();
+    reals[amplitude + 4] = 1e7; // the right ankle's pitch, on a 0.65 kg foot
+    reals[phase + 4] = pi / 2;
+    const EpisodeResult r = evaluate_evodyn(lgp::Program{}, reals, config);
+    EXPECT_EQ(r.termination, sim::Termination::blow_up);
+    EXPECT_TRUE(r.blew_up);
+    EXPECT_EQ(r.fitness, blow_up_fitness);
+    EXPECT_EQ(r.distance_m, 0.0);
+}
+
+TEST(EvoDynEpisode, SameProgramRealsAndConfigGiveTheSameEpisodeBitForBit) {
+    const EpisodeConfig config = evodyn_config();
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const lgp::Program program = random_program(seed);
+        const std::vector<double> reals = random_reals(seed);
+        const EpisodeResult a = evaluate_evodyn(program, reals, config);
+        const EpisodeResult b = evaluate_evodyn(program, reals, config);
+        EXPECT_EQ(a.state_hash, b.state_hash) << seed;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.fitness), std::bit_cast<std::uint64_t>(b.fitness));
+        EXPECT_EQ(a.steps, b.steps);
+        std::vector<double> other = reals;
+        other[amplitude] += 1e-9;
+        EXPECT_NE(evaluate_evodyn(program, other, config).state_hash, a.state_hash) << seed;
+    }
+}
+
+TEST(EvoDynEpisode, RandomControllersUseEnergyAndTheRecordedTorquesReplayOpenLoop) {
+    const EpisodeConfig config = evodyn_config();
+    for (std::uint64_t seed : {4u, 5u}) {
+        std::vector<double> torques;
+        EpisodeOptions options;
+        options.torques = &torques;
+        const EpisodeResult r =
+            evaluate_evodyn(random_program(seed), random_reals(seed), config, options);
+        EXPECT_FALSE(r.blew_up) << seed;
+        EXPECT_GT(r.energy_j, 0.0) << seed;
+        const auto updates = static_cast<std::size_t>((r.steps + 24) / 25);
+        ASSERT_EQ(torques.size(), updates * sim::biped14_dofs) << seed;
+        for (const double tau : torques) {
+            EXPECT_LE(std::fabs(tau), 70.0);
+        }
+        EXPECT_EQ(drive_open_loop_torques(torques, r.steps, config), r.state_hash) << seed;
+    }
+}
+
+TEST(EvoDynEpisode, RefusesBadRealsAModelOtherThanBiped14AndTilt) {
+    const EpisodeConfig config = evodyn_config();
+    EXPECT_THROW(evaluate_evodyn(lgp::Program{}, std::vector<double>(83, 0.0), config),
+                 std::invalid_argument);
+    std::vector<double> reals = zero_reals();
+    reals[50] = std::nan("");
+    EXPECT_THROW(evaluate_evodyn(lgp::Program{}, reals, config), std::invalid_argument);
+    EpisodeConfig humanoid = config;
+    humanoid.model = "humanoid26";
+    EXPECT_THROW(evaluate_evodyn(lgp::Program{}, zero_reals(), humanoid), sim::SettingError);
+    EpisodeConfig tilt = config;
+    tilt.sensors.tilt = true;
+    EXPECT_THROW(evaluate_evodyn(lgp::Program{}, zero_reals(), tilt), sim::SettingError);
+    // And ODE mode does not drive biped14.
+    EXPECT_THROW(evaluate(lgp::Program{}, config), sim::SettingError);
+}
+
+TEST(EvoDynEpisode, RefusesAProgramForAnotherLayout) {
+    // r67 of the ode layout is a sensor; here it is a touch sensor that cannot be written.
+    const lgp::Program writes_a_sensor = {{60, 60, 1, 67}};
+    EXPECT_ANY_THROW(evaluate_evodyn(writes_a_sensor, zero_reals(), evodyn_config()));
+}
+
+} // namespace
+} // namespace strider::control
