@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -360,6 +361,14 @@ void resolve(Config& config) {
     } catch (const sim::SettingError& e) {
         throw ConfigError(std::string("config: ") + e.what());
     }
+    // Each mode has its robot: the registers and the controller are made for it.
+    const bool evodyn = config.run.mode == "evodyn";
+    if (config.episode.model != (evodyn ? "biped14" : "humanoid26")) {
+        throw ConfigError(
+            "config: model.name = \"" + config.episode.model + "\" with run.mode = \"" +
+            config.run.mode + "\": " +
+            (evodyn ? "EvoDyn mode (§3.2) drives biped14" : "ODE mode (§3.1) drives humanoid26"));
+    }
     const MigrationConfig& migration = config.migration;
     if (migration.migrants > config.evolution.population_size) {
         throw ConfigError("config: migration.migrants = " + std::to_string(migration.migrants) +
@@ -376,36 +385,67 @@ void resolve(Config& config) {
     }
 }
 
-void apply_overrides(const std::vector<std::string>& overrides, Config& config) {
-    // Each override is its own source, applied in the order given: the last one wins.
-    const Origin origin = "--set";
+// EvoDyn mode's values where they differ from the defaults, which are ODE mode's:
+// "The time step length was 0.002 s, and the maximum simulation time was set to 20 s",
+// K = 25, a moving average over 25 steps (§3.2.2), Eq. 8 (§3.2.4), the 14-DOF biped
+// (§3.2.1). A config whose run.mode ends up "evodyn" starts from these; its own keys
+// (file, then --set) override them.
+std::vector<Assignment> evodyn_defaults() {
+    const auto value = [](const char* name, ConfigValue v) {
+        return Assignment{find_config_key(name), std::move(v)};
+    };
+    return {value("model.name", std::string("biped14")),
+            value("world.dt", 0.002),
+            value("sensors.moving_average", std::int64_t{25}),
+            value("control.interval_steps", std::int64_t{25}),
+            value("termination.duration_s", 20.0),
+            value("fitness.function", std::string("eq8"))};
+}
+
+// The defaults of the mode (run.mode as the file and the overrides leave it), then the
+// file's values, then each override in the order given: the last one wins.
+Config load(const std::vector<Assignment>& file_values, const Origin& file_origin,
+            const std::vector<std::string>& overrides) {
+    const Origin set_origin = "--set";
+    std::vector<Assignment> sets;
     for (const std::string& text : overrides) {
-        apply({parse_override(text, origin)}, origin, config);
+        sets.push_back(parse_override(text, set_origin));
     }
+    Config config;
+    std::string mode = config.run.mode;
+    for (const auto& source : {std::cref(file_values), std::cref(sets)}) {
+        for (const Assignment& a : source.get()) {
+            if (a.key->name == "run.mode") {
+                mode = std::get<std::string>(a.value);
+            }
+        }
+    }
+    if (mode == "evodyn") {
+        apply(evodyn_defaults(), "EvoDyn mode's defaults", config);
+    }
+    apply(file_values, file_origin, config);
+    for (const Assignment& a : sets) {
+        apply({a}, set_origin, config);
+    }
+    resolve(config);
+    return config;
 }
 
 } // namespace
 
 Config load_config(const std::optional<std::filesystem::path>& file,
                    const std::vector<std::string>& overrides) {
-    Config config;
-    if (file) {
-        const Origin origin = "config " + file->string();
-        apply(parse_file(*file, origin), origin, config);
+    if (!file) {
+        return load({}, "config", overrides);
     }
-    apply_overrides(overrides, config);
-    resolve(config);
-    return config;
+    const Origin origin = "config " + file->string();
+    return load(parse_file(*file, origin), origin, overrides);
 }
 
 Config load_config_text(const std::string& text, const std::string& source,
                         const std::vector<std::string>& overrides) {
-    Config config;
     const Origin origin = "config " + source;
-    apply(parse_text(text, source, origin), origin, config);
-    apply_overrides(overrides, config);
-    resolve(config);
-    return config;
+    return load(parse_text(text, source, origin), origin, overrides);
 }
 
 std::string format_config(const Config& config) {

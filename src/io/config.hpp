@@ -28,7 +28,7 @@ public:
 // How a run is driven: its seed, output and the rhythm of records and checkpoints.
 struct RunConfig {
     std::uint64_t seed = 1;            // run.seed: deme k draws from Rng(seed, k)
-    std::string mode = "ode";          // run.mode: "ode" (§3.1); "evodyn" comes later
+    std::string mode = "ode";          // run.mode: "ode" (§3.1) or "evodyn" (§3.2)
     std::string output = "run.h5";     // run.output: the HDF5 run file (--out overrides)
     std::int64_t stats_interval = 100; // run.stats_interval: S, tournaments between stats rows
     std::int64_t checkpoint_interval = 1000; // run.checkpoint_interval: C, tournaments
@@ -54,9 +54,14 @@ struct Config {
 };
 
 // Defaults, then the file (when given), then each override "key=value" in order
-// (the value is TOML; a bare word such as `world` is a string). Every key is checked
-// for existence, type and range; then control.interval_s (if given) sets K, and
-// sim::validate checks the world. Throws ConfigError, also for an unreadable file.
+// (the value is TOML; a bare word such as `world` is a string). The defaults are ODE
+// mode's (the paper's Table 2); when run.mode, as the file and the overrides leave it,
+// is "evodyn", EvoDyn mode's replace them first (§3.2: model.name = "biped14",
+// world.dt = 0.002, sensors.moving_average = 25, control.interval_steps = 25,
+// termination.duration_s = 20, fitness.function = "eq8"). Every key is checked for
+// existence, type and range; then control.interval_s (if given) sets K, sim::validate
+// checks the world, and model.name must be the mode's robot. Throws ConfigError, also
+// for an unreadable file.
 Config load_config(const std::optional<std::filesystem::path>& file,
                    const std::vector<std::string>& overrides = {});
 

@@ -162,7 +162,8 @@ std::vector<ConfigKey> make_keys() {
         "world.quick_iterations", 1, 1000, "iterations of dWorldQuickStep",
         [](auto& c) -> auto& { return c.episode.world.quick_iterations; }));
     keys.push_back(number(
-        "world.dt", left_open(0.0, 0.1), "dt, time step length, s (Table 2: 0.009)",
+        "world.dt", left_open(0.0, 0.1),
+        "dt, time step length, s (Table 2: 0.009; EvoDyn mode, §3.2.2: 0.002)",
         [](auto& c) -> auto& { return c.episode.world.dt; }));
     keys.push_back(number(
         "world.gravity", closed(-100.0, 100.0), "gravity along z, m/s² (negative pulls down)",
@@ -218,8 +219,9 @@ std::vector<ConfigKey> make_keys() {
 
     // [model]: the robot.
     keys.push_back(choice<std::string>(
-        "model.name", {{"humanoid26", "humanoid26"}},
-        "robot model (docs/models.md): 26 DOFs, §3.1.1",
+        "model.name", {{"humanoid26", "humanoid26"}, {"biped14", "biped14"}},
+        "robot model (docs/models.md): \"humanoid26\", 26 DOFs (§3.1.1, ODE mode); "
+        "\"biped14\", 14 DOFs (§3.2.1, EvoDyn mode)",
         [](auto& c) -> auto& { return c.episode.model; }));
     keys.push_back(number(
         "model.height", closed(0.5, 2.5),
@@ -234,10 +236,35 @@ std::vector<ConfigKey> make_keys() {
         "rotational inertia of feet and toes as a multiple of their boxes' (steadies stance)",
         [](auto& c) -> auto& { return c.episode.humanoid.foot_inertia_scale; }));
 
+    // [evodyn]: EvoDyn mode's torques and termination criteria (§3.2.2–3.2.3).
+    keys.push_back(number(
+        "evodyn.max_torque", left_open(0.0, 10000.0),
+        "EvoDyn mode: each torque r_i(t) = A_i sin(k_i t + δ_i) of Eq. 6 is clamped to ±this, N·m",
+        [](auto& c) -> auto& { return c.episode.evodyn.max_torque; }));
+    keys.push_back(number(
+        "evodyn.fall_com_height", closed(0.0, 10.0),
+        "EvoDyn mode: a fall when the centre of mass is lower than this, m (standing: 0.844)",
+        [](auto& c) -> auto& { return c.episode.evodyn.limits.fall_com_height; }));
+    keys.push_back(boolean(
+        "evodyn.upper_body_below_waist",
+        "EvoDyn mode: stop when the upper body's centre of mass is below the waist's (§3.2.3)",
+        [](auto& c) -> auto& { return c.episode.evodyn.limits.upper_body_below_waist; }));
+    keys.push_back(optional_number(
+        "evodyn.max_lateral_deviation", left_open(0.0, 100.0),
+        "EvoDyn mode: stop when the centre of mass is farther than this from its start in y, m "
+        "(\"none\": no limit)",
+        [](auto& c) -> auto& { return c.episode.evodyn.limits.max_lateral_deviation; }));
+    keys.push_back(optional_number(
+        "evodyn.max_first_step", left_open(0.0, 10.0),
+        "EvoDyn mode: stop when the feet are farther apart than this along x before the first "
+        "step has ended, m (\"none\": no limit)",
+        [](auto& c) -> auto& { return c.episode.evodyn.limits.max_first_step; }));
+
     // [sensors]
     keys.push_back(integer(
         "sensors.moving_average", 1, 100000,
-        "window of the moving-average sensor filter, steps (§3.1.3: 10)",
+        "window of the moving-average sensor filter, steps (§3.1.3: 10; EvoDyn mode's touch "
+        "sensors, §3.2.2: 25)",
         [](auto& c) -> auto& { return c.episode.sensors.moving_average; }));
     keys.push_back(boolean(
         "sensors.touch", "4 touch sensors per foot (§5 extension)",
@@ -251,7 +278,7 @@ std::vector<ConfigKey> make_keys() {
     keys.push_back(
         and_then(integer(
                      "control.interval_steps", 1, 1000000,
-                     "K, MSG update interval: steps between controller updates (Table 2: 8)",
+                     "K, steps between controller updates (Table 2: 8; EvoDyn mode, §3.2.2: 25)",
                      [](auto& c) -> auto& { return c.episode.control.interval_steps; }),
                  [](Config& c) { c.episode.control.interval_s.reset(); }));
     keys.push_back(optional_number(
@@ -277,7 +304,8 @@ std::vector<ConfigKey> make_keys() {
 
     // [termination]: when an episode ends (§3.1.3).
     keys.push_back(number(
-        "termination.duration_s", left_open(0.0, 86400.0), "T, evaluation time, s (Table 2: 36)",
+        "termination.duration_s", left_open(0.0, 86400.0),
+        "T, evaluation time, s (Table 2: 36; EvoDyn mode, §3.2.2: 20)",
         [](auto& c) -> auto& { return c.episode.termination.duration_s; }));
     keys.push_back(boolean(
         "termination.energy_limit", "stop when the energy used (Eq. 4) exceeds E_i",
@@ -332,8 +360,9 @@ std::vector<ConfigKey> make_keys() {
         "run.tournaments", 1, 1000000000, "selection steps (tournaments) per deme (§4.1: 25,000)",
         [](auto& c) -> auto& { return c.evolution.tournaments; }));
     keys.push_back(choice<std::string>(
-        "run.mode", {{"ode", "ode"}},
-        "\"ode\": the 26-DOF humanoid driven by motor directions (§3.1)",
+        "run.mode", {{"ode", "ode"}, {"evodyn", "evodyn"}},
+        "\"ode\": the 26-DOF humanoid driven by motor directions (§3.1); \"evodyn\": the "
+        "14-DOF biped driven by sinusoidal torques (§3.2), with its own defaults",
         [](auto& c) -> auto& { return c.run.mode; }));
     keys.push_back(text(
         "run.output", "the HDF5 run file (strider evolve --out overrides it)",

@@ -203,8 +203,9 @@ TEST_F(ConfigTest, OutOfRangeNamesKeyValueAndRange) {
 TEST_F(ConfigTest, BadChoiceListsTheChoices) {
     EXPECT_EQ(file_error("[world]\nstepper = \"fast\"\n"),
               "config FILE: world.stepper = \"fast\": must be one of \"quick\", \"world\"");
-    EXPECT_EQ(file_error("[model]\nname = \"biped14\"\n"),
-              "config FILE: model.name = \"biped14\": must be one of \"humanoid26\"");
+    EXPECT_EQ(file_error("[model]\nname = \"biped15\"\n"),
+              "config FILE: model.name = \"biped15\": must be one of \"humanoid26\", "
+              "\"biped14\"");
 }
 
 TEST_F(ConfigTest, OverrideErrorsNameSetInsteadOfTheFile) {
@@ -416,10 +417,12 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
     EXPECT_NE(format_config(changed), format_config(Config{}));
 }
 
+fs::path config_file(const char* name) {
+    return fs::path(__FILE__).parent_path().parent_path().parent_path() / "configs" / name;
+}
+
 TEST_F(ConfigTest, PaperOdeConfigHasTable2Values) {
-    const fs::path paper =
-        fs::path(__FILE__).parent_path().parent_path().parent_path() / "configs" / "paper-ode.toml";
-    const control::EpisodeConfig e = load_config(paper).episode;
+    const control::EpisodeConfig e = load_config(config_file("paper-ode.toml")).episode;
     EXPECT_EQ(e.control.kappa, 0.12);              // κ
     EXPECT_EQ(e.control.interval_steps, 8);        // K
     EXPECT_EQ(e.control.max_torque, 10.0);         // τ_max, N·m
@@ -431,6 +434,91 @@ TEST_F(ConfigTest, PaperOdeConfigHasTable2Values) {
     EXPECT_EQ(e.sensors.moving_average, 10);
     EXPECT_EQ(e.model, "humanoid26");
     EXPECT_EQ(e.fitness, sim::FitnessFunction::eq5);
+}
+
+TEST_F(ConfigTest, EvoDynModeStartsFromItsOwnDefaults) {
+    const Config c = load_config(std::nullopt, {"run.mode=evodyn"});
+    EXPECT_EQ(c.run.mode, "evodyn");
+    const control::EpisodeConfig& e = c.episode;
+    EXPECT_EQ(e.model, "biped14");
+    EXPECT_EQ(e.world.dt, 0.002);              // §3.2.2
+    EXPECT_EQ(e.termination.duration_s, 20.0); // T
+    EXPECT_EQ(e.control.interval_steps, 25);   // K
+    EXPECT_EQ(e.sensors.moving_average, 25);   // the touch sensors' filter
+    EXPECT_EQ(e.fitness, sim::FitnessFunction::eq8);
+    EXPECT_EQ(e.evodyn.max_torque, 70.0);
+    EXPECT_EQ(e.evodyn.limits.fall_com_height, 0.5);
+    EXPECT_TRUE(e.evodyn.limits.upper_body_below_waist);
+    EXPECT_FALSE(e.evodyn.limits.max_lateral_deviation.has_value());
+    EXPECT_FALSE(e.evodyn.limits.max_first_step.has_value());
+    // ODE mode keeps the paper's Table 2.
+    const Config ode = load_config(std::nullopt);
+    EXPECT_EQ(ode.episode.world.dt, 0.009);
+    EXPECT_EQ(ode.episode.model, "humanoid26");
+}
+
+TEST_F(ConfigTest, EvoDynDefaultsGiveWayToTheFileAndOverridesWhereverTheModeIsSet) {
+    // The mode in the file, a key of its defaults in the file and in an override.
+    const Config a = load_config(file("[run]\nmode = \"evodyn\"\n[world]\ndt = 0.001\n"),
+                                 {"control.interval_steps=50"});
+    EXPECT_EQ(a.episode.world.dt, 0.001);
+    EXPECT_EQ(a.episode.control.interval_steps, 50);
+    EXPECT_EQ(a.episode.termination.duration_s, 20.0);
+    // The mode given by an override after a file that sets T.
+    const Config b = load_config(file("[termination]\nduration_s = 5.0\n"), {"run.mode=evodyn"});
+    EXPECT_EQ(b.episode.termination.duration_s, 5.0);
+    EXPECT_EQ(b.episode.world.dt, 0.002);
+    // The last mode given wins: back to ODE mode's defaults.
+    const Config c = load_config(std::nullopt, {"run.mode=evodyn", "run.mode=ode"});
+    EXPECT_EQ(c.episode.world.dt, 0.009);
+    EXPECT_EQ(c.episode.model, "humanoid26");
+}
+
+TEST_F(ConfigTest, EachModeDrivesItsOwnRobot) {
+    EXPECT_EQ(set_error({"model.name=biped14"}),
+              "config: model.name = \"biped14\" with run.mode = \"ode\": ODE mode (§3.1) drives "
+              "humanoid26");
+    EXPECT_EQ(set_error({"run.mode=evodyn", "model.name=humanoid26"}),
+              "config: model.name = \"humanoid26\" with run.mode = \"evodyn\": EvoDyn mode "
+              "(§3.2) drives biped14");
+}
+
+TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
+    EXPECT_EQ(set_error({"evodyn.max_torque=0"}),
+              "--set: evodyn.max_torque = 0: must be in (0, 10000]");
+    const Config changed = load_config(
+        std::nullopt, {"run.mode=evodyn", "evodyn.max_torque=45.5", "evodyn.fall_com_height=0.6",
+                       "evodyn.upper_body_below_waist=false", "evodyn.max_lateral_deviation=0.3",
+                       "evodyn.max_first_step=0.25"});
+    const Config again = load_config(file(format_config(changed)));
+    EXPECT_EQ(format_config(again), format_config(changed));
+    EXPECT_EQ(again.run.mode, "evodyn");
+    EXPECT_EQ(again.episode.evodyn.max_torque, 45.5);
+    EXPECT_EQ(again.episode.evodyn.limits.fall_com_height, 0.6);
+    EXPECT_FALSE(again.episode.evodyn.limits.upper_body_below_waist);
+    EXPECT_EQ(again.episode.evodyn.limits.max_lateral_deviation, 0.3);
+    EXPECT_EQ(again.episode.evodyn.limits.max_first_step, 0.25);
+    const Config off = load_config(std::nullopt, {"run.mode=evodyn", "evodyn.max_first_step=0.2",
+                                                  "evodyn.max_first_step=none"});
+    EXPECT_FALSE(off.episode.evodyn.limits.max_first_step.has_value());
+}
+
+TEST_F(ConfigTest, PaperEvoDynConfigHasSection3Point2sValues) {
+    const Config c = load_config(config_file("paper-evodyn.toml"));
+    const control::EpisodeConfig& e = c.episode;
+    EXPECT_EQ(c.run.mode, "evodyn");
+    EXPECT_EQ(e.model, "biped14");
+    EXPECT_EQ(e.world.dt, 0.002);              // "The time step length was 0.002 s"
+    EXPECT_EQ(e.termination.duration_s, 20.0); // "the maximum simulation time ... 20 s"
+    EXPECT_EQ(e.control.interval_steps, 25);   // K
+    EXPECT_EQ(e.sensors.moving_average, 25);   // "a window size of 25 time steps"
+    EXPECT_EQ(e.fitness, sim::FitnessFunction::eq8);
+    EXPECT_EQ(c.evolution.tournament_size, 4);
+    // The quick variant is the same episode.
+    const Config quick = load_config(config_file("quick-evodyn.toml"));
+    EXPECT_EQ(quick.run.mode, "evodyn");
+    EXPECT_EQ(format_config(Config{quick.episode, c.evolution, c.run, c.migration}),
+              format_config(Config{c.episode, c.evolution, c.run, c.migration}));
 }
 
 TEST(ConfigKeys, NamesAreUniqueAndDocumented) {
