@@ -185,7 +185,11 @@ void Robot::step(World& world) {
         MotorCommand& m = motors[i];
         const double a = now[i];
         if (m.max_torque <= 0.0) {
-            m.reference = a; // a free joint owes nothing when its motor comes back
+            // A free joint owes nothing when its motor comes back. Its ODE motor is already
+            // off (set_motor set it so) and would be set again to the same values: a
+            // torque-driven model (biped14) pays nothing for motors it does not have.
+            m.reference = a + m.velocity * config.dt;
+            continue;
         }
         m.reference = std::clamp(m.reference, a - config.motor_slack, a + config.motor_slack);
         drive(*this, i, m.velocity + config.motor_erp * (m.reference - a) / config.dt,
