@@ -1,25 +1,74 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// Loading ODE-mode programs; changing dt without changing the physics it stands for.
+// Loading programs and reals; changing dt without changing the physics it stands for.
 
 #include "app/episode_setup.hpp"
 
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
+#include "control/evodyn_genome.hpp"
 #include "lgp/errors.hpp"
 #include "lgp/text_format.hpp"
 
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
 
 namespace strider::app {
 
 lgp::Program load_ode_program(const std::string& file) {
-    const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, "ode");
-    if (loaded.layout->name != "ode") {
-        throw lgp::ProgramError(file + ": a program for layout " + loaded.layout->name +
-                                "; ODE-mode episodes run programs for layout ode");
+    return load_mode_program(file, "ode");
+}
+
+lgp::Program load_mode_program(const std::string& file, const std::string& mode) {
+    // run.mode names the mode's layout: "ode" and "evodyn" alike.
+    const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, mode);
+    if (loaded.layout->name != mode) {
+        throw lgp::ProgramError(file + ": a program for layout " + loaded.layout->name + "; " +
+                                (mode == "evodyn" ? "EvoDyn" : "ODE") +
+                                "-mode episodes run programs for layout " + mode);
     }
     return loaded.program;
+}
+
+std::vector<double> load_reals_file(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) {
+        throw UsageError("cannot read reals " + file + ": " + std::strerror(errno));
+    }
+    std::vector<double> reals;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        std::string_view text(line);
+        text = text.substr(0, text.find('#'));
+        const auto first = text.find_first_not_of(" \t\r");
+        if (first == std::string_view::npos) {
+            continue;
+        }
+        text = text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+        // from_chars reads C's numbers but not a leading '+'.
+        const std::string_view digits =
+            text.size() > 1 && text[0] == '+' && text[1] != '-' ? text.substr(1) : text;
+        double value = 0.0;
+        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        const std::string where = file + ":" + std::to_string(number) + ": ";
+        if (ec != std::errc() || end != digits.data() + digits.size()) {
+            throw UsageError(where + "'" + std::string(text) + "' is not a number");
+        }
+        if (!std::isfinite(value)) {
+            throw UsageError(where + std::string(text) + ": must be finite");
+        }
+        reals.push_back(value);
+    }
+    try {
+        control::check_evodyn_reals(reals);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(file + ": " + e.what());
+    }
+    return reals;
 }
 
 void change_step_length(control::EpisodeConfig& config, double dt) {

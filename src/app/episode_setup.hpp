@@ -1,18 +1,29 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// What the episode commands (replay, bench physics) share: loading an ODE-mode
-// program and changing the step length while keeping contact physics and control rate.
+// What the episode commands (replay, bench physics) share: loading a mode's program and
+// EvoDyn mode's reals, and changing the step length while keeping contact physics and
+// control rate.
 
 #include "control/episode_config.hpp"
 #include "lgp/program.hpp"
 
 #include <string>
+#include <vector>
 
 namespace strider::app {
 
 // A program for the ode layout: the file's header must say ode, or be absent (then ode).
 lgp::Program load_ode_program(const std::string& file);
+// A program for the layout of run.mode `mode` ("ode" or "evodyn"): the file's header
+// must name it, or be absent.
+lgp::Program load_mode_program(const std::string& file, const std::string& mode);
+
+// EvoDyn mode's 84 reals (A_i, k_i, δ_i, then their rate constants c; the order of
+// src/control/evodyn_genome.hpp) from a text file: one number per line, anything after
+// '#' a comment, blank lines skipped. Throws UsageError naming the file (and the line):
+// unreadable, not a number, not finite, not 84 of them.
+std::vector<double> load_reals_file(const std::string& file);
 
 // Sets world.dt to `dt` and keeps what it should: the control interval in seconds
 // (K·dt), and the contact as the same spring and damper (kp, kd; derived from the

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// `strider replay --program FILE`: one ODE-mode episode, its metrics, and on request its
-// trajectory.
+// `strider replay --program FILE`: one episode (ODE or EvoDyn mode), its metrics, and on
+// request its trajectory.
 
 #include "app/replay_command.hpp"
 
@@ -11,6 +11,7 @@
 #include "app/json.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
+#include "control/evodyn_episode.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
@@ -20,6 +21,7 @@
 #include <bit>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +36,7 @@ constexpr double max_seconds = 86400.0;
 
 struct ReplayOptions {
     std::string program;
+    std::string reals;
     std::string from;
     int deme = -1;
     ConfigOptions config;
@@ -51,16 +54,23 @@ struct ReplayOptions {
 struct Subject {
     io::Config config;
     lgp::Program program;
+    std::vector<double> reals; // EvoDyn mode's 84; empty in ODE mode
     std::optional<double> recorded_fitness;
 };
+
+bool evodyn_mode(const io::Config& config) {
+    return config.run.mode == "evodyn";
+}
 
 Subject subject_of(const ReplayOptions& opt) {
     if (opt.from.empty() == opt.program.empty()) {
         throw UsageError("give either --program FILE or --from RUN.h5");
     }
     if (opt.program.empty()) {
-        if (!opt.config.file.empty()) {
-            throw UsageError("--config goes with --program; --from uses the run's stored config");
+        if (!opt.config.file.empty() || !opt.reals.empty()) {
+            throw UsageError(std::string(opt.reals.empty() ? "--config" : "--reals") +
+                             " goes with --program; --from uses the run's stored config and "
+                             "champion");
         }
         const io::RunContents run = io::read_run_file(opt.from);
         const io::ChampionRecord* champion = run.has_champion ? &run.champion : nullptr;
@@ -77,12 +87,31 @@ Subject subject_of(const ReplayOptions& opt) {
             throw UsageError(opt.from + " holds no champion yet");
         }
         return {io::load_config_text(run.metadata.config_toml, opt.from, opt.config.sets),
-                champion->individual.program, champion->individual.fitness()};
+                champion->individual.program, champion->individual.reals,
+                champion->individual.fitness()};
     }
     if (opt.deme >= 0) {
         throw UsageError("--deme goes with --from");
     }
-    return {opt.config.load(), load_ode_program(opt.program), std::nullopt};
+    io::Config config = opt.config.load();
+    if (evodyn_mode(config) == opt.reals.empty()) {
+        throw UsageError(opt.reals.empty()
+                             ? "run.mode = \"evodyn\" needs --reals FILE: the 84 reals of the "
+                               "program's individual (A_i, k_i, δ_i and their rates c)"
+                             : "--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
+    }
+    lgp::Program program = load_mode_program(opt.program, config.run.mode);
+    std::vector<double> reals =
+        opt.reals.empty() ? std::vector<double>{} : load_reals_file(opt.reals);
+    return {std::move(config), std::move(program), std::move(reals), std::nullopt};
+}
+
+std::string reals_text(const std::vector<double>& reals) {
+    std::string text;
+    for (const double x : reals) {
+        text += json_number(x) + "\n";
+    }
+    return text;
 }
 
 void run_replay(const ReplayOptions& opt) {
@@ -116,12 +145,19 @@ void run_replay(const ReplayOptions& opt) {
         options.record = &trajectory;
         options.record_every = opt.record_every;
     }
-    const control::EpisodeResult result = control::evaluate(program, episode, options);
+    const bool evodyn = evodyn_mode(config);
+    const control::EpisodeResult result =
+        evodyn ? control::evaluate_evodyn(program, subject.reals, episode, options)
+               : control::evaluate(program, episode, options);
     if (!opt.record.empty()) {
-        io::write_trajectory(opt.record, trajectory,
-                             {{"program", lgp::format_program_text(program, lgp::ode_layout())},
-                              {"config", io::format_config(config)},
-                              {"result", episode_json(result)}});
+        std::map<std::string, std::string> meta = {
+            {"program", lgp::format_program_text(program, lgp::layout_by_name(config.run.mode))},
+            {"config", io::format_config(config)},
+            {"result", episode_json(result)}};
+        if (evodyn) {
+            meta.emplace("reals", reals_text(subject.reals));
+        }
+        io::write_trajectory(opt.record, trajectory, meta);
     }
     if (subject.recorded_fitness) {
         // A run's champion must come out as the run recorded it, bit for bit.
@@ -149,18 +185,28 @@ void add_replay_command(CLI::App& app) {
     auto opt = std::make_shared<ReplayOptions>();
     CLI::App* sub = app.add_subcommand(
         "replay",
-        "Run one ODE-mode episode (§3.1): the program drives the 26-DOF humanoid from the "
+        "Run one episode. ODE mode (§3.1): the program drives the 26-DOF humanoid from the "
         "start pose, every K steps reading joint angles and sensors and setting motor "
         "directions, until the time limit T, a fall, the energy budget E_i, the early stop of "
-        "Eq. 2 or a numerical blow-up ends it. Prints the fitness (Eq. 5 or 8) and metrics.");
+        "Eq. 2 or a numerical blow-up ends it. EvoDyn mode (§3.2, run.mode = \"evodyn\", "
+        "e.g. --config configs/paper-evodyn.toml): the program and its 84 reals drive the "
+        "14-DOF biped with the torques A_i sin(k_i t + δ_i) of Eq. 6, the program setting "
+        "the rates of A_i, k_i, δ_i (Eq. 7) every K steps, until T, a fall, the upper body "
+        "below the waist, an optional limit or a blow-up ends it. Prints the fitness "
+        "(Eq. 5 or 8) and metrics.");
     sub->add_option("--program", opt->program,
-                    "program file for layout ode (see strider program --help); a file without "
-                    "a '# layout:' header is read as ode")
+                    "program file for the mode's layout, ode or evodyn (see strider program "
+                    "--help); a file without a '# layout:' header is read as the mode's")
+        ->type_name("FILE");
+    sub->add_option("--reals", opt->reals,
+                    "EvoDyn mode: the individual's 84 reals, one number per line ('#' starts a "
+                    "comment): A_1…A_14, k_1…k_14, δ_1…δ_14, then their rate constants c in the "
+                    "same order (docs/episode.md)")
         ->type_name("FILE");
     sub->add_option("--from", opt->from,
                     "replay the champion of this run file with the configuration stored in it "
-                    "(instead of --program and --config); the JSON then adds recorded_fitness "
-                    "and reproduced")
+                    "(instead of --program, --reals and --config); the JSON then adds "
+                    "recorded_fitness and reproduced")
         ->type_name("RUN.h5");
     sub->add_option("--deme", opt->deme, "with --from: the champion of deme k instead of the run's")
         ->type_name("k");
@@ -169,7 +215,8 @@ void add_replay_command(CLI::App& app) {
                     "simulate this long instead of T (may be far longer than T, up to a day)")
         ->type_name("S");
     sub->add_flag("--no-budget", opt->no_budget,
-                  "turn off the energy budget E_i and the early stop of Eq. 2, for long replays");
+                  "turn off the energy budget E_i and the early stop of Eq. 2, for long replays "
+                  "(ODE mode; EvoDyn mode has neither)");
     sub->add_option("--stepper", opt->stepper,
                     "ODE stepper: quick (dWorldQuickStep) or world (dWorldStep)")
         ->check(CLI::IsMember({"quick", "world"}))

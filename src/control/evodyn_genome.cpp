@@ -45,6 +45,15 @@ std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque)
     return ranges;
 }
 
+std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque) {
+    std::vector<double> reals;
+    reals.reserve(evodyn_reals::count);
+    for (const RealRange& range : evodyn_real_ranges(max_torque)) {
+        reals.push_back(range.lower + (range.upper - range.lower) * rng.uniform01());
+    }
+    return reals;
+}
+
 std::string evodyn_real_name(std::size_t j) {
     if (j >= evodyn_reals::count) {
         throw std::out_of_range("EvoDyn mode has 84 reals, not " + std::to_string(j + 1));

@@ -5,10 +5,13 @@
 // 42 parameters A_i, k_i, δ_i of Eq. 6 and the 42 rate constants c of Eq. 7, in one
 // fixed order, with the ranges random ones are drawn from.
 
+#include "lgp/random.hpp"
+
 #include <array>
 #include <cstddef>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace strider::control {
 
@@ -49,6 +52,10 @@ struct RealRange {
 //     its whole range in 4 s, a fifth of T = 20 s. "Allowed to vary slowly" (§3.2.2),
 //     since |dz/dt| ≤ c; c ≥ 0 because tanh r gives the direction.
 std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque);
+
+// 84 reals drawn uniformly from evodyn_real_ranges(max_torque), in chromosome order,
+// one draw of `rng` (uniform01) each.
+std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque);
 
 // The paper's name of real j (0-based): "A_1", "k_14", "δ_3", "c(A_1)", "c(δ_14)".
 std::string evodyn_real_name(std::size_t j);

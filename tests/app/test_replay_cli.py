@@ -1,6 +1,8 @@
-"""`strider replay` and `strider bench physics` run as a user runs them (real ODE episodes)."""
+"""`strider replay` and `strider bench physics` run as a user runs them (real episodes, ODE
+and EvoDyn mode)."""
 
 import json
+import math
 import os
 import subprocess
 import tempfile
@@ -9,6 +11,7 @@ import unittest
 import h5py
 
 STRIDER = os.environ["STRIDER_BIN"]
+CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
         "termination", "fell", "blew_up", "state_hash"]
 
@@ -114,15 +117,109 @@ class ReplayTest(unittest.TestCase):
         self.refused(path=os.path.join(self.dir.name, "nope.txt"))
 
 
+class EvoDynReplayTest(unittest.TestCase):
+    """One EvoDyn-mode episode (§3.2) from a program and a file of its 84 reals."""
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+        self.program = self.path("e.txt")
+        out = strider("program", "random", "--layout", "evodyn", "--seed", "11")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        with open(self.program, "w") as f:
+            f.write(out.stdout)
+        # No torque at all: A_i = 0 and every rate 0.
+        self.zeros = self.reals_file("zeros.txt", [0.0] * 84)
+        # A_1…A_14, k_1…k_14, δ_1…δ_14, then their rates c, within evodyn_real_ranges().
+        values = [(-1) ** i * 3.5 for i in range(14)] + [2 * math.pi] * 14 + [0.5] * 14
+        self.some = self.reals_file("some.txt", values + [1.0] * 42)
+
+    def path(self, name):
+        return os.path.join(self.dir.name, name)
+
+    def reals_file(self, name, values):
+        with open(self.path(name), "w") as f:
+            f.write("# A_1 … A_14, k_1 … k_14, δ_1 … δ_14, then c of each\n\n")
+            for x in values:
+                f.write("%r  # a comment after the number\n" % x)
+        return self.path(name)
+
+    def replay(self, reals, *args):
+        out = strider("replay", "--program", self.program, "--reals", reals, "--config",
+                      os.path.join(CONFIGS, "paper-evodyn.toml"), "--json", *args)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        return json.loads(out.stdout)
+
+    def refused(self, *args):
+        out = strider("replay", "--program", self.program, "--json", *args)
+        self.assertEqual(out.returncode, 2, out.stdout + out.stderr)
+        self.assertEqual(out.stdout, "")
+        lines = out.stderr.splitlines()
+        self.assertEqual(len(lines), 1, out.stderr)
+        return lines[0]
+
+    def test_without_torques_the_biped_falls_after_455_steps(self):
+        r = self.replay(self.zeros)
+        self.assertEqual(list(r), KEYS)
+        self.assertEqual(r["termination"], "fall")
+        self.assertTrue(r["fell"])
+        self.assertEqual(r["steps"], 455)
+        self.assertAlmostEqual(r["duration_s"], 455 * 0.002, places=9)
+        self.assertEqual(r["energy_j"], 0.0)
+
+    def test_torques_use_energy_and_the_episode_repeats_exactly(self):
+        r = self.replay(self.some)
+        self.assertGreater(r["energy_j"], 0.0)
+        self.assertFalse(r["blew_up"])
+        self.assertLessEqual(r["steps"], 10000)  # T = 20 s at dt = 0.002 s
+        self.assertEqual(self.replay(self.some), r)
+        self.assertNotEqual(r["state_hash"], self.replay(self.zeros)["state_hash"])
+
+    def test_the_mode_alone_gives_evodyns_defaults(self):
+        out = strider("replay", "--program", self.program, "--reals", self.zeros, "--set",
+                      "run.mode=evodyn", "--json")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertEqual(json.loads(out.stdout), self.replay(self.zeros))
+
+    def test_record_keeps_the_reals_with_the_trajectory(self):
+        path = self.path("traj.h5")
+        r = self.replay(self.zeros, "--record", path)
+        with h5py.File(path, "r") as f:
+            self.assertEqual(f.attrs["model"], "biped14")
+            self.assertEqual(f["observables/joint_angles/value"].shape, (r["steps"], 14))
+            self.assertTrue(f.attrs["program"].startswith("# strider program\n# layout: evodyn"))
+            self.assertEqual([float(x) for x in f.attrs["reals"].split()], [0.0] * 84)
+
+    def test_refuses_missing_wrong_or_unneeded_reals(self):
+        evodyn = ["--set", "run.mode=evodyn"]
+        self.assertIn("needs --reals", self.refused(*evodyn))
+        self.assertIn("ODE mode has no reals", self.refused("--reals", self.zeros))
+        short = self.reals_file("short.txt", [0.0] * 83)
+        self.assertIn("needs 84 reals", self.refused("--reals", short, *evodyn))
+        bad = self.path("bad.txt")
+        with open(bad, "w") as f:
+            f.write("1.0\n2,5\n")
+        self.assertIn("bad.txt:2: '2,5' is not a number", self.refused("--reals", bad, *evodyn))
+        self.assertIn("nope.txt", self.refused("--reals", self.path("nope.txt"), *evodyn))
+        ode = self.path("ode.txt")
+        with open(ode, "w") as f:
+            f.write("# layout: ode\n")
+        out = strider("replay", "--program", ode, "--reals", self.zeros, *evodyn)
+        self.assertEqual(out.returncode, 2)
+        self.assertIn("layout evodyn", out.stderr)
+
+
 class BenchTest(unittest.TestCase):
     def test_physics_bench_reports_both_speeds_and_reaches_the_same_states(self):
-        out = strider("bench", "physics", "--episodes", "2", "--json")
-        self.assertEqual(out.returncode, 0, out.stderr)
-        r = json.loads(out.stdout)
-        self.assertGreater(r["episode_steps_per_s"], 0)
-        self.assertGreater(r["bare_steps_per_s"], 0)
-        self.assertAlmostEqual(r["ratio"], r["episode_steps_per_s"] / r["bare_steps_per_s"])
-        self.assertEqual(r["same_final_state"], 2)
+        for model in ["humanoid26", "biped14"]:
+            out = strider("bench", "physics", "--episodes", "2", "--json", "--model", model)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            r = json.loads(out.stdout)
+            self.assertEqual(r["model"], model)
+            self.assertGreater(r["episode_steps_per_s"], 0)
+            self.assertGreater(r["bare_steps_per_s"], 0)
+            self.assertAlmostEqual(r["ratio"], r["episode_steps_per_s"] / r["bare_steps_per_s"])
+            self.assertEqual(r["same_final_state"], 2)
 
 
 if __name__ == "__main__":

@@ -45,13 +45,9 @@ std::vector<double> zero_reals() {
     return std::vector<double>(count, 0.0);
 }
 
-std::vector<double> random_reals(std::uint64_t seed, double max_torque = 70.0) {
+std::vector<double> random_reals(std::uint64_t seed) {
     lgp::Rng rng(seed);
-    std::vector<double> reals;
-    for (const RealRange& range : evodyn_real_ranges(max_torque)) {
-        reals.push_back(range.lower + (range.upper - range.lower) * rng.uniform01());
-    }
-    return reals;
+    return random_evodyn_reals(rng, 70.0);
 }
 
 lgp::Program random_program(std::uint64_t seed) {
@@ -89,6 +85,25 @@ TEST(EvoDynReals, RangesFollowTheTorqueLimit) {
         EXPECT_EQ(ranges[phase_rate + i], (RealRange{0.0, pi / 2.0})) << i;
     }
     EXPECT_EQ(evodyn_real_ranges(10.0)[0], (RealRange{-5.0, 5.0}));
+}
+
+TEST(EvoDynReals, RandomOnesLieInTheirRangesAndFollowTheSeed) {
+    lgp::Rng rng(9);
+    const std::vector<double> reals = random_evodyn_reals(rng, 70.0);
+    ASSERT_EQ(reals.size(), count);
+    const auto ranges = evodyn_real_ranges(70.0);
+    for (std::size_t j = 0; j < count; ++j) {
+        EXPECT_GE(reals[j], ranges[j].lower) << evodyn_real_name(j);
+        EXPECT_LT(reals[j], ranges[j].upper) << evodyn_real_name(j);
+    }
+    lgp::Rng same(9);
+    EXPECT_EQ(random_evodyn_reals(same, 70.0), reals);
+    EXPECT_EQ(rng, same); // one draw per real
+    lgp::Rng counted(9);
+    for (std::size_t j = 0; j < count; ++j) {
+        counted.uniform01();
+    }
+    EXPECT_EQ(counted, rng);
 }
 
 std::string invalid_argument_of(const std::vector<double>& reals) {
