@@ -18,7 +18,6 @@ EvoDynTermination::EvoDynTermination(const Robot& robot, const EvoDynLimits& lim
 
 std::optional<Termination> EvoDynTermination::check(const Robot& robot,
                                                     std::span<const double> touch) {
-    assert(touch.size() == touch_channels);
     // Comparisons are written so that a NaN state terminates too (the blow-up check,
     // which comes first in the episode, normally catches it).
     const std::array<double, 3> com = robot.centre_of_mass();
@@ -33,7 +32,8 @@ std::optional<Termination> EvoDynTermination::check(const Robot& robot,
         !(std::fabs(com[1] - start_y_) <= *limits_.max_lateral_deviation)) {
         return Termination::lateral_deviation;
     }
-    if (!first_step_ended_) {
+    if (needs_touch()) {
+        assert(touch.size() == touch_channels);
         for (std::size_t foot = 0; foot < 2; ++foot) {
             const std::span<const double> corners = touch.subspan(4 * foot, 4);
             bool touching = false;
@@ -43,7 +43,7 @@ std::optional<Termination> EvoDynTermination::check(const Robot& robot,
             first_step_ended_ = first_step_ended_ || (airborne_[foot] && touching);
             airborne_[foot] = !touching;
         }
-        if (limits_.max_first_step && !first_step_ended_ &&
+        if (!first_step_ended_ &&
             !(std::fabs(dBodyGetPosition(left_)[0] - dBodyGetPosition(right_)[0]) <=
               *limits_.max_first_step)) {
             return Termination::long_first_step;

@@ -48,8 +48,13 @@ public:
     // is in the air when its 4 filtered readings are all 0, i.e. none of its corners has
     // touched for a whole filter window (25 steps, 0.05 s, in the paper's setting), so
     // that a corner flickering on the ground is not a step.
+    // The touch readings are read only while needs_touch() (the episode then computes
+    // the filter's means for this check); otherwise `touch` may be empty.
     std::optional<Termination> check(const Robot& robot, std::span<const double> touch);
 
+    bool needs_touch() const { return limits_.max_first_step && !first_step_ended_; }
+
+    // Tracked only while the first step's limit is on (max_first_step given).
     bool first_step_ended() const { return first_step_ended_; }
 
 private:

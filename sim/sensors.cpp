@@ -81,15 +81,23 @@ void Sensors::read_touch(const Robot& robot, const World& world) {
         if (b >= robot.bodies.size() || !robot.bodies[b].touches_ground_allowed) {
             continue;
         }
-        // A toe belongs to the foot nearer to it; heel and toe halves, outer and inner halves.
+        // A foot's own contact is its own; a toe's belongs to the foot nearer to it. Then
+        // heel and toe halves, outer and inner halves, in that foot's frame.
+        const dBodyID left_id = robot.bodies[left_foot_].id;
+        const dBodyID right_id = robot.bodies[right_foot_].id;
         dVector3 in_left;
         dVector3 in_right;
-        dBodyGetPosRelPoint(robot.bodies[left_foot_].id, contact.position[0], contact.position[1],
-                            contact.position[2], in_left);
-        dBodyGetPosRelPoint(robot.bodies[right_foot_].id, contact.position[0], contact.position[1],
-                            contact.position[2], in_right);
-        const bool left =
-            std::hypot(in_left[0], in_left[1]) <= std::hypot(in_right[0], in_right[1]);
+        bool left = b == left_foot_;
+        if (b != left_foot_ && b != right_foot_) {
+            dBodyGetPosRelPoint(left_id, contact.position[0], contact.position[1],
+                                contact.position[2], in_left);
+            dBodyGetPosRelPoint(right_id, contact.position[0], contact.position[1],
+                                contact.position[2], in_right);
+            left = std::hypot(in_left[0], in_left[1]) <= std::hypot(in_right[0], in_right[1]);
+        } else {
+            dBodyGetPosRelPoint(left ? left_id : right_id, contact.position[0], contact.position[1],
+                                contact.position[2], left ? in_left : in_right);
+        }
         const dReal* local = left ? in_left : in_right;
         const bool toe = local[0] >= 0.0;
         const bool outer = left ? local[1] > 0.0 : local[1] < 0.0;

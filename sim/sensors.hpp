@@ -31,11 +31,11 @@ struct SensorSettings {
 // right foot likewise — 1 in a step whose contacts include a point in that quarter of
 // the foot's sole (the foot body's frame: toe half x ≥ 0, heel half x < 0; outer half
 // away from the body's midline, y > 0 on the left foot, y < 0 on the right), else 0. A
-// contact of another body allowed on the ground (a toe) counts for the foot whose centre
-// is nearer in the foot's x–y plane. On a box foot the contacts are the box's corners, so
-// each channel is the contact of one corner;
-// tilt (when on): torso forward, torso sideways, head forward, head sideways — rad,
-// the angle of the body's up axis from the vertical in the x–z and y–z planes.
+// foot's own contacts count for it; one of another body allowed on the ground (a toe)
+// counts for the foot whose centre is nearer in that foot's x–y plane. On a box foot the contacts
+// are the box's corners, so each channel is the contact of one corner; tilt (when on): torso
+// forward, torso sideways, head forward, head sideways — rad, the angle of the body's up axis from
+// the vertical in the x–z and y–z planes.
 inline constexpr std::size_t acceleration_channels = 12;
 inline constexpr std::size_t touch_channels = 8;
 inline constexpr std::size_t tilt_channels = 4;

@@ -70,7 +70,9 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
             }
         },
         [&](detail::LoopState& s, std::int64_t) {
-            return termination.check(s.robot, s.sensors.filtered());
+            return termination.check(s.robot, termination.needs_touch()
+                                                  ? s.sensors.filtered()
+                                                  : std::span<const double>{});
         });
 }
 
