@@ -1,7 +1,11 @@
 # strider_sim: ODE worlds, robot models, sensors, energy, termination, fitness (no LGP).
 add_library(strider_sim
+  biped14.cpp
   energy.cpp
+  evodyn_termination.cpp
+  human_body.cpp
   humanoid26.cpp
+  model_builder.cpp
   robot.cpp
   sensors.cpp
   state_hash.cpp

@@ -19,16 +19,20 @@ std::array<double, 3> linear_velocity(dBodyID body) {
 } // namespace
 
 Sensors::Sensors(const Robot& robot, const SensorSettings& settings, double dt)
-    : inverse_dt_(1.0 / dt), accelerations_(acceleration_channels, settings.moving_average),
+    : inverse_dt_(1.0 / dt),
+      accelerations_(settings.accelerations ? acceleration_channels : 0, settings.moving_average),
       touch_(settings.touch ? touch_channels : 0, settings.moving_average),
       tilt_(settings.tilt ? tilt_channels : 0, settings.moving_average) {
-    sensed_ = {robot.body(Role::left_foot).id, robot.body(Role::right_foot).id,
-               robot.body(Role::head).id};
-    for (std::size_t k = 0; k < sensed_.size(); ++k) {
-        last_linear_[k] = linear_velocity(sensed_[k]);
+    if (settings.accelerations) {
+        // A model without a head (biped14) has no head accelerations to give.
+        sensed_ = {robot.body(Role::left_foot).id, robot.body(Role::right_foot).id,
+                   robot.body(Role::head).id};
+        for (std::size_t k = 0; k < sensed_.size(); ++k) {
+            last_linear_[k] = linear_velocity(sensed_[k]);
+        }
+        const dReal* w = dBodyGetAngularVel(sensed_[2]);
+        last_angular_ = {w[0], w[1], w[2]};
     }
-    const dReal* w = dBodyGetAngularVel(sensed_[2]);
-    last_angular_ = {w[0], w[1], w[2]};
     for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
         if (robot.bodies[b].role == Role::left_foot) {
             left_foot_ = b;
@@ -40,7 +44,9 @@ Sensors::Sensors(const Robot& robot, const SensorSettings& settings, double dt)
 }
 
 void Sensors::step(const Robot& robot, const World& world) {
-    read_accelerations(robot);
+    if (accelerations_.channels() > 0) {
+        read_accelerations(robot);
+    }
     if (touch_.channels() > 0) {
         read_touch(robot, world);
     }
@@ -75,15 +81,23 @@ void Sensors::read_touch(const Robot& robot, const World& world) {
         if (b >= robot.bodies.size() || !robot.bodies[b].touches_ground_allowed) {
             continue;
         }
-        // A toe belongs to the foot nearer to it; heel and toe halves, outer and inner halves.
+        // A foot's own contact is its own; a toe's belongs to the foot nearer to it. Then
+        // heel and toe halves, outer and inner halves, in that foot's frame.
+        const dBodyID left_id = robot.bodies[left_foot_].id;
+        const dBodyID right_id = robot.bodies[right_foot_].id;
         dVector3 in_left;
         dVector3 in_right;
-        dBodyGetPosRelPoint(robot.bodies[left_foot_].id, contact.position[0], contact.position[1],
-                            contact.position[2], in_left);
-        dBodyGetPosRelPoint(robot.bodies[right_foot_].id, contact.position[0], contact.position[1],
-                            contact.position[2], in_right);
-        const bool left =
-            std::hypot(in_left[0], in_left[1]) <= std::hypot(in_right[0], in_right[1]);
+        bool left = b == left_foot_;
+        if (b != left_foot_ && b != right_foot_) {
+            dBodyGetPosRelPoint(left_id, contact.position[0], contact.position[1],
+                                contact.position[2], in_left);
+            dBodyGetPosRelPoint(right_id, contact.position[0], contact.position[1],
+                                contact.position[2], in_right);
+            left = std::hypot(in_left[0], in_left[1]) <= std::hypot(in_right[0], in_right[1]);
+        } else {
+            dBodyGetPosRelPoint(left ? left_id : right_id, contact.position[0], contact.position[1],
+                                contact.position[2], left ? in_left : in_right);
+        }
         const dReal* local = left ? in_left : in_right;
         const bool toe = local[0] >= 0.0;
         const bool outer = left ? local[1] > 0.0 : local[1] < 0.0;
