@@ -30,4 +30,16 @@ private:
     control::EpisodeConfig config_;
 };
 
+// EvoDyn mode (§3.2): one episode of control::evaluate_evodyn per call, the 84 reals
+// being the initial A_i, k_i, δ_i and their rates c (control/evodyn_genome.hpp).
+class EvoDynEvaluator final : public Evaluator {
+public:
+    explicit EvoDynEvaluator(const control::EpisodeConfig& config) : config_(config) {}
+    control::EpisodeResult evaluate(const lgp::Program& effective,
+                                    const std::vector<double>& reals) override;
+
+private:
+    control::EpisodeConfig config_;
+};
+
 } // namespace strider::deme

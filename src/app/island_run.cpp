@@ -7,6 +7,7 @@
 #include "app/build_info.hpp"
 #include "app/stop_signal.hpp"
 #include "app/usage_error.hpp"
+#include "control/evodyn_genome.hpp"
 #include "io/checkpoint.hpp"
 #include "lgp/register_layout.hpp"
 #include "migration/codec.hpp"
@@ -51,20 +52,33 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
     }
 }
 
+// The mode's episodes; in EvoDyn mode the deme also learns its 84 real genes' ranges.
+std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
+    if (config.run.mode != "evodyn") {
+        return std::make_unique<deme::OdeEvaluator>(config.episode);
+    }
+    config.evolution.real_genes.clear();
+    for (const control::RealRange& r :
+         control::evodyn_real_ranges(config.episode.evodyn.max_torque)) {
+        config.evolution.real_genes.push_back({r.lower, r.upper});
+    }
+    return std::make_unique<deme::EvoDynEvaluator>(config.episode);
+}
+
 } // namespace
 
 IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks)
     : config_(config), out_(std::move(out)), rank_(rank), ranks_(ranks),
       epochs_(config.migration.mode == "sync" && ranks > 1),
-      config_text_(io::format_config(config_)), evaluator_(config_.episode),
+      config_text_(io::format_config(config_)), layout_(lgp::layout_by_name(config_.run.mode)),
+      evaluator_(make_evaluator(config_)),
       steady_(config_.evolution.replacement == deme::ReplacementScheme::steady_state
-                  ? std::make_unique<deme::Deme>(config_.evolution, lgp::ode_layout(), rank,
-                                                 config_.run.seed, evaluator_)
+                  ? std::make_unique<deme::Deme>(config_.evolution, layout_, rank, config_.run.seed,
+                                                 *evaluator_)
                   : nullptr),
-      generational_(
-          steady_ ? nullptr
-                  : std::make_unique<deme::GenerationalDeme>(config_.evolution, lgp::ode_layout(),
-                                                             rank, config_.run.seed, evaluator_)),
+      generational_(steady_ ? nullptr
+                            : std::make_unique<deme::GenerationalDeme>(
+                                  config_.evolution, layout_, rank, config_.run.seed, *evaluator_)),
       deme_(steady_ ? static_cast<deme::DemeCore&>(*steady_) : *generational_),
       topology_(migration::make_topology(config_.migration.topology, ranks)),
       destinations_(topology_->destinations(rank)),
@@ -92,7 +106,7 @@ void IslandRun::start() {
 
 void IslandRun::resume(std::int64_t tournament, bool force) {
     const fs::path path = io::checkpoint_path(out_, rank_, tournament);
-    const io::Checkpoint checkpoint = io::read_checkpoint(path, lgp::ode_layout());
+    const io::Checkpoint checkpoint = io::read_checkpoint(path, layout_);
     check_compatible(checkpoint.header, io::config_hash(config_text_), path, force);
     if (checkpoint.header.tournament != tournament) {
         throw io::CheckpointError("cannot read checkpoint " + path.string() +
@@ -194,7 +208,7 @@ void IslandRun::immigrate(const migration::ReceivedBytes& bytes, std::int64_t t)
                                                        : config_.migration.migrants);
     migration::Message message;
     try {
-        message = migration::decode(bytes.bytes, lgp::ode_layout(), most);
+        message = migration::decode(bytes.bytes, layout_, most);
         if (message.source_deme != bytes.source) {
             throw migration::CodecError("cannot decode migrant message: it names deme " +
                                         std::to_string(message.source_deme) +
@@ -391,7 +405,7 @@ void IslandRun::finish() {
         if (channel == 0) {
             try {
                 late_ += static_cast<std::int64_t>(
-                    migration::decode(message.bytes, lgp::ode_layout(),
+                    migration::decode(message.bytes, layout_,
                                       static_cast<std::size_t>(config_.migration.migrants))
                         .migrants.size());
             } catch (const migration::CodecError&) {

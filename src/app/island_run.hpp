@@ -113,7 +113,8 @@ private:
     int ranks_;
     bool epochs_; // sync mode with neighbours: exchanges at epoch boundaries
     std::string config_text_;
-    deme::OdeEvaluator evaluator_;
+    const lgp::RegisterLayout& layout_; // of run.mode: ode (§3.1) or evodyn (§3.2)
+    std::unique_ptr<deme::Evaluator> evaluator_;
     std::unique_ptr<deme::Deme> steady_;                   // steady state, or
     std::unique_ptr<deme::GenerationalDeme> generational_; // generational
     deme::DemeCore& deme_;                                 // whichever it is

@@ -234,6 +234,29 @@ class IslandTest(unittest.TestCase):
                 best = list(stats["best"])
                 self.assertEqual(best, sorted(best), "the elite keeps the best")
 
+    def test_evodyn_mode_evolves_on_two_ranks_and_replay_reproduces_its_champion(self):
+        out = self.path("evodyn.h5")
+        quick = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs",
+                             "quick-evodyn.toml")
+        r = mpirun(2, "evolve", "--config", quick, "--out", out,
+                   "--set", "evolution.replacement_scheme=generational",
+                   "--set", "run.generations=6", "--set", "population.size=12",
+                   "--set", "run.stats_interval=10", "--set", "run.checkpoint_interval=20",
+                   *BUSY)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["status"], "complete")
+            self.assertEqual(f.attrs["mode"], "evodyn")
+            for k in (0, 1):
+                stats = f[f"demes/{k}/stats"]
+                self.assertEqual(int(stats["generation"][-1]), 6)
+                self.assertEqual(int(stats["evaluations"][-1]), 12 + 6 * 11)
+            self.assertEqual(len(f["champion/reals"]), 84)
+        replay = subprocess.run([STRIDER, "replay", "--from", out, "--json"],
+                                capture_output=True, text=True, timeout=120)
+        self.assertEqual(replay.returncode, 0, replay.stderr)
+        self.assertIn('"reproduced": true', replay.stdout)
+
     def test_resume_with_another_number_of_ranks_is_refused_in_one_line(self):
         out = self.path("two.h5")
         self.evolve(out)
