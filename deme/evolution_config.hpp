@@ -3,6 +3,8 @@
 #pragma once
 // The evolutionary algorithm's settings (Tables 3–4, §3.1.4, §3.2.4), with the paper's defaults.
 
+#include "control/real_range.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -10,11 +12,9 @@
 namespace strider::deme {
 
 // One gene of the real chromosome: the range its initial value is drawn from and that
-// mutation keeps it in (finite, lower ≤ upper).
-struct RealGene {
-    double lower = 0.0;
-    double upper = 0.0;
-};
+// mutation keeps it in (finite, lower ≤ upper); the mode defines them (EvoDyn mode:
+// control::evodyn_real_ranges).
+using RealGene = control::RealRange;
 
 // How offspring enter the population.
 enum class ReplacementScheme {

@@ -53,7 +53,7 @@ std::vector<std::uint64_t> merged_ancestors(const Individual& a, const Individua
 
 // What is wrong with an individual's numbers, or "" when nothing is: a number not
 // finite ("fitness is not finite", "real 2 is not finite"), a termination code out
-// of range ("termination code 9 is not one of 0…4"), or arrived ancestors not strictly
+// of range ("termination code 9 is not one of 0…7"), or arrived ancestors not strictly
 // ascending or more than max_arrived_ancestors ("N arrived ancestors, at most M").
 // For writers without a layout.
 std::string numbers_problem(const Individual& individual);

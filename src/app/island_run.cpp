@@ -57,11 +57,8 @@ std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
     if (config.run.mode != "evodyn") {
         return std::make_unique<deme::OdeEvaluator>(config.episode);
     }
-    config.evolution.real_genes.clear();
-    for (const control::RealRange& r :
-         control::evodyn_real_ranges(config.episode.evodyn.max_torque)) {
-        config.evolution.real_genes.push_back({r.lower, r.upper});
-    }
+    const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
+    config.evolution.real_genes.assign(ranges.begin(), ranges.end());
     return std::make_unique<deme::EvoDynEvaluator>(config.episode);
 }
 

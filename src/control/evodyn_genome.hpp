@@ -5,6 +5,7 @@
 // 42 parameters A_i, k_i, δ_i of Eq. 6 and the 42 rate constants c of Eq. 7, in one
 // fixed order, with the ranges random ones are drawn from.
 
+#include "control/real_range.hpp"
 #include "lgp/random.hpp"
 
 #include <array>
@@ -31,13 +32,6 @@ inline constexpr std::size_t phase_rate = 70;     // c of δ_i, rad/s
 inline constexpr std::size_t parameters = 42;     // A, k, δ; also the offset of the rates
 inline constexpr std::size_t count = 84;
 } // namespace evodyn_reals
-
-// The interval random reals are drawn from, uniformly.
-struct RealRange {
-    double lower = 0.0;
-    double upper = 0.0;
-    friend bool operator==(const RealRange&, const RealRange&) = default;
-};
 
 // The initialisation ranges of the 84 reals, in chromosome order, for torques limited
 // to ±max_torque (evodyn.max_torque). The paper gives none; these are Strider's:

@@ -33,6 +33,31 @@ def mpirun(np_, *args, **kw):
                           capture_output=True, text=True, timeout=900, env=ENV, **kw)
 
 
+def session_members(sid):
+    pids = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":  # the session id; zombies are dead
+            pids.append(int(pid))
+    return pids
+
+
+def kill_session(sid):
+    """SIGKILL to every process of session `sid`, until none is left."""
+    deadline = time.monotonic() + 30
+    while (members := session_members(sid)) and time.monotonic() < deadline:
+        for pid in members:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.05)
+
+
 def strider_lines(stderr):
     return [line for line in stderr.splitlines() if line.startswith("strider:")]
 
@@ -142,7 +167,9 @@ class IslandTest(unittest.TestCase):
                               "--out", cut, *SMALL, *longer], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL, env=ENV, start_new_session=True)
         time.sleep(3.0)
-        os.killpg(p.pid, signal.SIGKILL)  # mpirun and both ranks, at once
+        # mpirun and both ranks at once: Open MPI puts each rank in a process group of
+        # its own, so the whole session is killed, and waited for, before the resume.
+        kill_session(p.pid)
         p.wait(timeout=60)
         with h5py.File(cut, "r") as f:
             self.assertEqual(f.attrs["status"], "running")
