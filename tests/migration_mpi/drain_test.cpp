@@ -6,6 +6,8 @@
 #include "migration/byte_channel.hpp"
 #include "migration/drain.hpp"
 
+#include "world.hpp"
+
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -17,17 +19,8 @@
 namespace strider::migration {
 namespace {
 
-int rank() {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-}
-
-int size() {
-    int s = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &s);
-    return s;
-}
+using test::rank;
+using test::size;
 
 // What rank `from` sends rank `to` as its k-th message on channel c: sizes from a few
 // bytes to 2 MiB, so that some go by rendezvous.

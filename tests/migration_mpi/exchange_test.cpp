@@ -10,6 +10,8 @@
 #include "migration/epoch_exchange.hpp"
 #include "migration/topology.hpp"
 
+#include "world.hpp"
+
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -25,17 +27,8 @@ namespace {
 
 constexpr int migrant_tag = 11;
 
-int rank() {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-}
-
-int size() {
-    int s = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &s);
-    return s;
-}
+using test::rank;
+using test::size;
 
 // The migrants deme `deme` sends in this test: random programs with made-up metrics.
 // Any rank can make any deme's, so a receiver knows what it should get.
