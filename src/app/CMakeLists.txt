@@ -14,10 +14,12 @@ add_executable(strider
   progress.cpp
   program_command.cpp
   replay_command.cpp
+  report_command.cpp
   run_collector.cpp
   register_assignment.cpp
   register_dump.cpp
   stop_signal.cpp
+  sweep_table.cpp
 )
 target_link_libraries(strider PRIVATE strider_io strider_migration CLI11::CLI11)
 target_compile_definitions(strider PRIVATE STRIDER_VERSION="${PROJECT_VERSION}"
