@@ -1,6 +1,7 @@
 """`strider evolve`, `strider config show` and `replay --from` end to end: real episodes,
 real HDF5 run files read back with h5py, real signals."""
 
+import hashlib
 import json
 import os
 import shutil
@@ -181,6 +182,97 @@ class EvolveTest(unittest.TestCase):
                      "interval_steps = 8", "max_torque = 10.0", "dt = 0.009",
                      "duration_s = 36.0", "early_stop_fc = 20.0", "early_stop_ic = 1000"]:
             self.assertIn(line, paper.stdout)
+
+
+
+# EvoDyn mode's quick config (§3.2: biped14, 20 s episodes, the generational EA of
+# §3.2.4 with one elite), shrunk: P = 12 (11 children, 6 tournaments of 4 a generation).
+EVODYN = ["--config", os.path.join(CONFIGS, "quick-evodyn.toml"), "--set", "population.size=12",
+          "--set", "run.stats_interval=6", "--set", "run.checkpoint_interval=12"]
+# Stats fields fixed by the seed alone (not by timing, nor by the cache, empty after a resume).
+EVODYN_SEEDED = ["tournament", "generation", "evaluations", "best", "mean", "median", "std",
+                 "worst", "mean_length", "mean_effective_length"]
+
+
+def run_hash(path):
+    """One hash of what a seed determines: the seeded stats, every champion and its genome."""
+    h = hashlib.sha256()
+    with h5py.File(path, "r") as f:
+        stats = f["demes/0/stats"]
+        for field in EVODYN_SEEDED:
+            h.update(stats[field][()].tobytes())
+        champions = f["demes/0/champions"]
+        for field in ("tournament", "fitness", "id", "state_hash"):
+            h.update(champions[field][()].tobytes())
+        h.update(f["demes/0/champion_instructions"][()].tobytes())
+        h.update(f["demes/0/champion_reals"][()].tobytes())
+    return h.hexdigest()
+
+
+class EvoDynEvolveTest(unittest.TestCase):
+    """EvoDyn mode end to end on one rank: generational invariants, a seed's hash,
+    a stop and resume that lands on the same run, and the champion replayed exactly."""
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+
+    def path(self, name):
+        return os.path.join(self.dir.name, name)
+
+    def evolve(self, out, *extra):
+        r = strider("evolve", "--out", out, *EVODYN, *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def test_generations_the_elite_and_the_real_chromosome(self):
+        out = self.path("e.h5")
+        self.evolve(out, "--set", "run.generations=5")
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["mode"], "evodyn")
+            self.assertEqual(f.attrs["status"], "complete")
+            stats = f["demes/0/stats"]
+            self.assertEqual(list(stats["generation"]), list(range(6)))
+            self.assertEqual(list(stats["tournament"]), [6 * g for g in range(6)])
+            self.assertEqual(int(stats["evaluations"][-1]), 12 + 5 * 11)
+            best = list(stats["best"])
+            self.assertEqual(best, sorted(best), "E = 1: the best never goes down")
+            offsets = f["demes/0/champion_real_offsets"][()]
+            self.assertEqual(set(offsets[1:] - offsets[:-1]), {84})
+            self.assertEqual(len(f["champion/reals"]), 84)
+            steps = f["demes/0/champions"]["steps"]
+            self.assertTrue(all(0 < s <= 10000 for s in steps), "T = 20 s at dt = 0.002 s")
+        r = strider("replay", "--from", out, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(json.loads(r.stdout)["reproduced"], r.stdout)
+
+    def test_a_seed_gives_one_hash_and_a_stopped_run_resumes_into_it(self):
+        whole, again, other, cut = (self.path(n) for n in ("w.h5", "a.h5", "o.h5", "c.h5"))
+        budget = ["--set", "run.generations=12"]
+        self.evolve(whole, *budget)
+        self.evolve(again, *budget)
+        self.assertEqual(run_hash(whole), run_hash(again))
+        self.evolve(other, *budget, "--set", "run.seed=8")
+        self.assertNotEqual(run_hash(whole), run_hash(other))
+
+        p = subprocess.Popen([STRIDER, "evolve", "--out", cut, *EVODYN, *budget],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and p.poll() is None:
+            time.sleep(0.05)
+            try:  # stop it once it has committed a checkpoint past the start
+                with h5py.File(cut, "r") as f:
+                    if int(f["demes/0"].attrs["checkpoint_tournament"]) > 0:
+                        break
+            except (OSError, KeyError):
+                pass
+        p.send_signal(signal.SIGTERM)
+        _, stderr = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 0, stderr)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted", "the stop came before the end")
+        self.evolve(cut, *budget, "--resume")
+        self.assertEqual(run_hash(cut), run_hash(whole))
 
 
 if __name__ == "__main__":
