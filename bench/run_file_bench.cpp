@@ -1,0 +1,101 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// What rank 0 pays for the run file (docs/benchmarks.md): appending one statistics
+// record, and one flush (the whole file written anew, fsynced and renamed, as every
+// checkpoint commit does) as a function of how many records the file holds.
+// Prints one JSON line. Usage: run_file_bench [--dir DIR] [--demes D] [--max-records N]
+
+#include "deme/statistics.hpp"
+#include "io/run_file.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <unistd.h>
+
+namespace {
+
+using namespace strider;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+deme::StatsRecord row(std::int64_t tournament) {
+    deme::StatsRecord r;
+    r.tournament = tournament;
+    r.evaluations = 2 * tournament + 64;
+    r.simulated = r.evaluations;
+    r.simulated_steps = 4000 * r.evaluations;
+    r.wall_seconds = 0.01 * static_cast<double>(tournament);
+    r.best = 126.0;
+    r.mean = 50.0;
+    r.median = 48.0;
+    r.std = 10.0;
+    r.worst = -3.0;
+    r.mean_length = 128.0;
+    r.mean_effective_length = 60.0;
+    return r;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::filesystem::path dir = std::filesystem::temp_directory_path();
+    int demes = 16;
+    long max_records = 100000;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string_view flag = argv[i];
+        if (flag == "--dir") {
+            dir = argv[i + 1];
+        } else if (flag == "--demes" && std::atoi(argv[i + 1]) > 0) {
+            demes = std::atoi(argv[i + 1]);
+        } else if (flag == "--max-records" && std::atol(argv[i + 1]) >= 1000) {
+            max_records = std::atol(argv[i + 1]);
+        } else {
+            std::fprintf(stderr, "usage: run_file_bench [--dir DIR] [--demes D>0] "
+                                 "[--max-records N>=1000]\n");
+            return 2;
+        }
+    }
+    const std::filesystem::path path = dir / ("run_file_bench." + std::to_string(getpid()) + ".h5");
+    io::RunMetadata meta;
+    meta.config_toml = "[run]\nseed = 1\n";
+    io::RunFile file = io::RunFile::create(path, meta, demes, true);
+
+    std::string flushes;
+    long records = 0;
+    double append_seconds = 0.0;
+    for (long target = 1000; target <= max_records; target *= 10) {
+        const auto start = Clock::now();
+        for (; records < target; ++records) {
+            const int deme = static_cast<int>(records % demes);
+            file.append_stats(deme, row(100 * (records / demes)));
+        }
+        append_seconds += seconds_since(start);
+        // The median of three flushes at this size.
+        double times[3];
+        for (double& t : times) {
+            const auto flush_start = Clock::now();
+            file.flush();
+            t = seconds_since(flush_start);
+        }
+        std::sort(std::begin(times), std::end(times));
+        char entry[128];
+        std::snprintf(entry, sizeof entry,
+                      "%s{\"records\": %ld, \"flush_ms\": %.3f, \"bytes\": %ju}",
+                      flushes.empty() ? "" : ", ", records, times[1] * 1e3,
+                      static_cast<std::uintmax_t>(std::filesystem::file_size(path)));
+        flushes += entry;
+    }
+    std::filesystem::remove(path);
+    std::printf("{\"demes\": %d, \"append_ns_per_record\": %.1f, \"flushes\": [%s]}\n", demes,
+                append_seconds * 1e9 / static_cast<double>(records), flushes.c_str());
+    return 0;
+}
