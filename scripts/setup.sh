@@ -15,6 +15,9 @@ packages=(
   libgtest-dev
   libgmock-dev
   libbenchmark-dev  # Google Benchmark, for bench/
+  libpagmo-dev      # pagmo2, the peer that bench/pagmo_peer compares Strider with
+  linux-perf        # bench/run: the share of CPU time inside ODE
+  time              # bench/run: /usr/bin/time measures peak memory per rank
   libcli11-dev      # the strider command line
   pkg-config
   libode-dev        # Open Dynamics Engine 0.16, double precision

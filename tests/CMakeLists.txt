@@ -15,7 +15,9 @@ add_subdirectory(cluster)
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT})
 
-# The benchmarks must keep running; their figures come from bench/, not from here.
-if(TARGET vrm_bench)
-  add_test(NAME bench_vrm_smoke COMMAND vrm_bench --benchmark_min_time=0.001)
-endif()
+# The benchmarks must keep running: bench/run --quick produces every figure of
+# docs/benchmarks.md at tiny sizes and fails when one is missing. Figures never gate CI.
+add_test(NAME bench_run_quick
+  COMMAND ${STRIDER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/run --quick --build ${PROJECT_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
+set_tests_properties(bench_run_quick PROPERTIES TIMEOUT 600)
