@@ -27,6 +27,11 @@ packages=(
   python3           # command-line tests
   python3-h5py      # tests read HDF5 files back as a user's notebook does
   python3-numpy
+  python3-pandas    # notebooks/: run files as DataFrames
+  python3-matplotlib # notebooks/: the figures
+  python3-pil       # notebooks/: the gait animation (GIF) and its test
+  jupyter-nbconvert # notebooks/: executed headless by the tests and by users
+  python3-ipykernel # notebooks/: the Python kernel nbconvert executes them in
 )
 
 missing=()
