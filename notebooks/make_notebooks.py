@@ -182,8 +182,8 @@ GAIT = [
 
 Replays the run's champion with `strider replay --from RUN --record`, then draws
 as the paper's Fig. 5 (bottom) the feet's heights h(t) with the support phases, as
-its Fig. 6 the distance d(t) covered by the champion and by two earlier champions
-of deme 0 (replayed from the program text and the configuration stored in the run
+its Fig. 6 the distance d(t) covered by the champion and by two other champions
+of the run (replayed from the program text and the configuration stored in the run
 file), a strip of stick-figure snapshots and an animation.'''),
     ("parameters", '''\
 # Parameters: each can be overridden by the environment variable of the same name.
@@ -253,27 +253,31 @@ save(fig, "gait_feet.png")'''),
     ("markdown", '''\
 ## Covered distance (Fig. 6)
 
-d(t): the centre of mass's x minus its start, for the champion and for two earlier
-champions of deme 0 (its first, from the initial population, and a middle one),
-replayed with `strider replay --program F --config C` from the program text and the
+d(t): the centre of mass's x minus its start, for the champion and for two other
+champions of the run, deme 0's first (from the initial population) and the middle
+one of the other champion rows (deme 0's listed first), replayed with `strider replay --program F --config C` from the program text and the
 configuration the run file stores (and the reals, in EvoDyn mode).'''),
     ("code", '''\
 rows = sr.champions(STRIDER_RUN)
-deme0 = rows[rows["deme"] == 0].reset_index(drop=True)
+others = (rows[rows["id"] != sr.champion(STRIDER_RUN)["id"]]  # deme 0's rows first
+          .sort_values("deme", key=lambda d: d != 0, kind="stable")
+          .drop_duplicates("id"))  # a migrant can be a champion in two demes
 curves = [("champion", result["fitness"], traj)]
 replays = []
-for i in sorted({0, (len(deme0) - 1) // 2}):
-    row = deme0.iloc[i]
-    path = os.path.join(workdir, f"deme0-champion-{i}.traj.h5")
+for i in sorted({0, len(others) // 2}) if len(others) else []:
+    row = others.iloc[i]
+    path = os.path.join(workdir, f"champion-row-{i}.traj.h5")
     r = sr.replay_program(row["program"], md["config"], path, workdir, reals=row["reals"],
                           binary=binary)
-    replays.append({"row": i, "tournament": row["tournament"], "recorded": row["fitness"],
-                    "replayed": r["fitness"], "distance_m": r["distance_m"]})
-    curves.append((f"deme 0 champion {i} (tournament {row['tournament']})", r["fitness"],
-                   sr.read_trajectory(path)))
+    replays.append({"deme": row["deme"], "tournament": row["tournament"],
+                    "recorded": row["fitness"], "replayed": r["fitness"],
+                    "distance_m": r["distance_m"]})
+    curves.append((f"deme {row['deme']}'s champion at tournament {row['tournament']}",
+                   r["fitness"], sr.read_trajectory(path)))
 replays = pd.DataFrame(replays)
 display(replays)
-assert (replays["recorded"] == replays["replayed"]).all(), "a replay did not reproduce"
+assert replays.empty or (replays["recorded"] == replays["replayed"]).all(), \
+    "a replay did not reproduce its recorded fitness"
 
 fig, ax = plt.subplots(figsize=(9, 4.5))
 for (label, fitness, t), style in zip(curves, ["-", "--", ":"]):

@@ -126,6 +126,15 @@ def champions(path):
     return pd.concat(frames, ignore_index=True)
 
 
+def champion(path):
+    """The run's overall champion: the attributes of /champion (deme, id, fitness,
+    program, ...), or None while the run has none."""
+    with open_run(path) as f:
+        if "champion" not in f:
+            return None
+        return {name: _plain(value) for name, value in f["champion"].attrs.items()}
+
+
 def migrations(path):
     """One row per migrant arrival; an empty DataFrame with the same columns when the
     run had none, so that code grouping by source or destination still works."""

@@ -24,11 +24,16 @@ TINY = ["--config", os.path.join(ROOT, "configs", "quick.toml"),
         "--set", "population.size=8", "--set", "run.tournaments=60",
         "--set", "termination.duration_s=6", "--set", "run.stats_interval=10",
         "--set", "run.checkpoint_interval=20", "--set", "population.initial_length=32"]
+# EvoDyn mode (§3.2), as small: 6 generations of P = 8, 4 s episodes.
+TINY_EVODYN = ["--config", os.path.join(ROOT, "configs", "quick-evodyn.toml"),
+               "--set", "population.size=8", "--set", "run.generations=6",
+               "--set", "termination.duration_s=4", "--set", "run.stats_interval=6",
+               "--set", "run.checkpoint_interval=12", "--set", "population.initial_length=32"]
 
 
-def evolve(out, *extra, ranks=1):
+def evolve(out, *extra, ranks=1, config=TINY):
     launch = ["mpirun", "-np", str(ranks), "--oversubscribe"] if ranks > 1 else []
-    r = subprocess.run([*launch, STRIDER, "evolve", "--out", out, *TINY, *extra],
+    r = subprocess.run([*launch, STRIDER, "evolve", "--out", out, *config, *extra],
                        capture_output=True, text=True, timeout=600, env=MPI_ENV)
     if r.returncode != 0:
         raise AssertionError(f"strider evolve failed:\n{r.stderr}")
@@ -42,6 +47,8 @@ class RunFileTest(unittest.TestCase):
         cls.two = os.path.join(cls.dir, "two.h5")
         evolve(cls.one, "--set", "run.seed=3")
         evolve(cls.two, "--set", "run.seed=5", "--set", "migration.probability=0.5", ranks=2)
+        cls.evodyn = os.path.join(cls.dir, "evodyn.h5")
+        evolve(cls.evodyn, config=TINY_EVODYN)
 
     @classmethod
     def tearDownClass(cls):
@@ -139,6 +146,10 @@ class RunFileTest(unittest.TestCase):
                 self.assertEqual(list(mine["program"]), [p.decode() for p in rows["program"]])
                 self.assertTrue(all(len(r) == 0 for r in mine["reals"]))  # ODE mode
             self.assertEqual(c["fitness"].max(), f["champion"].attrs["fitness"])
+            best = sr.champion(self.two)
+            self.assertEqual(best["id"], int(f["champion"].attrs["id"]))
+            self.assertIn(best["id"], set(c["id"]))
+            self.assertEqual(best["fitness"], c["fitness"].max())
         self.assertTrue(c["program"].str.contains("\n# layout: ode\n").all())
         self.assertTrue(set(c["termination"]) <= {"time_limit", "fall", "energy", "early_stop",
                                                   "blow_up"})
@@ -248,6 +259,24 @@ class RunFileTest(unittest.TestCase):
                                    self.dir, reals=first["reals"], binary=STRIDER)
         self.assertEqual(result["fitness"], first["fitness"])
         self.assertEqual(result["steps"], first["steps"])
+
+    def test_evodyn_champions_keep_their_84_reals_and_replay_with_them(self):
+        c = sr.champions(self.evodyn)
+        with h5py.File(self.evodyn, "r") as f:
+            reals = f["demes/0/champion_reals"][()]
+            offsets = f["demes/0/champion_real_offsets"][()]
+        self.assertEqual(len(c), len(offsets) - 1)
+        for i, row in c.iterrows():
+            np.testing.assert_array_equal(row["reals"], reals[offsets[i]:offsets[i + 1]])
+            self.assertEqual(len(row["reals"]), 84)
+        self.assertTrue(c["program"].str.contains("\n# layout: evodyn\n").all())
+        last = c.iloc[-1]
+        result = sr.replay_program(last["program"], sr.metadata(self.evodyn)["config"],
+                                   self.path("evodyn.traj.h5"), self.dir, reals=last["reals"],
+                                   binary=STRIDER)
+        self.assertEqual(result["fitness"], last["fitness"])
+        self.assertEqual(sr.read_trajectory(self.path("evodyn.traj.h5")).attrs["model"],
+                         "biped14")
 
     def test_the_skeleton_is_read_and_drawn_when_the_file_has_it(self):
         traj_path = self.path("skeleton.traj.h5")
