@@ -393,7 +393,9 @@ binary = sr.strider_bin(STRIDER_BIN)
 files = sorted(glob.glob(os.path.join(STRIDER_SWEEP, "**", "*.h5"), recursive=True))
 assert files, f"no run files (*.h5) under {STRIDER_SWEEP}"
 report = sr.report(files, binary=binary)
-print(len(files), "run files; varied parameters:", ", ".join(report["varied"]) or "none")'''),
+print(len(files), "run files; varied parameters:", ", ".join(report["varied"]) or "none")
+if report.get("defaults"):
+    print("default setting:", ", ".join(f"{k} = {v}" for k, v in report["defaults"].items()))'''),
     ("markdown", "## The runs"),
     ("code", '''\
 runs = pd.DataFrame(report["runs"])

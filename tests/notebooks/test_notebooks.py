@@ -5,7 +5,6 @@ that raises fails the test, and every figure each notebook promises must be ther
 import csv
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -39,13 +38,6 @@ def run(command, env=ENV):
     if r.returncode != 0:
         raise AssertionError(f"{' '.join(command)} failed:\n{r.stdout}\n{r.stderr}")
     return r
-
-
-def has_report_command():
-    """Whether this strider lists `report` among its subcommands (`report --help` alone
-    says nothing: CLI11 prints the main help for an unknown subcommand too)."""
-    usage = subprocess.run([STRIDER, "--help"], capture_output=True, text=True).stdout
-    return re.search(r"^\s+report\s", usage, re.MULTILINE) is not None
 
 
 class NotebooksTest(unittest.TestCase):
@@ -119,10 +111,10 @@ class NotebooksTest(unittest.TestCase):
             self.assertLessEqual(gif.n_frames, 60)
 
     def test_sweep_table5(self):
-        if not has_report_command():
-            self.skipTest("this strider has no `report` command yet (it computes Table 5)")
+        # The numbers are strider report's (the real command); the notebook lays them out.
         figures = os.path.join(self.dir, "sweep")
-        self.execute("sweep_table5", figures, STRIDER_SWEEP=self.sweep)
+        text = self.text_of(self.execute("sweep_table5", figures, STRIDER_SWEEP=self.sweep))
+        self.assertIn("font-weight: bold", text)  # the best of the partition, in the table
         with open(os.path.join(figures, "sweep_table5.csv")) as f:
             rows = list(csv.DictReader(f))
         self.assertEqual(len(rows), 2)
