@@ -69,7 +69,8 @@ class NotebooksTest(unittest.TestCase):
         run([sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
              "--ExecutePreprocessor.timeout=600", "--output-dir", out,
              os.path.join(NOTEBOOKS, notebook + ".ipynb")],
-            env=dict(ENV, STRIDER_BIN=STRIDER, STRIDER_FIGURES=figures, **env))
+            env=dict(ENV, STRIDER_BIN=STRIDER, STRIDER_FIGURES=figures,
+                     TMPDIR=self.dir, **env))  # the gait notebook's replays go there
         for name in FIGURES[notebook]:
             path = os.path.join(figures, name)
             self.assertTrue(os.path.isfile(path), f"{notebook}: no {name}")
