@@ -74,15 +74,27 @@ display(last[["tournament", "fitness", "distance_m", "mean_speed_mps", "duration
 print(md["config"])  # the resolved configuration (strider config show)'''),
     ("markdown", "## Fitness"),
     ("code", '''\
+# One blown-up episode (worst fitness, docs/episode.md) drags a population's mean far
+# below every other value, so the axis follows the best and median and says what it cut.
 fig, ax = plt.subplots(figsize=(8, 4.5))
 for k, s in stats.groupby("deme"):
     ax.plot(s["tournament"], s["best"], color=colours[k % 10], label=f"deme {k} best")
-    ax.plot(s["tournament"], s["mean"], color=colours[k % 10], ls="--",
+    ax.plot(s["tournament"], s["median"], color=colours[k % 10], ls=":",
+            label=f"deme {k} median")
+    ax.plot(s["tournament"], s["mean"], color=colours[k % 10], ls="--", alpha=0.7,
             label=f"deme {k} mean")
+shown = pd.concat([stats["best"], stats["median"]])
+low, high = shown.min(), shown.max()
+margin = 0.05 * (high - low) if high > low else 1.0
+ax.set_ylim(low - margin, high + margin)
+cut = int((stats["mean"] < low - margin).sum())
 ax.set(xlabel="tournaments", ylabel=fitness_label,
-       title=f"{name}: best and mean fitness of each deme")
+       title=f"{name}: best, median and mean fitness of each deme")
+if cut:
+    ax.text(0.01, 0.97, f"{cut} mean values below the axis (blown-up episodes pull the mean down)",
+            transform=ax.transAxes, fontsize="small", color="0.3", va="top")
 ax.grid(alpha=0.3)
-ax.legend(ncol=2 if demes > 1 else 1, fontsize="small")
+ax.legend(ncol=3 if demes > 1 else 1, fontsize="small")
 save(fig, "overview_fitness.png")'''),
     ("markdown", "## Program length"),
     ("code", '''\
