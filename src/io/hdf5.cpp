@@ -352,7 +352,7 @@ Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t fil
     // A caller's bug, not a user's: but a wrong count would read past `data`.
     const hsize_t total =
         std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
-    if (dims.empty() || dims.size() > 2 || total != count) {
+    if (dims.empty() || dims.size() > 3 || total != count) {
         throw std::invalid_argument("hdf5::Group::write_dataset: dims do not match the values");
     }
     Location at = child(name);
@@ -361,7 +361,9 @@ Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t fil
     if (!space || !create) {
         fail("write", at, "create dataset");
     }
-    const std::size_t row_bytes = element_size * (dims.size() == 2 ? dims[1] : 1);
+    // A row is everything under one first index: (B, 3) values of a (N, B, 3) dataset.
+    const std::size_t row_bytes = element_size * std::accumulate(dims.begin() + 1, dims.end(),
+                                                                 hsize_t{1}, std::multiplies<>());
     if (total * element_size >= compress_from_bytes && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
         std::vector<hsize_t> chunk = dims;
         chunk[0] = std::clamp<hsize_t>(chunk_bytes / row_bytes, 1, dims[0]);

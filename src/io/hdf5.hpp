@@ -228,8 +228,9 @@ public:
     Group create_group(std::string_view name) const;
     Group open_group(std::string_view name) const;
 
-    // A dataset of shape `dims` (1-D or 2-D, row-major) holding `values`, written at once.
-    // Large ones are chunked and compressed (shuffle + deflate); small ones are contiguous.
+    // A dataset of shape `dims` (1-D to 3-D, row-major) holding `values`, written at once.
+    // Large ones are chunked along the first dimension and compressed (shuffle + deflate);
+    // small ones are contiguous.
     template <class T>
     Dataset write_dataset(std::string_view name, std::span<const T> values,
                           const std::vector<hsize_t>& dims) const {

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,17 @@ struct Reader {
             EXPECT_GE(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), 0);
         }
         H5Sclose(space);
+        H5Dclose(dataset);
+        return out;
+    }
+
+    // The chunk shape of a chunked dataset.
+    std::vector<hsize_t> chunk(const char* path) const {
+        const hid_t dataset = H5Dopen2(file, path, H5P_DEFAULT);
+        const hid_t create = H5Dget_create_plist(dataset);
+        std::vector<hsize_t> out(8);
+        out.resize(static_cast<std::size_t>(H5Pget_chunk(create, 8, out.data())));
+        H5Pclose(create);
         H5Dclose(dataset);
         return out;
     }
@@ -177,6 +189,29 @@ TEST_F(Hdf5Test, LargeDatasetIsChunkedCompressedAndExact) {
     const Reader read(path_);
     EXPECT_EQ(read.storage("/angles"), std::make_pair(H5D_CHUNKED, 2)); // shuffle, deflate
     EXPECT_EQ(read.values<double>("/angles", H5T_NATIVE_DOUBLE), values);
+}
+
+TEST_F(Hdf5Test, ThreeDimensionalDatasetIsChunkedAlongItsFirstDimension) {
+    // (samples, bodies, xyz), as a trajectory's body positions: 1000 × 15 × 3 doubles.
+    std::vector<double> values(1000 * 15 * 3);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        values[i] = 0.25 * static_cast<double>(i % 613);
+    }
+    {
+        File file = File::create(path_);
+        file.root().write_dataset<double>("positions", values, {1000, 15, 3});
+        file.root().write_dataset<double>("small", std::span(values).first(6), {1, 2, 3});
+        EXPECT_THROW(file.root().write_dataset<double>("wrong", values, {1000, 15, 2}),
+                     std::invalid_argument);
+    }
+    const Reader read(path_);
+    EXPECT_EQ(read.dims("/positions"), (std::vector<hsize_t>{1000, 15, 3}));
+    EXPECT_EQ(read.storage("/positions"), std::make_pair(H5D_CHUNKED, 2));
+    // 256 KiB chunks of whole rows: 256 KiB / (15 · 3 · 8 bytes) = 728 samples.
+    EXPECT_EQ(read.chunk("/positions"), (std::vector<hsize_t>{728, 15, 3}));
+    EXPECT_EQ(read.values<double>("/positions", H5T_NATIVE_DOUBLE), values);
+    EXPECT_EQ(read.dims("/small"), (std::vector<hsize_t>{1, 2, 3}));
+    EXPECT_EQ(read.storage("/small"), std::make_pair(H5D_CONTIGUOUS, 0));
 }
 
 TEST_F(Hdf5Test, MissingFileGivesIoErrorNamingIt) {
