@@ -280,4 +280,21 @@ std::array<double, 3> Robot::centre_of_mass() const {
     return {sum[0] / m, sum[1] / m, sum[2] / m};
 }
 
+std::array<double, 3> Robot::anchor(std::size_t joint) const {
+    const Joint& j = joints.at(joint);
+    dVector3 a = {0.0, 0.0, 0.0, 0.0};
+    switch (j.type) {
+    case JointType::hinge:
+        dJointGetHingeAnchor(j.id, a);
+        break;
+    case JointType::universal:
+        dJointGetUniversalAnchor(j.id, a);
+        break;
+    case JointType::ball_euler:
+        dJointGetBallAnchor(j.id, a); // the ball joint, not its AMotor
+        break;
+    }
+    return {a[0], a[1], a[2]};
+}
+
 } // namespace strider::sim

@@ -158,6 +158,10 @@ public:
     double total_mass() const;
     // Centre of mass of all bodies, world frame.
     std::array<double, 3> centre_of_mass() const;
+    // Where joint `joint` (index into joints) is, world frame: its anchor as ODE keeps it
+    // on the parent (dJointGetHingeAnchor, …Universal…, …Ball…); the child's copy differs
+    // by the joint's constraint error. Throws std::out_of_range.
+    std::array<double, 3> anchor(std::size_t joint) const;
 
     // Feedback structs live here, at fixed addresses, one per joint and one per AMotor
     // (found again with dJointGetFeedback). The robot's ODE objects belong to its

@@ -23,13 +23,21 @@ struct TrajectorySample {
     Vec3 right_foot{};     // m
     std::vector<double> joint_angles;           // rad, one per DOF (r1 … r26 in ODE mode)
     std::array<std::uint8_t, 2> foot_contact{}; // left, right: 1 when touching the ground
+    // The skeleton, for stick figures: every body's position (its centre of mass) in
+    // Trajectory::body_names order, and every joint's anchor in joint_names order (m).
+    std::vector<Vec3> body_positions;
+    std::vector<Vec3> joint_anchors;
 };
 
 struct Trajectory {
-    std::string model;                  // e.g. "humanoid26"
-    std::vector<std::string> dof_names; // in register order
-    double dt = 0.0;                    // s, the step length
-    std::int64_t every = 1;             // samples every `every` steps
+    std::string model;                    // e.g. "humanoid26"
+    std::vector<std::string> dof_names;   // in register order
+    std::vector<std::string> body_names;  // in the robot's body order
+    std::vector<std::string> joint_names; // in the robot's joint order
+    // Per joint: its parent (body1) and child (body2), indices into body_names.
+    std::vector<std::array<std::int64_t, 2>> joint_bodies;
+    double dt = 0.0;        // s, the step length
+    std::int64_t every = 1; // samples every `every` steps
     std::vector<TrajectorySample> samples;
 };
 

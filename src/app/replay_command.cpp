@@ -227,7 +227,8 @@ void add_replay_command(CLI::App& app) {
         ->type_name("X");
     sub->add_option("--record", opt->record,
                     "write the trajectory (centre of mass, pelvis, feet, joint angles, foot "
-                    "contacts) to this HDF5 file, H5MD style (docs/trajectory-format.md)")
+                    "contacts, and every body's position and joint's anchor for stick figures) "
+                    "to this HDF5 file, H5MD style (docs/trajectory-format.md)")
         ->type_name("traj.h5");
     sub->add_option("--record-every", opt->record_every, "record every N steps (default 1)")
         ->type_name("N");

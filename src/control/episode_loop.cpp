@@ -28,6 +28,14 @@ sim::TrajectorySample sample(const LoopState& s) {
     for (std::size_t d = 0; d < robot.dof_count(); ++d) {
         out.joint_angles[d] = robot.angle(d);
     }
+    out.body_positions.reserve(robot.bodies.size());
+    for (const sim::Body& body : robot.bodies) {
+        out.body_positions.push_back(position(body.id));
+    }
+    out.joint_anchors.reserve(robot.joints.size());
+    for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+        out.joint_anchors.push_back(robot.anchor(j));
+    }
     for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
         const std::size_t b = robot.body_of(contact.geom);
         if (b < robot.bodies.size() && robot.bodies[b].touches_ground_allowed) {
@@ -91,6 +99,18 @@ void start_recording(const EpisodeOptions& options, const LoopState& s) {
     options.record->dof_names.clear();
     for (const sim::Dof& dof : s.robot.dofs) {
         options.record->dof_names.push_back(dof.name);
+    }
+    // The skeleton: bodies and the joints between them, for stick figures.
+    options.record->body_names.clear();
+    for (const sim::Body& body : s.robot.bodies) {
+        options.record->body_names.push_back(body.name);
+    }
+    options.record->joint_names.clear();
+    options.record->joint_bodies.clear();
+    for (const sim::Joint& joint : s.robot.joints) {
+        options.record->joint_names.push_back(joint.name);
+        options.record->joint_bodies.push_back(
+            {static_cast<std::int64_t>(joint.body1), static_cast<std::int64_t>(joint.body2)});
     }
 }
 

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// Writing a trajectory as H5MD-style HDF5: h5md/, dof_names, observables/<quantity>/.
+// Writing a trajectory as H5MD-style HDF5: h5md/, the names, observables/<quantity>/.
 
 #include "io/trajectory_file.hpp"
 
@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <functional>
 #include <set>
+#include <tuple>
 #include <vector>
 
 // The creator version written into every file; the build should define it as the project's.
@@ -31,24 +32,32 @@ namespace fs = std::filesystem;
 // Root attributes the writer sets itself; the caller's attributes may not reuse them.
 const std::set<std::string, std::less<>> reserved_attributes = {"model", "dt", "every"};
 
-// An observable of H5MD: step and time of each sample, and the values (N × columns).
+// An observable of H5MD: step and time of each sample, and the values, one row of shape
+// `row_shape` per sample (N × columns, or N × bodies × 3).
 template <class T>
 void write_observable(const hdf5::Group& observables, const char* name,
-                      const sim::Trajectory& trajectory, std::size_t columns, const char* unit,
+                      const sim::Trajectory& trajectory, const std::vector<hsize_t>& row_shape,
+                      const char* unit,
                       const std::function<void(const sim::TrajectorySample&, T*)>& row) {
     const std::size_t n = trajectory.samples.size();
+    std::size_t row_size = 1;
+    for (const hsize_t d : row_shape) {
+        row_size *= static_cast<std::size_t>(d);
+    }
     std::vector<std::int64_t> steps(n);
     std::vector<double> times(n);
-    std::vector<T> values(n * columns);
+    std::vector<T> values(n * row_size);
     for (std::size_t i = 0; i < n; ++i) {
         steps[i] = trajectory.samples[i].step;
         times[i] = trajectory.samples[i].time;
-        row(trajectory.samples[i], values.data() + i * columns);
+        row(trajectory.samples[i], values.data() + i * row_size);
     }
     const hdf5::Group group = observables.create_group(name);
     group.write_dataset<std::int64_t>("step", steps, {n});
     group.write_dataset<double>("time", times, {n}).write_attribute("unit", "s");
-    const hdf5::Dataset value = group.write_dataset<T>("value", values, {n, columns});
+    std::vector<hsize_t> dims = {n};
+    dims.insert(dims.end(), row_shape.begin(), row_shape.end());
+    const hdf5::Dataset value = group.write_dataset<T>("value", values, dims);
     if (unit != nullptr) {
         value.write_attribute("unit", unit);
     }
@@ -56,9 +65,21 @@ void write_observable(const hdf5::Group& observables, const char* name,
 
 void write_vec3(const hdf5::Group& observables, const char* name, const sim::Trajectory& trajectory,
                 sim::Vec3 sim::TrajectorySample::*member) {
-    write_observable<double>(observables, name, trajectory, 3, "m",
+    write_observable<double>(observables, name, trajectory, {3}, "m",
                              [member](const sim::TrajectorySample& s, double* out) {
                                  std::copy((s.*member).begin(), (s.*member).end(), out);
+                             });
+}
+
+// One position per body or joint each sample: value (N, count, 3).
+void write_vec3s(const hdf5::Group& observables, const char* name,
+                 const sim::Trajectory& trajectory, std::size_t count,
+                 std::vector<sim::Vec3> sim::TrajectorySample::*member) {
+    write_observable<double>(observables, name, trajectory, {count, 3}, "m",
+                             [member](const sim::TrajectorySample& s, double* out) {
+                                 for (const sim::Vec3& p : s.*member) {
+                                     out = std::copy(p.begin(), p.end(), out);
+                                 }
                              });
 }
 
@@ -89,21 +110,35 @@ void write_contents(const hdf5::File& file, const sim::Trajectory& trajectory,
     }
 
     root.write_strings("dof_names", trajectory.dof_names);
+    root.write_strings("body_names", trajectory.body_names);
+    root.write_strings("joint_names", trajectory.joint_names);
+    std::vector<std::int64_t> joint_bodies;
+    for (const auto& [parent, child] : trajectory.joint_bodies) {
+        joint_bodies.push_back(parent);
+        joint_bodies.push_back(child);
+    }
+    root.write_dataset<std::int64_t>("joint_bodies", joint_bodies,
+                                     {trajectory.joint_bodies.size(), 2})
+        .write_attribute("columns", "parent, child");
 
     const hdf5::Group observables = root.create_group("observables");
     write_vec3(observables, "centre_of_mass", trajectory, &sim::TrajectorySample::centre_of_mass);
     write_vec3(observables, "pelvis", trajectory, &sim::TrajectorySample::pelvis);
     write_vec3(observables, "left_foot", trajectory, &sim::TrajectorySample::left_foot);
     write_vec3(observables, "right_foot", trajectory, &sim::TrajectorySample::right_foot);
-    write_observable<double>(observables, "joint_angles", trajectory, trajectory.dof_names.size(),
+    write_observable<double>(observables, "joint_angles", trajectory, {trajectory.dof_names.size()},
                              "rad", [](const sim::TrajectorySample& s, double* out) {
                                  std::copy(s.joint_angles.begin(), s.joint_angles.end(), out);
                              });
-    write_observable<std::uint8_t>(observables, "foot_contact", trajectory, 2, nullptr,
+    write_observable<std::uint8_t>(observables, "foot_contact", trajectory, {2}, nullptr,
                                    [](const sim::TrajectorySample& s, std::uint8_t* out) {
                                        out[0] = s.foot_contact[0];
                                        out[1] = s.foot_contact[1];
                                    });
+    write_vec3s(observables, "body_positions", trajectory, trajectory.body_names.size(),
+                &sim::TrajectorySample::body_positions);
+    write_vec3s(observables, "joint_anchors", trajectory, trajectory.joint_names.size(),
+                &sim::TrajectorySample::joint_anchors);
 }
 
 // What would make the file wrong rather than unwritable, checked before any file exists.
@@ -117,13 +152,54 @@ void check_contents(const fs::path& path, const sim::Trajectory& trajectory,
             cannot_write(path, "attribute name '" + name + "' is not allowed");
         }
     }
-    const std::size_t dofs = trajectory.dof_names.size();
+    const std::size_t bodies = trajectory.body_names.size();
+    const std::size_t joints = trajectory.joint_names.size();
+    if (trajectory.joint_bodies.size() != joints) {
+        std::string reason = std::to_string(trajectory.joint_bodies.size());
+        reason += " joint body pairs, expected ";
+        reason += std::to_string(joints);
+        reason += " (one per joint name)";
+        cannot_write(path, reason);
+    }
+    for (std::size_t j = 0; j < joints; ++j) {
+        for (const std::int64_t b : trajectory.joint_bodies[j]) {
+            if (b < 0 || static_cast<std::size_t>(b) >= bodies) {
+                std::string reason = "joint ";
+                reason += trajectory.joint_names[j];
+                reason += " names body ";
+                reason += std::to_string(b);
+                reason += ", not one of the ";
+                reason += std::to_string(bodies);
+                reason += " body names";
+                cannot_write(path, reason);
+            }
+        }
+    }
+    // Every sample has one row per name; the counts are checked in this order.
+    const std::array<std::tuple<const char*, std::size_t, const char*>, 3> counts = {
+        std::tuple{"joint angles", trajectory.dof_names.size(), "dof name"},
+        std::tuple{"body positions", bodies, "body name"},
+        std::tuple{"joint anchors", joints, "joint name"}};
     for (std::size_t i = 0; i < trajectory.samples.size(); ++i) {
-        const std::size_t got = trajectory.samples[i].joint_angles.size();
-        if (got != dofs) {
-            cannot_write(path, "sample " + std::to_string(i) + " has " + std::to_string(got) +
-                                   " joint angles, expected " + std::to_string(dofs) +
-                                   " (one per dof name)");
+        const sim::TrajectorySample& s = trajectory.samples[i];
+        const std::array<std::size_t, 3> got = {s.joint_angles.size(), s.body_positions.size(),
+                                                s.joint_anchors.size()};
+        for (std::size_t k = 0; k < counts.size(); ++k) {
+            const auto& [what, expected, per] = counts[k];
+            if (got[k] != expected) {
+                std::string reason = "sample ";
+                reason += std::to_string(i);
+                reason += " has ";
+                reason += std::to_string(got[k]);
+                reason += " ";
+                reason += what;
+                reason += ", expected ";
+                reason += std::to_string(expected);
+                reason += " (one per ";
+                reason += per;
+                reason += ")";
+                cannot_write(path, reason);
+            }
         }
     }
 }

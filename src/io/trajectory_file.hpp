@@ -17,7 +17,8 @@ namespace strider::io {
 // then fsynced and renamed, so `path` is either the complete file or untouched. `attributes`
 // become string attributes of the root (e.g. program, config); their names may not
 // be the root's own (model, dt, every). Throws IoError, also when a sample's joint
-// angles do not match dof_names.
+// angles, body positions or joint anchors do not match dof_names, body_names or
+// joint_names in number, or when joint_bodies does not give each joint two bodies.
 void write_trajectory(const std::filesystem::path& path, const sim::Trajectory& trajectory,
                       const std::map<std::string, std::string>& attributes = {});
 

@@ -9,6 +9,7 @@ import tempfile
 import unittest
 
 import h5py
+import numpy as np
 
 STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
@@ -18,6 +19,59 @@ KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energ
 
 def strider(*args):
     return subprocess.run([STRIDER, *args], capture_output=True, text=True, timeout=300)
+
+
+def check_skeleton(test, path, bodies, joints):
+    """The stick figure of a recorded trajectory (docs/trajectory-format.md): `bodies` body
+    names and `joints` joint names, positions that fit the robot at every sample."""
+    with h5py.File(path, "r") as f:
+        names = list(f["body_names"].asstr()[()])
+        joint_names = list(f["joint_names"].asstr()[()])
+        pairs = f["joint_bodies"][()]
+        test.assertEqual(len(names), bodies)
+        test.assertEqual(len(joint_names), joints)
+        test.assertEqual(f["joint_bodies"].dtype, np.int64)
+        test.assertEqual(pairs.shape, (joints, 2))
+        test.assertEqual(f["joint_bodies"].attrs["columns"], "parent, child")
+        # Each joint joins two bodies of its own side, the parent nearer the pelvis.
+        for j, name in enumerate(joint_names):
+            parent, child = names[pairs[j, 0]], names[pairs[j, 1]]
+            test.assertNotEqual(parent, child)
+            if name.startswith(("left_", "right_")):
+                side = name.split("_")[0]
+                test.assertTrue(child.startswith(side + "_"), (name, child))
+        knee = joint_names.index("left_knee")
+        test.assertEqual([names[b] for b in pairs[knee]], ["left_thigh", "left_shank"])
+        hip = joint_names.index("right_hip")
+        test.assertEqual([names[b] for b in pairs[hip]], ["pelvis", "right_thigh"])
+
+        obs = f["observables"]
+        n = len(obs["pelvis/step"])
+        test.assertGreater(n, 10)
+        body_positions = obs["body_positions/value"][()]
+        anchors = obs["joint_anchors/value"][()]
+        test.assertEqual(body_positions.shape, (n, bodies, 3))
+        test.assertEqual(anchors.shape, (n, joints, 3))
+        for group in ("body_positions", "joint_anchors"):
+            test.assertEqual(obs[group + "/value"].dtype, np.float64)
+            test.assertEqual(obs[group + "/value"].attrs["unit"], "m")
+            test.assertTrue(np.array_equal(obs[group + "/step"][()], obs["pelvis/step"][()]))
+            test.assertTrue(np.array_equal(obs[group + "/time"][()], obs["pelvis/time"][()]))
+        # The bodies with their own observables are the same numbers.
+        for body in ("pelvis", "left_foot", "right_foot"):
+            test.assertTrue(np.array_equal(body_positions[:, names.index(body)],
+                                           obs[body + "/value"][()]), body)
+        # Each anchor sits next to both its bodies, at every sample, and moves with them:
+        # it is fixed in the parent (exactly) and in the child up to the joint's error,
+        # which under load (an ankle carrying the robot) reaches about a centimetre.
+        parent_offset = anchors - body_positions[:, pairs[:, 0]]
+        child_offset = anchors - body_positions[:, pairs[:, 1]]
+        for offset, slack in ((parent_offset, 1e-9), (child_offset, 0.02)):
+            distance = np.linalg.norm(offset, axis=2)  # (n, joints)
+            test.assertLess(distance.max(), 0.5)
+            test.assertLess(np.ptp(distance, axis=0).max(), slack)
+        # The robot moved, so the rigid distances above were tested on a moving figure.
+        test.assertGreater(np.ptp(anchors[:, :, 2], axis=0).max(), 0.01)
 
 
 class ReplayTest(unittest.TestCase):
@@ -93,6 +147,8 @@ class ReplayTest(unittest.TestCase):
             self.assertEqual(list(f["observables/pelvis/step"][:3]), [2, 4, 6][:n])
             self.assertEqual(f.attrs["model"], "humanoid26")
             self.assertIn("program", f.attrs)
+        # 15 bodies; per leg hip, knee, ankle, toe, then waist, neck, per arm shoulder, elbow.
+        check_skeleton(self, path, bodies=15, joints=14)
 
     def test_refuses_a_program_for_the_evodyn_layout(self):
         path = os.path.join(self.dir.name, "evodyn.txt")
@@ -189,6 +245,15 @@ class EvoDynReplayTest(unittest.TestCase):
             self.assertEqual(f["observables/joint_angles/value"].shape, (r["steps"], 14))
             self.assertTrue(f.attrs["program"].startswith("# strider program\n# layout: evodyn"))
             self.assertEqual([float(x) for x in f.attrs["reals"].split()], [0.0] * 84)
+
+    def test_record_draws_the_biped_as_a_stick_figure(self):
+        path = self.path("traj.h5")
+        r = self.replay(self.some, "--record", path, "--record-every", "5")
+        # Pelvis, upper body, per leg thigh, shank, foot; per leg hip, knee, ankle, and waist.
+        check_skeleton(self, path, bodies=8, joints=7)
+        with h5py.File(path, "r") as f:
+            self.assertEqual(len(f["observables/body_positions/step"]), r["steps"] // 5)
+            self.assertIn("upper_body", list(f["body_names"].asstr()[()]))
 
     def test_refuses_missing_wrong_or_unneeded_reals(self):
         evodyn = ["--set", "run.mode=evodyn"]

@@ -28,6 +28,10 @@ sim::Trajectory synthetic(std::size_t samples, std::size_t dofs) {
     }
     t.dt = 0.009;
     t.every = 4;
+    // A skeleton of three bodies in a chain: pelvis → thigh → shank.
+    t.body_names = {"pelvis", "left_thigh", "left_shank"};
+    t.joint_names = {"left_hip", "left_knee"};
+    t.joint_bodies = {{0, 1}, {1, 2}};
     for (std::size_t i = 0; i < samples; ++i) {
         sim::TrajectorySample s;
         const double x = static_cast<double>(i);
@@ -41,6 +45,14 @@ sim::Trajectory synthetic(std::size_t samples, std::size_t dofs) {
             s.joint_angles.push_back(x * 0.0078125 - static_cast<double>(j) * 0.125);
         }
         s.foot_contact = {static_cast<std::uint8_t>(i % 2), static_cast<std::uint8_t>(i % 3 == 0)};
+        for (std::size_t b = 0; b < 3; ++b) {
+            const double z = 1.0 - 0.25 * static_cast<double>(b);
+            s.body_positions.push_back({x * 0.25, 0.125 * static_cast<double>(b), z});
+        }
+        for (std::size_t j = 0; j < 2; ++j) {
+            const double z = 0.875 - 0.25 * static_cast<double>(j);
+            s.joint_anchors.push_back({x * 0.25 + 0.0625, -0.5 * static_cast<double>(j), z});
+        }
         t.samples.push_back(s);
     }
     return t;
@@ -66,8 +78,17 @@ with h5py.File(sys.argv[1], "r") as f:
     names = f["dof_names"].asstr()[()]
     assert list(names) == ["dof_%d" % (j + 1) for j in range(D)], names
 
+    bodies = f["body_names"]
+    assert list(bodies.asstr()[()]) == ["pelvis", "left_thigh", "left_shank"], bodies[()]
+    assert list(f["joint_names"].asstr()[()]) == ["left_hip", "left_knee"]
+    pairs = f["joint_bodies"]
+    assert pairs.dtype == np.int64 and pairs.shape == (2, 2), (pairs.dtype, pairs.shape)
+    assert pairs[()].tolist() == [[0, 1], [1, 2]], pairs[()]
+    assert pairs.attrs["columns"] == "parent, child"
+
     assert sorted(f["observables"].keys()) == sorted([
-        "centre_of_mass", "pelvis", "left_foot", "right_foot", "joint_angles", "foot_contact"])
+        "centre_of_mass", "pelvis", "left_foot", "right_foot", "joint_angles", "foot_contact",
+        "body_positions", "joint_anchors"])
     step = 4 * (np.arange(N) + 1)
     x = np.arange(N, dtype=float)
     expected = {
@@ -76,6 +97,13 @@ with h5py.File(sys.argv[1], "r") as f:
         "left_foot": np.stack([x * 0.5, np.full(N, 0.0625), np.full(N, 0.03125)], axis=1),
         "right_foot": np.stack([x * 0.5 + 0.25, np.full(N, -0.0625), np.full(N, 0.03125)], axis=1),
         "joint_angles": x[:, None] * 0.0078125 - np.arange(D)[None, :] * 0.125,
+        "body_positions": np.stack([
+            np.stack([x * 0.25, np.full(N, 0.125 * b), np.full(N, 1.0 - 0.25 * b)], axis=1)
+            for b in range(3)], axis=1),
+        "joint_anchors": np.stack([
+            np.stack([x * 0.25 + 0.0625, np.full(N, -0.5 * j), np.full(N, 0.875 - 0.25 * j)],
+                     axis=1)
+            for j in range(2)], axis=1),
     }
     for name, value in expected.items():
         g = f["observables"][name]
@@ -198,6 +226,39 @@ TEST_F(TrajectoryFileTest, MismatchedJointAnglesAreRefusedBeforeWriting) {
                                              ": sample 1 has 3 joint angles, expected 4 (one "
                                              "per dof name)");
     }
+    EXPECT_TRUE(files_in(dir_.path()).empty());
+}
+
+TEST_F(TrajectoryFileTest, MismatchedSkeletonCountsAreRefusedBeforeWriting) {
+    const fs::path path = dir_.path() / "walk.h5";
+    const auto message = [&](const sim::Trajectory& t) {
+        try {
+            write_trajectory(path, t);
+        } catch (const IoError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no IoError");
+    };
+    const std::string prefix = "cannot write " + path.string() + ": ";
+
+    sim::Trajectory t = synthetic(3, 4);
+    t.samples[2].body_positions.push_back({0.0, 0.0, 0.0});
+    EXPECT_EQ(message(t), prefix + "sample 2 has 4 body positions, expected 3 (one per body name)");
+
+    t = synthetic(3, 4);
+    t.samples[0].joint_anchors.pop_back();
+    EXPECT_EQ(message(t), prefix + "sample 0 has 1 joint anchors, expected 2 (one per joint name)");
+
+    t = synthetic(3, 4);
+    t.joint_bodies.pop_back();
+    EXPECT_EQ(message(t), prefix + "1 joint body pairs, expected 2 (one per joint name)");
+
+    t = synthetic(3, 4);
+    t.joint_bodies[1][1] = 3;
+    EXPECT_EQ(message(t), prefix + "joint left_knee names body 3, not one of the 3 body names");
+    t.joint_bodies[1][1] = -1;
+    EXPECT_EQ(message(t), prefix + "joint left_knee names body -1, not one of the 3 body names");
+
     EXPECT_TRUE(files_in(dir_.path()).empty());
 }
 
