@@ -14,6 +14,7 @@ add_executable(strider
   progress.cpp
   program_command.cpp
   replay_command.cpp
+  run_champion.cpp
   run_collector.cpp
   register_assignment.cpp
   register_dump.cpp

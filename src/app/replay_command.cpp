@@ -9,6 +9,7 @@
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
+#include "app/run_champion.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_episode.hpp"
@@ -38,7 +39,7 @@ struct ReplayOptions {
     std::string program;
     std::string reals;
     std::string from;
-    int deme = -1;
+    std::optional<int> deme;
     ConfigOptions config;
     std::optional<double> seconds;
     bool no_budget = false;
@@ -73,24 +74,12 @@ Subject subject_of(const ReplayOptions& opt) {
                              "champion");
         }
         const io::RunContents run = io::read_run_file(opt.from);
-        const io::ChampionRecord* champion = run.has_champion ? &run.champion : nullptr;
-        if (opt.deme >= 0) {
-            if (static_cast<std::size_t>(opt.deme) >= run.champions.size() ||
-                run.champions[static_cast<std::size_t>(opt.deme)].empty()) {
-                throw UsageError("--deme " + std::to_string(opt.deme) + ": " + opt.from +
-                                 " has champions for demes 0…" +
-                                 std::to_string(static_cast<int>(run.champions.size()) - 1));
-            }
-            champion = &run.champions[static_cast<std::size_t>(opt.deme)].back();
-        }
-        if (champion == nullptr) {
-            throw UsageError(opt.from + " holds no champion yet");
-        }
+        const io::ChampionRecord& champion = chosen_champion(run, opt.deme, opt.from);
         return {io::load_config_text(run.metadata.config_toml, opt.from, opt.config.sets),
-                champion->individual.program, champion->individual.reals,
-                champion->individual.fitness()};
+                champion.individual.program, champion.individual.reals,
+                champion.individual.fitness()};
     }
-    if (opt.deme >= 0) {
+    if (opt.deme) {
         throw UsageError("--deme goes with --from");
     }
     io::Config config = opt.config.load();

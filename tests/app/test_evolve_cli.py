@@ -68,6 +68,14 @@ class EvolveTest(unittest.TestCase):
         replay = json.loads(r.stdout)
         self.assertTrue(replay["reproduced"], replay)
         self.assertEqual(replay["fitness"], replay["recorded_fitness"])
+        # One deme: its last champion is the run's.
+        r = strider("replay", "--from", a, "--deme", "0", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(json.loads(r.stdout), replay)
+        for deme in ("1", "-1"):
+            r = strider("replay", "--from", a, "--deme", deme)
+            self.assertEqual(r.returncode, 2)
+            self.assertEqual(r.stderr, f"strider: --deme {deme}: {a} has champions for demes 0…0\n")
 
     def test_an_existing_run_file_is_never_overwritten_silently(self):
         out = self.path("run.h5")
