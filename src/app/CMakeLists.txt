@@ -7,12 +7,14 @@ add_executable(strider
   episode_report.cpp
   episode_setup.cpp
   evolve_command.cpp
+  export_command.cpp
   island_report.cpp
   island_run.cpp
   json.cpp
   main.cpp
   progress.cpp
   program_command.cpp
+  real_lines.cpp
   replay_command.cpp
   run_champion.cpp
   run_collector.cpp

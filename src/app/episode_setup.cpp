@@ -34,6 +34,21 @@ lgp::Program load_mode_program(const std::string& file, const std::string& mode)
     return loaded.program;
 }
 
+double parse_real(std::string_view text, const std::string& where) {
+    // from_chars reads C's numbers but not a leading '+'.
+    const std::string_view digits =
+        text.size() > 1 && text[0] == '+' && text[1] != '-' ? text.substr(1) : text;
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec != std::errc() || end != digits.data() + digits.size()) {
+        throw UsageError(where + "'" + std::string(text) + "' is not a number");
+    }
+    if (!std::isfinite(value)) {
+        throw UsageError(where + std::string(text) + ": must be finite");
+    }
+    return value;
+}
+
 std::vector<double> load_reals_file(const std::string& file) {
     std::ifstream in(file);
     if (!in) {
@@ -49,19 +64,7 @@ std::vector<double> load_reals_file(const std::string& file) {
             continue;
         }
         text = text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
-        // from_chars reads C's numbers but not a leading '+'.
-        const std::string_view digits =
-            text.size() > 1 && text[0] == '+' && text[1] != '-' ? text.substr(1) : text;
-        double value = 0.0;
-        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-        const std::string where = file + ":" + std::to_string(number) + ": ";
-        if (ec != std::errc() || end != digits.data() + digits.size()) {
-            throw UsageError(where + "'" + std::string(text) + "' is not a number");
-        }
-        if (!std::isfinite(value)) {
-            throw UsageError(where + std::string(text) + ": must be finite");
-        }
-        reals.push_back(value);
+        reals.push_back(parse_real(text, file + ":" + std::to_string(number) + ": "));
     }
     try {
         control::check_evodyn_reals(reals);

@@ -9,6 +9,7 @@
 #include "lgp/program.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace strider::app {
@@ -24,6 +25,11 @@ lgp::Program load_mode_program(const std::string& file, const std::string& mode)
 // '#' a comment, blank lines skipped. Throws UsageError naming the file (and the line):
 // unreadable, not a number, not finite, not 84 of them.
 std::vector<double> load_reals_file(const std::string& file);
+// One real of such a file, `text` without surrounding blanks: a decimal number, a leading
+// '+' allowed, finite (%.17g output reads back exactly). Throws UsageError
+// "WHERE'TEXT' is not a number" or "WHERETEXT: must be finite", `where` being e.g.
+// "r.txt:3: ".
+double parse_real(std::string_view text, const std::string& where);
 
 // Sets world.dt to `dt` and keeps what it should: the control interval in seconds
 // (K·dt), and the contact as the same spring and damper (kp, kd; derived from the

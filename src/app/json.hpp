@@ -4,6 +4,7 @@
 // Writing JSON that reads back exactly: numbers as %.17g, one flat object per line.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,9 @@ namespace strider::app {
 std::string json_number(double value);
 // A JSON string literal, with quotes, backslashes and control characters escaped.
 std::string json_string(std::string_view text);
+// Arrays of such numbers and strings: [1.5, -2], ["A_1", "k_1"].
+std::string json_array(std::span<const double> values);
+std::string json_array(std::span<const std::string> values);
 
 // {"key": value, ...} built in insertion order.
 class JsonObject {

@@ -6,6 +6,7 @@
 #include "app/bench_command.hpp"
 #include "app/config_command.hpp"
 #include "app/evolve_command.hpp"
+#include "app/export_command.hpp"
 #include "app/program_command.hpp"
 #include "app/replay_command.hpp"
 #include "app/usage_error.hpp"
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
         strider::app::add_program_command(app);
         strider::app::add_evolve_command(app, command_line);
         strider::app::add_replay_command(app);
+        strider::app::add_export_command(app);
         strider::app::add_config_command(app);
         strider::app::add_bench_command(app);
         try {

@@ -9,6 +9,7 @@
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
+#include "app/real_lines.hpp"
 #include "app/run_champion.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
@@ -83,15 +84,25 @@ Subject subject_of(const ReplayOptions& opt) {
         throw UsageError("--deme goes with --from");
     }
     io::Config config = opt.config.load();
-    if (evodyn_mode(config) == opt.reals.empty()) {
-        throw UsageError(opt.reals.empty()
-                             ? "run.mode = \"evodyn\" needs --reals FILE: the 84 reals of the "
-                               "program's individual (A_i, k_i, δ_i and their rates c)"
-                             : "--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
+    if (!evodyn_mode(config) && !opt.reals.empty()) {
+        throw UsageError("--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
     }
     lgp::Program program = load_mode_program(opt.program, config.run.mode);
-    std::vector<double> reals =
-        opt.reals.empty() ? std::vector<double>{} : load_reals_file(opt.reals);
+    std::vector<double> reals;
+    if (evodyn_mode(config)) {
+        // --reals wins over the program file's own '# real' lines, which are then not read.
+        std::optional<std::vector<double>> own;
+        if (opt.reals.empty()) {
+            own = read_real_lines(opt.program);
+        }
+        if (opt.reals.empty() && !own) {
+            throw UsageError("run.mode = \"evodyn\" needs the 84 reals of the program's "
+                             "individual (A_i, k_i, δ_i and their rates c): --reals FILE, or "
+                             "'# real NAME = VALUE' lines in " +
+                             opt.program + " as strider export writes them");
+        }
+        reals = own ? std::move(*own) : load_reals_file(opt.reals);
+    }
     return {std::move(config), std::move(program), std::move(reals), std::nullopt};
 }
 
@@ -185,12 +196,15 @@ void add_replay_command(CLI::App& app) {
         "(Eq. 5 or 8) and metrics.");
     sub->add_option("--program", opt->program,
                     "program file for the mode's layout, ode or evodyn (see strider program "
-                    "--help); a file without a '# layout:' header is read as the mode's")
+                    "--help); a file without a '# layout:' header is read as the mode's. In "
+                    "EvoDyn mode without --reals, its '# real NAME = VALUE' lines (strider "
+                    "export --format text writes them) give the 84 reals")
         ->type_name("FILE");
     sub->add_option("--reals", opt->reals,
                     "EvoDyn mode: the individual's 84 reals, one number per line ('#' starts a "
                     "comment): A_1…A_14, k_1…k_14, δ_1…δ_14, then their rate constants c in the "
-                    "same order (docs/episode.md)")
+                    "same order (docs/episode.md); used instead of the program file's '# real' "
+                    "lines when it has them")
         ->type_name("FILE");
     sub->add_option("--from", opt->from,
                     "replay the champion of this run file with the configuration stored in it "

@@ -20,3 +20,9 @@ add_test(NAME cli_island_2_ranks
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_island_2_ranks PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>"
   TIMEOUT 900)
+
+add_test(NAME cli_export
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_export_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_export PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>"
+  TIMEOUT 900)

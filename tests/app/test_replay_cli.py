@@ -257,7 +257,9 @@ class EvoDynReplayTest(unittest.TestCase):
 
     def test_refuses_missing_wrong_or_unneeded_reals(self):
         evodyn = ["--set", "run.mode=evodyn"]
-        self.assertIn("needs --reals", self.refused(*evodyn))
+        missing = self.refused(*evodyn)
+        self.assertIn("needs the 84 reals", missing)
+        self.assertIn("--reals FILE, or '# real NAME = VALUE' lines in " + self.program, missing)
         self.assertIn("ODE mode has no reals", self.refused("--reals", self.zeros))
         short = self.reals_file("short.txt", [0.0] * 83)
         self.assertIn("needs 84 reals", self.refused("--reals", short, *evodyn))

@@ -99,6 +99,21 @@ TEST(TextFormat, TreatsOtherCommentsAsComments) {
     EXPECT_EQ(parsed.program.size(), 1u);
 }
 
+TEST(TextFormat, IgnoresTheExportsProvenanceAndRealLines) {
+    // What `strider export --format text` writes in EvoDyn mode, shortened: the program
+    // is the two instructions, the rest comments.
+    const LoadedProgram loaded =
+        load_program_text("# exported from run.h5, deme 0, champion id 5 (origin deme 0), "
+                          "fitness 1.25 at tournament 40\n"
+                          "# strider program\n# layout: evodyn\n1 2 1 15\n60 61 3 59\n"
+                          "# reals: the 84 reals of EvoDyn mode (A_i, k_i, δ_i, then their "
+                          "rate constants c), one a line\n"
+                          "# real A_1 = 12.5\n# real k_1 = -0.0\n# real c(δ_14) = 1e-300\n",
+                          "e.txt");
+    EXPECT_EQ(loaded.layout->name, "evodyn");
+    EXPECT_EQ(loaded.program, (Program{{1, 2, 1, 15}, {60, 61, 3, 59}}));
+}
+
 TEST(TextFormat, ReportsTheLineOfASecondLayoutHeader) {
     EXPECT_EQ(parse_error("# layout: ode\n1 2 1 30\n\n# layout: ode\n"),
               "prog.txt:4: second layout header (the first is on line 1)");
