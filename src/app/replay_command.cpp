@@ -9,6 +9,8 @@
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
+#include "app/real_lines.hpp"
+#include "app/run_champion.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_episode.hpp"
@@ -38,7 +40,7 @@ struct ReplayOptions {
     std::string program;
     std::string reals;
     std::string from;
-    int deme = -1;
+    std::optional<int> deme;
     ConfigOptions config;
     std::optional<double> seconds;
     bool no_budget = false;
@@ -73,36 +75,34 @@ Subject subject_of(const ReplayOptions& opt) {
                              "champion");
         }
         const io::RunContents run = io::read_run_file(opt.from);
-        const io::ChampionRecord* champion = run.has_champion ? &run.champion : nullptr;
-        if (opt.deme >= 0) {
-            if (static_cast<std::size_t>(opt.deme) >= run.champions.size() ||
-                run.champions[static_cast<std::size_t>(opt.deme)].empty()) {
-                throw UsageError("--deme " + std::to_string(opt.deme) + ": " + opt.from +
-                                 " has champions for demes 0…" +
-                                 std::to_string(static_cast<int>(run.champions.size()) - 1));
-            }
-            champion = &run.champions[static_cast<std::size_t>(opt.deme)].back();
-        }
-        if (champion == nullptr) {
-            throw UsageError(opt.from + " holds no champion yet");
-        }
+        const io::ChampionRecord& champion = chosen_champion(run, opt.deme, opt.from);
         return {io::load_config_text(run.metadata.config_toml, opt.from, opt.config.sets),
-                champion->individual.program, champion->individual.reals,
-                champion->individual.fitness()};
+                champion.individual.program, champion.individual.reals,
+                champion.individual.fitness()};
     }
-    if (opt.deme >= 0) {
+    if (opt.deme) {
         throw UsageError("--deme goes with --from");
     }
     io::Config config = opt.config.load();
-    if (evodyn_mode(config) == opt.reals.empty()) {
-        throw UsageError(opt.reals.empty()
-                             ? "run.mode = \"evodyn\" needs --reals FILE: the 84 reals of the "
-                               "program's individual (A_i, k_i, δ_i and their rates c)"
-                             : "--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
+    if (!evodyn_mode(config) && !opt.reals.empty()) {
+        throw UsageError("--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
     }
     lgp::Program program = load_mode_program(opt.program, config.run.mode);
-    std::vector<double> reals =
-        opt.reals.empty() ? std::vector<double>{} : load_reals_file(opt.reals);
+    std::vector<double> reals;
+    if (evodyn_mode(config)) {
+        // --reals wins over the program file's own '# real' lines, which are then not read.
+        std::optional<std::vector<double>> own;
+        if (opt.reals.empty()) {
+            own = read_real_lines(opt.program);
+        }
+        if (opt.reals.empty() && !own) {
+            throw UsageError("run.mode = \"evodyn\" needs the 84 reals of the program's "
+                             "individual (A_i, k_i, δ_i and their rates c): --reals FILE, or "
+                             "'# real NAME = VALUE' lines in " +
+                             opt.program + " as strider export writes them");
+        }
+        reals = own ? std::move(*own) : load_reals_file(opt.reals);
+    }
     return {std::move(config), std::move(program), std::move(reals), std::nullopt};
 }
 
@@ -196,12 +196,15 @@ void add_replay_command(CLI::App& app) {
         "(Eq. 5 or 8) and metrics.");
     sub->add_option("--program", opt->program,
                     "program file for the mode's layout, ode or evodyn (see strider program "
-                    "--help); a file without a '# layout:' header is read as the mode's")
+                    "--help); a file without a '# layout:' header is read as the mode's. In "
+                    "EvoDyn mode without --reals, its '# real NAME = VALUE' lines (strider "
+                    "export --format text writes them) give the 84 reals")
         ->type_name("FILE");
     sub->add_option("--reals", opt->reals,
                     "EvoDyn mode: the individual's 84 reals, one number per line ('#' starts a "
                     "comment): A_1…A_14, k_1…k_14, δ_1…δ_14, then their rate constants c in the "
-                    "same order (docs/episode.md)")
+                    "same order (docs/episode.md); used instead of the program file's '# real' "
+                    "lines when it has them")
         ->type_name("FILE");
     sub->add_option("--from", opt->from,
                     "replay the champion of this run file with the configuration stored in it "
@@ -227,7 +230,8 @@ void add_replay_command(CLI::App& app) {
         ->type_name("X");
     sub->add_option("--record", opt->record,
                     "write the trajectory (centre of mass, pelvis, feet, joint angles, foot "
-                    "contacts) to this HDF5 file, H5MD style (docs/trajectory-format.md)")
+                    "contacts, and every body's position and joint's anchor for stick figures) "
+                    "to this HDF5 file, H5MD style (docs/trajectory-format.md)")
         ->type_name("traj.h5");
     sub->add_option("--record-every", opt->record_every, "record every N steps (default 1)")
         ->type_name("N");

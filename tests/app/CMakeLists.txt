@@ -25,3 +25,9 @@ add_test(NAME cli_report
   COMMAND ${STRIDER_PYTHON} -m unittest -v test_report_cli
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_report PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
+
+add_test(NAME cli_export
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_export_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_export PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>"
+  TIMEOUT 900)
