@@ -13,6 +13,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
+#include "io/run_lock.hpp"
 #include "migration/drain.hpp"
 #include "migration/mpi_session.hpp"
 
@@ -26,6 +27,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -184,6 +186,13 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
     };
 
     const std::vector<std::string> hosts = gather_hosts(rank, ranks);
+    // Rank 0 writes the run file: it holds the run's lock until it exits.
+    std::optional<io::RunLock> lock;
+    on_every_rank(rank, [&] {
+        if (rank == 0) {
+            lock = io::RunLock::acquire(out);
+        }
+    });
     if (!opt.resume) {
         on_every_rank(rank, [&] {
             if (rank == 0) {

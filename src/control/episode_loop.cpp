@@ -9,11 +9,33 @@
 #include "sim/humanoid26.hpp"
 #include "sim/state_hash.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace strider::control::detail {
 
 namespace {
+
+// 0 when body `b` is the left foot or hangs from it (a toe), 1 for the right, else −1.
+// By the body, not by where the contact is: a swinging foot passing over the standing
+// one must not take the standing foot's contacts.
+int foot_side(const sim::Robot& robot, std::size_t b, dBodyID left, dBodyID right) {
+    for (std::size_t depth = 0; depth <= robot.joints.size(); ++depth) {
+        if (robot.bodies[b].id == left) {
+            return 0;
+        }
+        if (robot.bodies[b].id == right) {
+            return 1;
+        }
+        const auto parent = std::find_if(robot.joints.begin(), robot.joints.end(),
+                                         [&](const sim::Joint& j) { return j.body2 == b; });
+        if (parent == robot.joints.end()) {
+            return -1;
+        }
+        b = parent->body1;
+    }
+    return -1;
+}
 
 sim::TrajectorySample sample(const LoopState& s) {
     const sim::Robot& robot = s.robot;
@@ -39,11 +61,10 @@ sim::TrajectorySample sample(const LoopState& s) {
     for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
         const std::size_t b = robot.body_of(contact.geom);
         if (b < robot.bodies.size() && robot.bodies[b].touches_ground_allowed) {
-            // Toes count with their foot: the nearer foot body in y.
-            const double y = contact.position[1];
-            const bool is_left = std::fabs(y - dBodyGetPosition(s.left)[1]) <=
-                                 std::fabs(y - dBodyGetPosition(s.right)[1]);
-            out.foot_contact[is_left ? 0 : 1] = 1;
+            const int side = foot_side(robot, b, s.left, s.right);
+            if (side >= 0) {
+                out.foot_contact[static_cast<std::size_t>(side)] = 1;
+            }
         }
     }
     return out;

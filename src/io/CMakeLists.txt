@@ -5,6 +5,7 @@ add_library(strider_io
   config_keys.cpp
   hdf5.cpp
   run_file.cpp
+  run_lock.cpp
   trajectory_file.cpp
 )
 target_include_directories(strider_io PUBLIC ${PROJECT_SOURCE_DIR}/src)

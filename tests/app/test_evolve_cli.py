@@ -153,6 +153,30 @@ class EvolveTest(unittest.TestCase):
                 self.assertEqual(list(fw["demes/0/stats"][field]),
                                  list(fc["demes/0/stats"][field]), field)
 
+    def test_a_run_in_progress_refuses_a_second_writer_and_a_stop_frees_it(self):
+        out = self.path("busy.h5")
+        longer = SMALL + ["--set", "run.tournaments=1000"]
+        p = subprocess.Popen([STRIDER, "evolve", "--out", out, *longer],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        self.addCleanup(p.kill)
+        deadline = time.monotonic() + 60
+        while not os.path.exists(out) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        for second in (["--resume"], ["--overwrite"]):
+            with self.subTest(second=second):
+                r = strider("evolve", "--out", out, *longer, *second)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                lines = r.stderr.strip().splitlines()
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertIn(f"{out} is in use by another strider process (pid {p.pid} on ",
+                              lines[0])
+        p.send_signal(signal.SIGTERM)
+        self.assertEqual(p.wait(timeout=120), 0, p.stderr.read())
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted", "the refused writers left it alone")
+        r = strider("evolve", "--out", out, "--resume", *longer)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
     @unittest.skipUnless(shutil.which("mpirun"), "Open MPI's mpirun is not installed")
     def test_under_mpirun_with_one_rank_the_run_is_the_same(self):
         direct, launched = self.path("direct.h5"), self.path("mpirun.h5")

@@ -72,6 +72,14 @@ def check_skeleton(test, path, bodies, joints):
             test.assertLess(np.ptp(distance, axis=0).max(), slack)
         # The robot moved, so the rigid distances above were tested on a moving figure.
         test.assertGreater(np.ptp(anchors[:, :, 2], axis=0).max(), 0.01)
+        # A foot flagged on the ground is down: its foot (or toe) body is near the ground.
+        # (Contacts are credited by the body that touches, not by where they are.)
+        contact = obs["foot_contact/value"][()].astype(bool)
+        for column, side in enumerate(("left", "right")):
+            low = np.min([body_positions[:, b, 2] for b, name in enumerate(names)
+                          if name.startswith(side + "_") and ("foot" in name or "toe" in name)],
+                         axis=0)
+            test.assertTrue(np.all(low[contact[:, column]] < 0.1), side)
 
 
 class ReplayTest(unittest.TestCase):

@@ -3,6 +3,7 @@ add_executable(io_test
   config_test.cpp
   hdf5_test.cpp
   run_file_test.cpp
+  run_lock_test.cpp
   trajectory_file_test.cpp
 )
 target_link_libraries(io_test PRIVATE strider_io GTest::gtest_main)
