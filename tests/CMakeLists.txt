@@ -11,6 +11,7 @@ add_subdirectory(migration_mpi)
 add_subdirectory(io)
 add_subdirectory(app)
 add_subdirectory(cluster)
+add_subdirectory(reliability)
 add_subdirectory(notebooks)
 
 find_program(CLANG_FORMAT clang-format REQUIRED)

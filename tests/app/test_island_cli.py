@@ -5,12 +5,16 @@ import os
 import re
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sessions import kill_session  # noqa: E402
 
 STRIDER = os.environ["STRIDER_BIN"]
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -31,31 +35,6 @@ SEEDED = ["tournament", "evaluations", "best", "mean", "median", "std", "worst",
 def mpirun(np_, *args, **kw):
     return subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", STRIDER, *args],
                           capture_output=True, text=True, timeout=900, env=ENV, **kw)
-
-
-def session_members(sid):
-    pids = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[3]) == sid and fields[0] != "Z":  # the session id; zombies are dead
-            pids.append(int(pid))
-    return pids
-
-
-def kill_session(sid):
-    """SIGKILL to every process of session `sid`, until none is left."""
-    deadline = time.monotonic() + 30
-    while (members := session_members(sid)) and time.monotonic() < deadline:
-        for pid in members:
-            try:
-                os.kill(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-        time.sleep(0.05)
 
 
 def strider_lines(stderr):
