@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 namespace strider::io {
@@ -84,6 +85,32 @@ inline void check_writable(const std::filesystem::path& path) {
     if (::access(folder.c_str(), W_OK | X_OK) != 0) {
         cannot_write(path, "folder " + folder.string() + " is not writable (" +
                                std::strerror(errno) + ")");
+    }
+}
+
+// Writes `bytes` to `path` (created or truncated); `shown` names the target in
+// messages: "cannot write SHOWN: write: No space left on device".
+inline void write_bytes(const std::filesystem::path& path, std::string_view bytes,
+                        const std::filesystem::path& shown) {
+    using atomic_file_detail::cannot_write;
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        cannot_write(shown, std::string("create: ") + std::strerror(errno));
+    }
+    while (!bytes.empty()) {
+        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            const int error = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            cannot_write(shown, std::string("write: ") + std::strerror(error));
+        }
+        bytes.remove_prefix(static_cast<std::size_t>(n));
+    }
+    if (::close(fd) != 0) {
+        cannot_write(shown, std::string("close: ") + std::strerror(errno));
     }
 }
 

@@ -5,6 +5,7 @@
 #include "io/hdf5.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
@@ -570,6 +571,39 @@ File File::create(const std::filesystem::path& path, std::string shown_as) {
     return File(std::move(file), std::move(shown_as));
 }
 
+File File::create_in_memory(std::string shown_as) {
+    quiet_errors();
+    // Files open in HDF5 need distinct names, even in memory.
+    static std::atomic<unsigned long> serial{0};
+    std::string name = "strider-in-memory-";
+    name += std::to_string(serial++);
+    PropertyListHandle access(H5Pcreate(H5P_FILE_ACCESS));
+    if (!access || H5Pset_fclose_degree(access.get(), H5F_CLOSE_SEMI) < 0 ||
+        H5Pset_fapl_core(access.get(), std::size_t{1} << 20, false) < 0) {
+        fail("create", {shown_as, ""}, "in memory");
+    }
+    FileHandle file(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()));
+    if (!file) {
+        fail("create", {shown_as, ""}, "in memory");
+    }
+    return File(std::move(file), std::move(shown_as));
+}
+
+std::string File::image() const {
+    if (H5Fflush(handle_.get(), H5F_SCOPE_LOCAL) < 0) {
+        fail("write", {name_, ""}, "flush");
+    }
+    const ssize_t size = H5Fget_file_image(handle_.get(), nullptr, 0);
+    if (size < 0) {
+        fail("write", {name_, ""}, "file image");
+    }
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    if (H5Fget_file_image(handle_.get(), bytes.data(), bytes.size()) != size) {
+        fail("write", {name_, ""}, "file image");
+    }
+    return bytes;
+}
+
 File File::open(const std::filesystem::path& path) {
     quiet_errors();
     FileHandle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
@@ -591,11 +625,11 @@ void File::close() {
     if (!handle_) {
         return;
     }
-    // On failure the file stays open (an object in it is): the handle keeps it, to retry.
-    if (H5Fclose(handle_.get()) < 0) {
+    // Never twice: after a failed H5Fclose (a flush that hit a full disk), HDF5 1.10 has
+    // freed the file but keeps its id, and closing that id again reads freed memory.
+    if (H5Fclose(handle_.release()) < 0) {
         fail("write", {name_, ""}, "close");
     }
-    handle_.release();
 }
 
 } // namespace strider::io::hdf5

@@ -320,8 +320,16 @@ public:
     // Creates `path`, replacing a file there. Messages name the file as `shown_as`
     // (default: `path`), e.g. the final name of a file first written under a temporary one.
     static File create(const std::filesystem::path& path, std::string shown_as = {});
+    // A new file that lives in memory only (HDF5's core driver without a backing store):
+    // the caller writes image() out itself. HDF5 then never writes to a disk, so a full
+    // disk is an error of the caller's write, not a close that fails half-way (after
+    // which HDF5 1.10 keeps a freed file's id and crashes at exit when it closes it).
+    static File create_in_memory(std::string shown_as);
     // Opens an existing file read-only.
     static File open(const std::filesystem::path& path);
+
+    // The whole file as bytes, as it would be on disk (flushed first).
+    std::string image() const;
 
     const std::string& name() const { return name_; }
     hid_t id() const { return handle_.get(); }

@@ -774,9 +774,9 @@ void RunFile::flush() {
     const lgp::RegisterLayout& layout = layout_of_mode("write", path_, contents_.metadata.mode);
     // Errors name the run file, not the temporary one.
     replace_file(path_, [&](const fs::path& temporary) {
-        hdf5::File file = hdf5::File::create(temporary, path_.string());
+        const hdf5::File file = hdf5::File::create_in_memory(path_.string());
         write_contents(file, contents_, layout);
-        file.close();
+        write_bytes(temporary, file.image(), path_);
     });
 }
 

@@ -212,9 +212,9 @@ void write_trajectory(const fs::path& path, const sim::Trajectory& trajectory,
     check_contents(path, trajectory, attributes);
     // Errors name `path`, the file the user asked for, not the temporary one.
     replace_file(path, [&](const fs::path& temporary) {
-        hdf5::File file = hdf5::File::create(temporary, path.string());
+        const hdf5::File file = hdf5::File::create_in_memory(path.string());
         write_contents(file, trajectory, attributes);
-        file.close();
+        write_bytes(temporary, file.image(), path);
     });
 }
 
