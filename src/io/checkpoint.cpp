@@ -245,11 +245,7 @@ void remove_checkpoints_before(const fs::path& run_file, int deme, std::int64_t 
     }
 }
 
-void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
-    // Refused now rather than at resume, hours later.
-    if (std::string problem = state_problem(checkpoint, nullptr); !problem.empty()) {
-        cannot_write(path, problem);
-    }
+std::string checkpoint_bytes(const Checkpoint& checkpoint) {
     std::ostringstream stream(std::ios::binary);
     {
         boost::archive::binary_oarchive archive(stream);
@@ -262,6 +258,15 @@ void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
     deme::put_le(bytes, payload.size(), 8);
     deme::put_le(bytes, deme::fnv1a(payload), 8);
     bytes += payload;
+    return bytes;
+}
+
+void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
+    // Refused now rather than at resume, hours later.
+    if (std::string problem = state_problem(checkpoint, nullptr); !problem.empty()) {
+        cannot_write(path, problem);
+    }
+    const std::string bytes = checkpoint_bytes(checkpoint);
 
     // The folder RUN.checkpoint/ is made on the first checkpoint (its parent must exist).
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
@@ -277,11 +282,14 @@ void write_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
 }
 
 Checkpoint read_checkpoint(const fs::path& path, const lgp::RegisterLayout& layout) {
-    const std::string bytes = read_bytes(path);
+    return read_checkpoint_bytes(read_bytes(path), path, layout);
+}
 
+Checkpoint read_checkpoint_bytes(std::string_view bytes, const fs::path& path,
+                                 const lgp::RegisterLayout& layout) {
     // The frame, before anything is deserialised.
     const std::size_t known = std::min(bytes.size(), magic.size());
-    if (std::string_view(bytes).substr(0, known) != magic.substr(0, known)) {
+    if (bytes.substr(0, known) != magic.substr(0, known)) {
         refuse(path, "not a Strider checkpoint (no STRIDERC magic)");
     }
     if (bytes.size() < frame_bytes) {
@@ -300,7 +308,7 @@ Checkpoint read_checkpoint(const fs::path& path, const lgp::RegisterLayout& layo
         refuse(path, (length > have ? "truncated: " : "trailing bytes: ") + std::to_string(have) +
                          " payload bytes, the frame says " + std::to_string(length));
     }
-    const std::string_view payload = std::string_view(bytes).substr(frame_bytes);
+    const std::string_view payload = bytes.substr(frame_bytes);
     if (deme::fnv1a(payload) != checksum) {
         refuse(path, "corrupt: the payload's checksum does not match");
     }

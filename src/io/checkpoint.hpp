@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace strider::io {
 
@@ -68,6 +69,10 @@ void remove_checkpoints_before(const std::filesystem::path& run_file, int deme,
 // generator state), so that the mistake shows now rather than at resume.
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 
+// The bytes write_checkpoint writes: the frame around the archive. Checks nothing
+// (write_checkpoint checks first).
+std::string checkpoint_bytes(const Checkpoint& checkpoint);
+
 // Reads and checks a checkpoint: the frame (magic, format version, length, checksum),
 // then the archive (Boost class versions; no count in it can allocate more than the
 // payload holds), then the contents: programs valid for `layout`, finite numbers, a
@@ -75,5 +80,10 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
 // "cannot read checkpoint FILE: reason", never crashes; checking the build and the
 // configuration against the header is the caller's (--force).
 Checkpoint read_checkpoint(const std::filesystem::path& path, const lgp::RegisterLayout& layout);
+
+// The same checks on a checkpoint's bytes (read_checkpoint reads the file, then calls
+// this); `path` names them in messages.
+Checkpoint read_checkpoint_bytes(std::string_view bytes, const std::filesystem::path& path,
+                                 const lgp::RegisterLayout& layout);
 
 } // namespace strider::io

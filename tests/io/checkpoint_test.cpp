@@ -187,6 +187,24 @@ TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
     EXPECT_EQ(a(), b());
 }
 
+TEST_F(CheckpointTest, BytesInMemoryAreTheFileAndReadAsIt) {
+    const Checkpoint written = sample();
+    write_checkpoint(path_, written);
+    const std::string bytes = checkpoint_bytes(written);
+    EXPECT_EQ(bytes, read_bytes());
+    const Checkpoint read = read_checkpoint_bytes(bytes, "memory.bin", lgp::ode_layout());
+    EXPECT_EQ(text(read.state), text(written.state));
+    EXPECT_EQ(read.header.tournament, 1234);
+    // Refusals name what the caller calls the bytes.
+    try {
+        read_checkpoint_bytes(bytes.substr(0, 20), "memory.bin", lgp::ode_layout());
+        FAIL() << "a truncated checkpoint was read";
+    } catch (const CheckpointError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot read checkpoint memory.bin: truncated: 20 bytes, the frame alone is 28");
+    }
+}
+
 TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerations) {
     // Counters {7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3} as Strider wrote them before
     // generational replacement (class version 0, without `generations`).
