@@ -14,12 +14,26 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(STRIDER_WERROR "Treat compiler warnings as errors" ON)
 option(STRIDER_BUILD_TESTS "Build the test suite" ON)
 option(STRIDER_BUILD_BENCH "Build the benchmarks" ON)
+option(STRIDER_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see scripts/fuzz.sh)" OFF)
 
 # -ffp-contract=off: no fused multiply-add, so that a program computes the same
 # bits in the VRM, in its exported C function and on every machine.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(STRIDER_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# A fuzz tree: every library gets coverage instrumentation and the sanitizers, so that
+# the targets of tests/fuzz (linked with -fsanitize=fuzzer) see every bad access. UB
+# aborts rather than printing and going on, so that libFuzzer keeps the input. Asserts
+# stay on: configure with a build type that keeps them (scripts/fuzz.sh uses "Fuzz",
+# which adds no flags of its own).
+if(STRIDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STRIDER_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -O1 -gline-tables-only)
 endif()
 
 # The commit a build comes from, stored in run files and checkpoints.
@@ -51,6 +65,10 @@ add_subdirectory(src/app)
 if(STRIDER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(STRIDER_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(STRIDER_BUILD_TESTS)
