@@ -12,6 +12,8 @@ packages=(
   cmake
   ninja-build
   clang-format      # the format check that runs with the tests
+  clang             # scripts/fuzz.sh: the libFuzzer targets of tests/fuzz
+  libclang-rt-14-dev # libFuzzer and the sanitizers' runtimes for clang
   libgtest-dev
   libgmock-dev
   libbenchmark-dev  # Google Benchmark, for bench/

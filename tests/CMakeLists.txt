@@ -22,3 +22,10 @@ add_test(NAME bench_run_quick
   COMMAND ${STRIDER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/run --quick --build ${PROJECT_BINARY_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
 set_tests_properties(bench_run_quick PROPERTIES TIMEOUT 600)
+
+# The fuzz targets must keep building and finding nothing: scripts/fuzz.sh builds its
+# own clang tree (build/fuzz) and runs each libFuzzer target of tests/fuzz for 12 s.
+# The long form (docs/reliability.md) is scripts/fuzz.sh --seconds 120.
+add_test(NAME fuzz_smoke
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --seconds 12 --build ${PROJECT_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200)
