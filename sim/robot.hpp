@@ -120,7 +120,8 @@ public:
     // those of the current pose (for ball_euler: u0, u1 = the line of nodes, u2, as ODE's
     // dJointAddAMotorTorques takes them). Independent of the velocity motor, which a
     // torque-driven model leaves off (max_torque 0: no motor rows, the DOF is free).
-    // A NaN torque is held as NaN: the episode's blow-up check catches what it does.
+    // A NaN torque is held as NaN: the episode loop ends the episode as a blow-up before
+    // the next step, since ODE aborts on the NaN it would spread.
     void set_torque(std::size_t dof, double torque, double max_torque);
 
     // Torque (N·m) that the joint applied to the child about the DOF's axis in the

@@ -9,6 +9,7 @@
 #include "sim/humanoid26.hpp"
 #include "sim/state_hash.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace strider::control::detail {
@@ -79,6 +80,11 @@ bool blown_up(const sim::Robot& robot, double speed_cap) {
         }
     }
     return false;
+}
+
+bool torques_finite(const sim::Robot& robot) {
+    return std::all_of(robot.torques.begin(), robot.torques.end(),
+                       [](double torque) { return std::isfinite(torque); });
 }
 
 void start_recording(const EpisodeOptions& options, const LoopState& s) {

@@ -57,6 +57,9 @@ struct LoopState {
 // A numerical blow-up: a body whose position is not finite or that moves faster
 // than the cap (m/s, rad/s). Comparisons are written so that NaN counts as too fast.
 bool blown_up(const sim::Robot& robot, double speed_cap);
+// Whether every held torque (set_torque) is finite. ODE aborts on the NaN a non-finite
+// torque makes inside a step, before any check after it could see the state.
+bool torques_finite(const sim::Robot& robot);
 
 // The trajectory's header (model, dt, DOF names) when the options ask for one.
 void start_recording(const EpisodeOptions& options, const LoopState& s);
@@ -79,6 +82,12 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
     while (step < settings.max_steps) {
         if (step % settings.interval == 0) {
             update(s);
+            // Eq. 6 of overflowed parameters (∞ − ∞, sin ∞) is a blow-up before the step.
+            if (!torques_finite(s.robot)) {
+                result.termination = sim::Termination::blow_up;
+                result.blew_up = true;
+                break;
+            }
         }
         if (options.before_step) {
             options.before_step(step, s.robot);

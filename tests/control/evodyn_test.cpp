@@ -18,6 +18,7 @@
 
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -333,6 +334,23 @@ TEST(EvoDynEpisode, ABlowUpGetsTheWorstFitnessAndItsFlag) {
     EXPECT_TRUE(r.blew_up);
     EXPECT_EQ(r.fitness, blow_up_fitness);
     EXPECT_EQ(r.distance_m, 0.0);
+}
+
+// Finite reals whose Eq. 6 overflows: k_1 t + δ_1 = ∞ at the second update, and
+// sin ∞ = NaN. ODE aborted on that torque; now it ends the episode as a blow-up.
+TEST(EvoDynEpisode, ATorqueThatIsNotFiniteIsABlowUpBeforeItReachesTheWorld) {
+    std::vector<double> reals = zero_reals();
+    reals[amplitude] = 10.0;
+    reals[frequency] = std::numeric_limits<double>::max();
+    reals[phase] = std::numeric_limits<double>::max();
+    const EpisodeResult r = evaluate_evodyn(lgp::Program{}, reals, evodyn_config());
+    EXPECT_EQ(r.termination, sim::Termination::blow_up);
+    EXPECT_TRUE(r.blew_up);
+    EXPECT_EQ(r.steps, 25); // the first interval ran; the second update's torque is NaN
+    EXPECT_EQ(r.fitness, blow_up_fitness);
+    for (const auto& [name, value] : real_metrics(r)) {
+        EXPECT_TRUE(std::isfinite(value)) << name;
+    }
 }
 
 TEST(EvoDynEpisode, SameProgramRealsAndConfigGiveTheSameEpisodeBitForBit) {
