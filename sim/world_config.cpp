@@ -65,7 +65,7 @@ ErpCfm contact_erp_cfm(const WorldConfig& config) {
 }
 
 void validate(const WorldConfig& config) {
-    check(config.dt > 0.0 && config.dt <= 0.1, "world.dt", config.dt, "in (0, 0.1] s");
+    check(config.dt >= min_dt && config.dt <= 0.1, "world.dt", config.dt, "in [1e-06, 0.1] s");
     check(config.quick_iterations >= 1 && config.quick_iterations <= 1000, "world.quick_iterations",
           config.quick_iterations, "in 1…1000");
     check(std::isfinite(config.gravity), "world.gravity", config.gravity, "finite (m/s²)");

@@ -29,10 +29,14 @@ struct ContactConfig {
     double surface_layer = 0.001;
 };
 
+// The shortest step ODE is given: 1 µs. Positive steps far below it (a subnormal dt)
+// overflow ODE's 1/dt and abort it inside a step on the NaN that follows.
+inline constexpr double min_dt = 1e-6;
+
 struct WorldConfig {
     Stepper stepper = Stepper::quick;
     int quick_iterations = 20; // QuickStep iterations
-    double dt = 0.009;         // s, time step length (Table 2)
+    double dt = 0.009;         // s, time step length (Table 2), in [min_dt, 0.1]
     double gravity = -9.81;    // m/s² along z
     double erp = 0.2;          // global error reduction parameter (joints)
     double cfm = 1e-9;         // global constraint force mixing (joints)
@@ -58,8 +62,8 @@ ErpCfm erp_cfm_from_spring(double kp, double kd, double dt);
 ErpCfm contact_erp_cfm(const WorldConfig& config);
 
 // Throws SettingError naming the key ("world.dt", "world.contact.friction", ...),
-// the value and the allowed range, e.g. "world.dt = -0.01: must be in (0, 0.1] s".
-// Ranges: dt (0, 0.1] s; quick_iterations 1…1000; gravity finite; erp, motor_erp,
+// the value and the allowed range, e.g. "world.dt = -0.01: must be in [1e-06, 0.1] s".
+// Ranges: dt [min_dt, 0.1] s; quick_iterations 1…1000; gravity finite; erp, motor_erp,
 // contact.erp [0, 1]; cfm, contact.cfm finite ≥ 0; motor_slack [0, 1] rad;
 // contact.friction finite ≥ 0; contact.spring_kp finite > 0 and contact.damper_kd
 // finite ≥ 0, both given or neither; contact.surface_layer [0, 0.1] m;

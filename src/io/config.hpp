@@ -18,7 +18,7 @@ namespace strider::io {
 
 // Bad configuration: one line naming where (the file, "--set", or "config" for checks
 // across keys), the key, the value and what is allowed, e.g.
-// "config paper.toml: world.dt = -0.01: must be in (0, 0.1]",
+// "config paper.toml: world.dt = -0.01: must be in [1e-06, 0.1]",
 // "config paper.toml:3:7: <TOML syntax error>", "--set: unknown key 'world.dtt'".
 class ConfigError : public std::runtime_error {
 public:

@@ -162,7 +162,7 @@ std::vector<ConfigKey> make_keys() {
         "world.quick_iterations", 1, 1000, "iterations of dWorldQuickStep",
         [](auto& c) -> auto& { return c.episode.world.quick_iterations; }));
     keys.push_back(number(
-        "world.dt", left_open(0.0, 0.1),
+        "world.dt", closed(sim::min_dt, 0.1),
         "dt, time step length, s (Table 2: 0.009; EvoDyn mode, §3.2.2: 0.002)",
         [](auto& c) -> auto& { return c.episode.world.dt; }));
     keys.push_back(number(

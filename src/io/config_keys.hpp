@@ -46,7 +46,7 @@ const std::vector<ConfigKey>& config_keys();
 // The key named `name`, or nullptr.
 const ConfigKey* find_config_key(std::string_view name);
 
-// What `key` allows, as the end of an error message: "must be in (0, 0.1]",
+// What `key` allows, as the end of an error message: "must be in [1e-06, 0.1]",
 // "must be one of \"quick\", \"world\"".
 std::string allowed_values(const ConfigKey& key);
 

@@ -227,7 +227,7 @@ TEST_F(ConfigTest, TableGivenAValueIsAnError) {
 
 TEST_F(ConfigTest, WrongTypeNamesKeyValueAndRange) {
     EXPECT_EQ(file_error("[world]\ndt = \"x\"\n"),
-              "config FILE: world.dt = \"x\": expected a number in (0, 0.1]");
+              "config FILE: world.dt = \"x\": expected a number in [1e-06, 0.1]");
     EXPECT_EQ(file_error("[sensors]\ntouch = 1\n"),
               "config FILE: sensors.touch = 1: expected true or false");
     EXPECT_EQ(file_error("[world.contact]\nspring_kp = true\n"),
@@ -244,10 +244,14 @@ TEST_F(ConfigTest, FloatForAnIntegerKeyIsRefused) {
 
 TEST_F(ConfigTest, OutOfRangeNamesKeyValueAndRange) {
     EXPECT_EQ(file_error("[world]\ndt = -0.01\n"),
-              "config FILE: world.dt = -0.01: must be in (0, 0.1]");
-    EXPECT_EQ(file_error("[world]\ndt = 0\n"), "config FILE: world.dt = 0: must be in (0, 0.1]");
+              "config FILE: world.dt = -0.01: must be in [1e-06, 0.1]");
+    EXPECT_EQ(file_error("[world]\ndt = 0\n"),
+              "config FILE: world.dt = 0: must be in [1e-06, 0.1]");
     EXPECT_EQ(file_error("[world]\ndt = nan\n"),
-              "config FILE: world.dt = nan: must be in (0, 0.1]");
+              "config FILE: world.dt = nan: must be in [1e-06, 0.1]");
+    // A positive dt far below 1 µs overflowed ODE's 1/dt, which aborted inside a step.
+    EXPECT_EQ(file_error("[world]\ndt = 5e-324\n"),
+              "config FILE: world.dt = 5e-324: must be in [1e-06, 0.1]");
     EXPECT_EQ(file_error("[termination]\nearly_stop_ic = 0\n"),
               "config FILE: termination.early_stop_ic = 0: must be in [1, 1000000000]");
 }
@@ -261,7 +265,7 @@ TEST_F(ConfigTest, BadChoiceListsTheChoices) {
 }
 
 TEST_F(ConfigTest, OverrideErrorsNameSetInsteadOfTheFile) {
-    EXPECT_EQ(set_error({"world.dt=-1"}), "--set: world.dt = -1: must be in (0, 0.1]");
+    EXPECT_EQ(set_error({"world.dt=-1"}), "--set: world.dt = -1: must be in [1e-06, 0.1]");
     EXPECT_EQ(set_error({"world.dtt=1"}),
               "--set: unknown key 'world.dtt' (did you mean 'world.dt'?)");
     EXPECT_EQ(set_error({"control.motor_signal=signum"}),

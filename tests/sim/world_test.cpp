@@ -68,7 +68,7 @@ TEST(ValidateWorldConfig, AcceptsTheDefaults) {
 
 TEST(ValidateWorldConfig, NamesTheKeyTheValueAndTheRange) {
     EXPECT_EQ(message_after([](WorldConfig& c) { c.dt = -0.01; }),
-              "world.dt = -0.01: must be in (0, 0.1] s");
+              "world.dt = -0.01: must be in [1e-06, 0.1] s");
     EXPECT_EQ(message_after([](WorldConfig& c) { c.quick_iterations = 0; }),
               "world.quick_iterations = 0: must be in 1…1000");
     EXPECT_EQ(message_after([](WorldConfig& c) { c.contact.friction = -1.0; }),
