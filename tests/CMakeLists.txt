@@ -12,6 +12,7 @@ add_subdirectory(io)
 add_subdirectory(app)
 add_subdirectory(cluster)
 add_subdirectory(notebooks)
+add_subdirectory(robustness)
 
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT})
