@@ -23,3 +23,12 @@ add_test(NAME bench_run_quick
   COMMAND ${STRIDER_PYTHON} ${PROJECT_SOURCE_DIR}/bench/run --quick --build ${PROJECT_BINARY_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
 set_tests_properties(bench_run_quick PROPERTIES TIMEOUT 600)
+
+# The unit tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer in a
+# tree of their own (build/sanitize); any report fails. A tree configured by that script
+# does not register this test again.
+if(NOT STRIDER_SANITIZE_TREE)
+  add_test(NAME sanitizers
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh ${PROJECT_BINARY_DIR}/sanitize)
+  set_tests_properties(sanitizers PROPERTIES TIMEOUT 1500)
+endif()

@@ -5,4 +5,4 @@ add_executable(control_test
 )
 target_link_libraries(control_test PRIVATE strider_control GTest::gtest_main)
 target_include_directories(control_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-gtest_discover_tests(control_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(control_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -5,4 +5,4 @@ add_executable(migration_test
 )
 target_link_libraries(migration_test PRIVATE strider_migration GTest::gtest_main)
 target_include_directories(migration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-gtest_discover_tests(migration_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(migration_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -10,7 +10,7 @@ add_test(NAME migration_mpi_2_ranks
           $<TARGET_FILE:migration_mpi_test>)
 set_tests_properties(migration_mpi_2_ranks PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  TIMEOUT 120)
+  TIMEOUT 120 LABELS unit)
 
 # A failure on rank 1 alone must fail the mpirun: the same binary, told to fail there.
 add_test(NAME migration_mpi_failure_on_rank_1_fails_the_run

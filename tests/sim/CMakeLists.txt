@@ -8,4 +8,4 @@ add_executable(sim_test
 )
 target_link_libraries(sim_test PRIVATE strider_sim GTest::gtest_main)
 target_include_directories(sim_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-gtest_discover_tests(sim_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sim_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
