@@ -13,6 +13,7 @@ add_subdirectory(app)
 add_subdirectory(cluster)
 add_subdirectory(reliability)
 add_subdirectory(notebooks)
+add_subdirectory(robustness)
 
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT})
@@ -30,3 +31,12 @@ set_tests_properties(bench_run_quick PROPERTIES TIMEOUT 600)
 add_test(NAME fuzz_smoke
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --seconds 12 --build ${PROJECT_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200)
+
+# The unit tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer in a
+# tree of their own (build/sanitize); any report fails. A tree configured by that script
+# does not register this test again.
+if(NOT STRIDER_SANITIZE_TREE)
+  add_test(NAME sanitizers
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh ${PROJECT_BINARY_DIR}/sanitize)
+  set_tests_properties(sanitizers PROPERTIES TIMEOUT 1500)
+endif()

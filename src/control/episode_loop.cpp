@@ -110,6 +110,11 @@ bool blown_up(const sim::Robot& robot, double speed_cap) {
     return false;
 }
 
+bool torques_finite(const sim::Robot& robot) {
+    return std::all_of(robot.torques.begin(), robot.torques.end(),
+                       [](double torque) { return std::isfinite(torque); });
+}
+
 void start_recording(const EpisodeOptions& options, const LoopState& s) {
     if (options.record == nullptr) {
         return;
