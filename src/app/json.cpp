@@ -56,28 +56,14 @@ std::string json_string(std::string_view text) {
     return out + "\"";
 }
 
-namespace {
-
-template <class T, class Format>
-std::string array_of(std::span<const T> values, Format format) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        if (i > 0) {
-            out += ", ";
-        }
-        out += format(values[i]);
-    }
-    return out + "]";
-}
-
-} // namespace
+namespace {} // namespace
 
 std::string json_array(std::span<const double> values) {
-    return array_of(values, json_number);
+    return json_array_of(values, json_number);
 }
 
 std::string json_array(std::span<const std::string> values) {
-    return array_of(values, [](const std::string& s) { return json_string(s); });
+    return json_array_of(values, [](const std::string& s) { return json_string(s); });
 }
 
 void JsonObject::key(std::string_view k) {

@@ -17,6 +17,18 @@ std::string json_number(double value);
 // A JSON string literal, with quotes, backslashes and control characters escaped.
 std::string json_string(std::string_view text);
 // Arrays of such numbers and strings: [1.5, -2], ["A_1", "k_1"].
+// [format(v0), format(v1), ...]: each item as JSON text of its own.
+template <class T, class Format>
+std::string json_array_of(std::span<const T> values, Format format) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i > 0) {
+            out += ", ";
+        }
+        out += format(values[i]);
+    }
+    return out + "]";
+}
 std::string json_array(std::span<const double> values);
 std::string json_array(std::span<const std::string> values);
 

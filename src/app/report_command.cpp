@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,16 +58,6 @@ std::string plain_value(const io::ConfigValue& value) {
     return io::format_value(value);
 }
 
-template <typename T, typename F>
-std::string json_array(const std::vector<T>& items, F each) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < items.size(); ++i) {
-        out += (i ? ", " : "");
-        out += each(items[i]);
-    }
-    return out + "]";
-}
-
 std::string parameters_json(const std::vector<std::pair<std::string, io::ConfigValue>>& p) {
     std::string out = "{";
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -99,25 +90,26 @@ std::string run_json(const RunSummary& run) {
     for (std::size_t k = 0; k < demes.size(); ++k) {
         demes[k] = k;
     }
-    const std::string demes_json = json_array(demes, [&](std::size_t k) {
-        const deme::StatsRecord& last = c.stats[k].back();
-        return JsonObject()
-            .add("deme", static_cast<std::int64_t>(k))
-            .add("tournament", last.tournament)
-            .add("generation", last.generation)
-            .add("evaluations", last.evaluations)
-            .add("simulated_steps", last.simulated_steps)
-            .add("wall_seconds", last.wall_seconds)
-            .add("best", last.best)
-            .add("mean", last.mean)
-            .add("mean_length", last.mean_length)
-            .add("mean_effective_length", last.mean_effective_length)
-            .add("migrants_in", last.migrants_in)
-            .add("migrants_out", last.migrants_out)
-            .add("late_migrants", c.late_migrants[k])
-            .add("rejected_messages", c.rejected_messages[k])
-            .str();
-    });
+    const std::string demes_json =
+        json_array_of(std::span<const std::size_t>(demes), [&](std::size_t k) {
+            const deme::StatsRecord& last = c.stats[k].back();
+            return JsonObject()
+                .add("deme", static_cast<std::int64_t>(k))
+                .add("tournament", last.tournament)
+                .add("generation", last.generation)
+                .add("evaluations", last.evaluations)
+                .add("simulated_steps", last.simulated_steps)
+                .add("wall_seconds", last.wall_seconds)
+                .add("best", last.best)
+                .add("mean", last.mean)
+                .add("mean_length", last.mean_length)
+                .add("mean_effective_length", last.mean_effective_length)
+                .add("migrants_in", last.migrants_in)
+                .add("migrants_out", last.migrants_out)
+                .add("late_migrants", c.late_migrants[k])
+                .add("rejected_messages", c.rejected_messages[k])
+                .str();
+        });
     const io::ChampionRecord* champion = champion_of(c);
     return JsonObject()
         .add("file", run.file)
@@ -140,33 +132,30 @@ std::string setting_json(const Setting& s, const std::vector<RunSummary>& runs) 
         best += (i ? ", " : "");
         best += json_string(s.best_in[i].first);
         best += ": ";
-        best +=
-            json_array(s.best_in[i].second, [](const std::string& c) { return json_string(c); });
+        best += json_array(s.best_in[i].second);
     }
     best += "}";
     return JsonObject()
         .add_raw("parameters", parameters_json(s.parameters))
-        .add_raw("runs",
-                 json_array(s.runs, [&](std::size_t r) { return json_string(runs[r].file); }))
+        .add_raw("runs", json_array_of(std::span<const std::size_t>(s.runs),
+                                       [&](std::size_t r) { return json_string(runs[r].file); }))
         .add("n", static_cast<std::int64_t>(s.runs.size()))
         .add("max_f_max", s.max_f_max)
         .add("mean_f_max", s.mean_f_max)
         .add_raw("s_f_max", s.s_f_max ? json_number(*s.s_f_max) : "null")
         .add("mean_f_avg", s.mean_f_avg)
-        .add_raw("partitions",
-                 json_array(s.partitions, [](const std::string& p) { return json_string(p); }))
+        .add_raw("partitions", json_array(s.partitions))
         .add_raw("best_in", best)
         .str();
 }
 
 std::string report_json(const std::vector<RunSummary>& runs, const SweepTable& table) {
     return JsonObject()
-        .add_raw("runs", json_array(runs, run_json))
-        .add_raw("varied",
-                 json_array(table.varied, [](const std::string& k) { return json_string(k); }))
+        .add_raw("runs", json_array_of(std::span<const RunSummary>(runs), run_json))
+        .add_raw("varied", json_array(table.varied))
         .add_raw("defaults", parameters_json(table.defaults))
-        .add_raw("settings", json_array(table.settings,
-                                        [&](const Setting& s) { return setting_json(s, runs); }))
+        .add_raw("settings", json_array_of(std::span<const Setting>(table.settings),
+                                           [&](const Setting& s) { return setting_json(s, runs); }))
         .str();
 }
 

@@ -25,7 +25,11 @@ def strider(*args, **kw):
     return subprocess.run([STRIDER, *args], capture_output=True, text=True, timeout=600, **kw)
 
 
-class EvolveTest(unittest.TestCase):
+class RunsInAFolder(unittest.TestCase):
+    """A temporary folder per test, and evolve() with the class's SETTINGS."""
+
+    SETTINGS = SMALL
+
     def setUp(self):
         self.dir = tempfile.TemporaryDirectory()
         self.addCleanup(self.dir.cleanup)
@@ -34,9 +38,12 @@ class EvolveTest(unittest.TestCase):
         return os.path.join(self.dir.name, name)
 
     def evolve(self, out, *extra):
-        r = strider("evolve", "--out", out, *SMALL, *extra)
+        r = strider("evolve", "--out", out, *self.SETTINGS, *extra)
         self.assertEqual(r.returncode, 0, r.stderr)
         return r
+
+
+class EvolveTest(RunsInAFolder):
 
     def test_a_run_writes_a_complete_run_file_that_h5py_reads(self):
         out = self.path("run.h5")
@@ -241,21 +248,11 @@ def run_hash(path):
     return h.hexdigest()
 
 
-class EvoDynEvolveTest(unittest.TestCase):
+class EvoDynEvolveTest(RunsInAFolder):
     """EvoDyn mode end to end on one rank: generational invariants, a seed's hash,
     a stop and resume that lands on the same run, and the champion replayed exactly."""
 
-    def setUp(self):
-        self.dir = tempfile.TemporaryDirectory()
-        self.addCleanup(self.dir.cleanup)
-
-    def path(self, name):
-        return os.path.join(self.dir.name, name)
-
-    def evolve(self, out, *extra):
-        r = strider("evolve", "--out", out, *EVODYN, *extra)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        return r
+    SETTINGS = EVODYN
 
     def test_generations_the_elite_and_the_real_chromosome(self):
         out = self.path("e.h5")
