@@ -64,6 +64,9 @@ Robot build_biped14(World& world, const Biped14Config& config) {
     add_leg_joints(b, config, pelvis, right, "right", -at.hip_y, true);
     add_leg_joints(b, config, pelvis, left, "left", at.hip_y, false);
     add_waist(b, config, pelvis, upper_body);
+    if (config.start_x != 0.0) {
+        robot.move_along_x(config.start_x); // (0.0 leaves every coordinate's bits as built)
+    }
     return robot;
 }
 

@@ -23,8 +23,11 @@ public:
     // iterative solver's residual jitter, not work the motor performs. With applied
     // torques every DOF counts (`count_holding` is about motors and does not apply): a
     // torque that is held while the joint jitters still does that work.
+    // With `signed_sum`, Eq. 4 as printed: |M|·(φ_b − φ_a), so that turning back undoes
+    // the energy of turning forth and E_tot measures net drift rather than motion.
     explicit EnergyMeter(const Robot& robot, bool count_holding = false,
-                         TorqueSource source = TorqueSource::motor_feedback);
+                         TorqueSource source = TorqueSource::motor_feedback,
+                         bool signed_sum = false);
 
     // After each world step: adds this step's energy and returns it (J).
     double step(const Robot& robot);
@@ -35,6 +38,7 @@ private:
     std::vector<double> angles_;
     bool count_holding_;
     TorqueSource source_;
+    bool signed_sum_;
     double total_ = 0.0;
 };
 

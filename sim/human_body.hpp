@@ -21,6 +21,12 @@ struct HumanBodyConfig {
     // by more than 1.5°. It plays the part of the reflected inertia of ankle and toe
     // actuators ("armature" in MuJoCo's terms).
     double foot_inertia_scale = 20.0;
+    // Where the model stands along x: its feet's centres (x_L, x_R of Eqs. 5 and 8) start
+    // at x = start_x, m. The ground is an endless plane, so the physics is the same
+    // anywhere; what changes is Eq. 5, which sums the feet's x as printed, and with it
+    // what standing still earns (2·start_x per step) against Eq. 2's bound
+    // (docs/episode.md, "Readings of the paper").
+    double start_x = 0.0;
 };
 
 namespace human {

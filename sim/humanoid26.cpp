@@ -102,6 +102,9 @@ Robot build_humanoid26(World& world, const Humanoid26Config& config) {
                 {"neck_pitch", -50.0, 60.0}, {"neck_yaw", -70.0, 70.0});
     arm_joints("right", right_arm, -at.shoulder_y, true);
     arm_joints("left", left_arm, at.shoulder_y, false);
+    if (config.start_x != 0.0) {
+        robot.move_along_x(config.start_x); // (0.0 leaves every coordinate's bits as built)
+    }
     return robot;
 }
 

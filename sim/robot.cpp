@@ -267,6 +267,14 @@ double Robot::total_mass() const {
     return total;
 }
 
+void Robot::move_along_x(double dx) {
+    for (const Body& b : bodies) {
+        const dReal* p = dBodyGetPosition(b.id);
+        dBodySetPosition(b.id, p[0] + dx, p[1], p[2]);
+    }
+    state_changed();
+}
+
 std::array<double, 3> Robot::centre_of_mass() const {
     std::array<double, 3> sum{};
     for (const Body& b : bodies) {

@@ -157,6 +157,9 @@ public:
     const Body& body(Role role) const;
 
     double total_mass() const;
+    // Moves every body by `dx` along x, keeping the pose: the joints hold their anchors
+    // and axes in the bodies' frames, so they follow. For placing a model just built.
+    void move_along_x(double dx);
     // Centre of mass of all bodies, world frame.
     std::array<double, 3> centre_of_mass() const;
     // Where joint `joint` (index into joints) is, world frame: its anchor as ODE keeps it

@@ -22,6 +22,7 @@ add_executable(strider
   register_assignment.cpp
   register_dump.cpp
   stop_signal.cpp
+  survey_command.cpp
   sweep_table.cpp
 )
 target_link_libraries(strider PRIVATE strider_io strider_migration CLI11::CLI11)

@@ -10,6 +10,7 @@
 #include "app/program_command.hpp"
 #include "app/replay_command.hpp"
 #include "app/report_command.hpp"
+#include "app/survey_command.hpp"
 #include "app/usage_error.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
         strider::app::add_replay_command(app);
         strider::app::add_report_command(app);
         strider::app::add_export_command(app);
+        strider::app::add_survey_command(app);
         strider::app::add_config_command(app);
         strider::app::add_bench_command(app);
         try {

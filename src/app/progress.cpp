@@ -6,11 +6,13 @@
 
 #include <cstdio>
 #include <unistd.h>
+#include <utility>
 
 namespace strider::app {
 
-Progress::Progress(std::int64_t done, std::int64_t total)
-    : terminal_(::isatty(STDERR_FILENO) == 1), start_done_(done), total_(total) {}
+Progress::Progress(std::int64_t done, std::int64_t total, std::string unit)
+    : terminal_(::isatty(STDERR_FILENO) == 1), unit_(std::move(unit)), start_done_(done),
+      total_(total) {}
 
 std::string Progress::line(std::int64_t done, std::int64_t evaluations, double best,
                            double mean) const {
@@ -22,9 +24,9 @@ std::string Progress::line(std::int64_t done, std::int64_t evaluations, double b
     const double left = per_tournament * static_cast<double>(total_ - done);
     char text[256];
     std::snprintf(text, sizeof text,
-                  "tournament %lld/%lld  %.1f eval/s  best %.1f  mean %.1f  %02d:%02d:%02d left",
-                  static_cast<long long>(done), static_cast<long long>(total_), rate, best, mean,
-                  static_cast<int>(left / 3600), static_cast<int>(left / 60) % 60,
+                  "%s %lld/%lld  %.1f eval/s  best %.1f  mean %.1f  %02d:%02d:%02d left",
+                  unit_.c_str(), static_cast<long long>(done), static_cast<long long>(total_), rate,
+                  best, mean, static_cast<int>(left / 3600), static_cast<int>(left / 60) % 60,
                   static_cast<int>(left) % 60);
     return text;
 }

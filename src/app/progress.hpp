@@ -12,8 +12,9 @@ namespace strider::app {
 
 class Progress {
 public:
-    // `done` at start (a resumed run starts part way), of `total` tournaments.
-    Progress(std::int64_t done, std::int64_t total);
+    // `done` at start (a resumed run starts part way), of `total` units: tournaments
+    // (evolve) or episodes (survey).
+    Progress(std::int64_t done, std::int64_t total, std::string unit = "tournament");
 
     // Whether it is time to show the state: on a terminal every 0.25 s, else every
     // 10 s, and at the end. Asked first, so that the numbers are computed only then.
@@ -27,6 +28,7 @@ private:
 
     using Clock = std::chrono::steady_clock;
     bool terminal_;
+    std::string unit_;
     std::int64_t start_done_;
     std::int64_t total_;
     std::int64_t start_evaluations_ = -1;

@@ -22,10 +22,22 @@ namespace strider::control {
 
 namespace {
 
+// The heights below which pelvis and head have fallen: metres, or shares of the start pose's.
+struct FallHeights {
+    double pelvis;
+    double head;
+};
+
+FallHeights fall_heights(const TerminationConfig& t, dBodyID pelvis, dBodyID head) {
+    return {t.fall_pelvis_share ? *t.fall_pelvis_share * dBodyGetPosition(pelvis)[2]
+                                : t.fall_pelvis_height,
+            t.fall_head_share ? *t.fall_head_share * dBodyGetPosition(head)[2]
+                              : t.fall_head_height};
+}
+
 bool fallen(const sim::Robot& robot, const sim::World& world, const TerminationConfig& t,
-            dBodyID pelvis, dBodyID head) {
-    if (dBodyGetPosition(pelvis)[2] < t.fall_pelvis_height ||
-        dBodyGetPosition(head)[2] < t.fall_head_height) {
+            const FallHeights& heights, dBodyID pelvis, dBodyID head) {
+    if (dBodyGetPosition(pelvis)[2] < heights.pelvis || dBodyGetPosition(head)[2] < heights.head) {
         return true;
     }
     if (t.fall_on_body_contact) {
@@ -82,12 +94,14 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
     detail::LoopSettings settings;
     settings.sensors = {config.sensors.moving_average, false, false};
     settings.energy_of_holding_motors = limits.energy_of_holding_motors;
+    settings.signed_energy = limits.energy_measure == EnergyMeasure::net;
     settings.fitness = config.fitness;
     settings.interval = control_interval_steps(config);
     settings.max_steps = steps_for(options.seconds.value_or(limits.duration_s), config);
     settings.speed_cap = limits.speed_cap;
     detail::LoopState state(world, robot, settings);
     const dBodyID head = robot.body(sim::Role::head).id;
+    const FallHeights heights = fall_heights(limits, state.pelvis, head);
 
     const bool energy_limit = limits.energy_limit && !options.no_budget;
     const bool early_stop = limits.early_stop && !options.no_budget;
@@ -103,7 +117,7 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
             }
         },
         [&](const detail::LoopState& s, std::int64_t step) -> std::optional<sim::Termination> {
-            if (fallen(s.robot, s.world, limits, s.pelvis, head)) {
+            if (fallen(s.robot, s.world, limits, heights, s.pelvis, head)) {
                 return sim::Termination::fall;
             }
             if (energy_limit && s.energy.total() >= limits.energy_budget) {

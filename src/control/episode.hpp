@@ -53,6 +53,7 @@ struct EpisodeOptions {
     std::int64_t record_every = 1;
     std::vector<std::int8_t>* signals = nullptr; // when set, every update's motor signals appended
     std::vector<double>* torques = nullptr; // EvoDyn mode: every update's held torques appended
+    std::vector<double>* fitness_trace = nullptr; // when set, F(i) after every step i appended
     // Called before each step with the step number; tests push the robot with it.
     std::function<void(std::int64_t step, sim::Robot& robot)> before_step;
 };

@@ -22,6 +22,20 @@ enum class MotorSignal {
     literal,   // as printed: −1 if x < κ, +1 if x > κ, 0 only when x == κ
 };
 
+// Which way a motor signal of +1 turns its joint (§3.1.2 says "(+) or (-)" only).
+enum class MotorDirection {
+    with_angle, // +1 drives the joint angle up (default): a register left holding its
+                // joint angle pushes the joint on, away from the dead band
+    restoring,  // +1 drives the angle down: a register left holding its joint angle pulls
+                // the joint back into the dead band |angle| ≤ κ
+};
+
+// How Eq. 4 sums the work of the motors.
+enum class EnergyMeasure {
+    absolute, // Σ |M|·|Δφ| (default): every turn of a joint costs, forth and back alike
+    net,      // Σ |M|·(φ_b − φ_a), as Eq. 4 is printed: a turn back pays a turn forth back
+};
+
 struct SensorConfig {
     int moving_average = 10; // sensors.moving_average: window of the sensor filter, steps
     bool touch = false;      // sensors.touch: 4 touch sensors per foot (§5 extension)
@@ -34,7 +48,8 @@ struct ControlConfig {
     double kappa = 0.12;              // control.kappa: κ, MSG threshold
     MotorSignal motor_signal = MotorSignal::dead_band; // control.motor_signal
     double motor_speed = 1.0;                          // control.motor_speed: rad/s of a signal ±1
-    double max_torque = 10.0;                          // control.max_torque: τ_max, N·m
+    MotorDirection motor_direction = MotorDirection::with_angle; // control.motor_direction
+    double max_torque = 10.0;                                    // control.max_torque: τ_max, N·m
 };
 
 struct TerminationConfig {
@@ -45,14 +60,20 @@ struct TerminationConfig {
     // (signal 0). Off: their joints only jitter with QuickStep's residual, which is
     // solver noise, not work (standing 36 s would otherwise "use" about 130 J).
     bool energy_of_holding_motors = false;
-    bool early_stop = true;           // termination.early_stop: Eq. 2
-    double early_stop_fc = 20.0;      // termination.early_stop_fc: F_c
-    int early_stop_ic = 1000;         // termination.early_stop_ic: i_c, steps
+    EnergyMeasure energy_measure = EnergyMeasure::absolute; // termination.energy_measure
+    bool early_stop = true;                                 // termination.early_stop: Eq. 2
+    double early_stop_fc = 20.0;                            // termination.early_stop_fc: F_c
+    int early_stop_ic = 1000;                               // termination.early_stop_ic: i_c, steps
     double fall_pelvis_height = 0.5;  // termination.fall_pelvis_height: m (standing: about 0.8)
     double fall_head_height = 0.8;    // termination.fall_head_height: m (standing: about 1.4)
     bool fall_on_body_contact = true; // termination.fall_on_body_contact: a body other than
                                       // the feet touching the ground is a fall
-    double speed_cap = 50.0;          // termination.speed_cap: m/s and rad/s; above is a blow-up
+    // termination.fall_pelvis_share, termination.fall_head_share: when given, the fall
+    // heights are these shares of the pelvis's and head's heights in the start pose
+    // instead of the metres above, so that a scaled model (model.height) keeps its rule.
+    std::optional<double> fall_pelvis_share;
+    std::optional<double> fall_head_share;
+    double speed_cap = 50.0; // termination.speed_cap: m/s and rad/s; above is a blow-up
 };
 
 // EvoDyn mode (§3.2): torques applied directly, and §3.2.3's termination criteria.
@@ -78,7 +99,8 @@ struct EvoDynConfig {
 struct EpisodeConfig {
     sim::WorldConfig world;           // world.*
     std::string model = "humanoid26"; // model.name: "humanoid26" (ODE mode), "biped14" (EvoDyn)
-    sim::HumanBodyConfig humanoid;    // model.height, model.mass, model.foot_inertia_scale
+    sim::HumanBodyConfig humanoid;    // model.height, model.mass, model.foot_inertia_scale,
+                                      // model.start_x
     SensorConfig sensors;
     ControlConfig control;
     TerminationConfig termination;

@@ -91,7 +91,7 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
     : world(world_), robot(robot_), pelvis(robot_.body(sim::Role::pelvis).id),
       left(robot_.body(sim::Role::left_foot).id), right(robot_.body(sim::Role::right_foot).id),
       sensors(robot_, settings.sensors, world_.config().dt),
-      energy(robot_, settings.energy_of_holding_motors, settings.torques),
+      energy(robot_, settings.energy_of_holding_motors, settings.torques, settings.signed_energy),
       fitness(settings.fitness, position(left), position(right)),
       com_start(robot_.centre_of_mass()) {}
 
@@ -144,6 +144,9 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     s.sensors.step(s.robot, s.world);
     s.energy.step(s.robot);
     s.fitness.step(position(s.left), position(s.right));
+    if (options.fitness_trace != nullptr) {
+        options.fitness_trace->push_back(s.fitness.value());
+    }
     if (options.record != nullptr && step % options.record_every == 0) {
         options.record->samples.push_back(sample(s));
     }

@@ -30,6 +30,7 @@ sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std
 struct LoopSettings {
     sim::SensorSettings sensors;
     bool energy_of_holding_motors = false;
+    bool signed_energy = false; // Eq. 4 as printed, Σ |M|·(φ_b − φ_a)
     sim::TorqueSource torques = sim::TorqueSource::motor_feedback;
     sim::FitnessFunction fitness = sim::FitnessFunction::eq5;
     int interval = 1;           // K, steps between control updates

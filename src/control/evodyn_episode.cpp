@@ -53,6 +53,7 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     // Only the 8 touch sensors (r63–r70), always on in this mode.
     settings.sensors = {config.sensors.moving_average, true, false, false};
     settings.torques = sim::TorqueSource::applied;
+    settings.signed_energy = config.termination.energy_measure == EnergyMeasure::net;
     settings.fitness = config.fitness;
     settings.interval = interval;
     settings.max_steps = steps_for(options.seconds.value_or(config.termination.duration_s), config);

@@ -47,8 +47,10 @@ void OdeController::update(sim::Robot& robot, std::span<const double> sensors) {
 
 void drive_motors(sim::Robot& robot, std::span<const std::int8_t> signals,
                   const ControlConfig& config) {
+    const double speed = config.motor_direction == MotorDirection::restoring ? -config.motor_speed
+                                                                             : config.motor_speed;
     for (std::size_t d = 0; d < signals.size(); ++d) {
-        robot.set_motor(d, signals[d] * config.motor_speed, config.max_torque);
+        robot.set_motor(d, signals[d] * speed, config.max_torque);
     }
 }
 

@@ -148,6 +148,8 @@ ConfigKey and_then(ConfigKey key, Then then) {
 }
 
 std::vector<ConfigKey> make_keys() {
+    using control::EnergyMeasure;
+    using control::MotorDirection;
     using control::MotorSignal;
     using sim::FitnessFunction;
     using sim::Stepper;
@@ -235,6 +237,11 @@ std::vector<ConfigKey> make_keys() {
         "model.foot_inertia_scale", closed(1.0, 1000.0),
         "rotational inertia of feet and toes as a multiple of their boxes' (steadies stance)",
         [](auto& c) -> auto& { return c.episode.humanoid.foot_inertia_scale; }));
+    keys.push_back(number(
+        "model.start_x", closed(-100.0, 100.0),
+        "m, where the feet's centres start along x; Eq. 5 sums the feet's x, so standing "
+        "still earns 2·start_x per step (docs/episode.md, Readings of the paper)",
+        [](auto& c) -> auto& { return c.episode.humanoid.start_x; }));
 
     // [evodyn]: EvoDyn mode's torques and termination criteria (§3.2.2–3.2.3).
     keys.push_back(number(
@@ -297,6 +304,13 @@ std::vector<ConfigKey> make_keys() {
         "control.motor_speed", left_open(0.0, 1000.0),
         "joint motor speed for a motor signal of ±1, rad/s",
         [](auto& c) -> auto& { return c.episode.control.motor_speed; }));
+    keys.push_back(choice<MotorDirection>(
+        "control.motor_direction",
+        {{"with_angle", MotorDirection::with_angle}, {"restoring", MotorDirection::restoring}},
+        "which way a motor signal +1 turns its joint: \"with_angle\" (the angle goes up) or "
+        "\"restoring\" (it goes down, so an output register holding its angle pulls the joint "
+        "back to the dead band)",
+        [](auto& c) -> auto& { return c.episode.control.motor_direction; }));
     keys.push_back(number(
         "control.max_torque", left_open(0.0, 10000.0),
         "τ_max, maximum torque of each joint motor, N·m (Table 2: 10)",
@@ -318,6 +332,12 @@ std::vector<ConfigKey> make_keys() {
         "termination.energy_of_holding_motors",
         "count Eq. 4 for motors that hold (signal 0) too: their |Δφ| is solver jitter",
         [](auto& c) -> auto& { return c.episode.termination.energy_of_holding_motors; }));
+    keys.push_back(choice<EnergyMeasure>(
+        "termination.energy_measure",
+        {{"absolute", EnergyMeasure::absolute}, {"signed", EnergyMeasure::net}},
+        "Eq. 4: \"absolute\" (Σ |M|·|Δφ|, every turn costs) or \"signed\" (Σ |M|·(φ_b − φ_a), "
+        "as printed: a turn back pays a turn forth back)",
+        [](auto& c) -> auto& { return c.episode.termination.energy_measure; }));
     keys.push_back(boolean(
         "termination.early_stop", "stop by Eq. 2 when fitness grows slower than linearly",
         [](auto& c) -> auto& { return c.episode.termination.early_stop; }));
@@ -337,6 +357,16 @@ std::vector<ConfigKey> make_keys() {
         "termination.fall_head_height", closed(0.0, 10.0),
         "a fall when the head is lower than this, m",
         [](auto& c) -> auto& { return c.episode.termination.fall_head_height; }));
+    keys.push_back(optional_number(
+        "termination.fall_pelvis_share", left_open(0.0, 1.0),
+        "a fall when the pelvis is lower than this share of its start height, instead of "
+        "fall_pelvis_height (\"none\": the metres), so that a scaled model keeps its rule",
+        [](auto& c) -> auto& { return c.episode.termination.fall_pelvis_share; }));
+    keys.push_back(optional_number(
+        "termination.fall_head_share", left_open(0.0, 1.0),
+        "a fall when the head is lower than this share of its start height, instead of "
+        "fall_head_height (\"none\": the metres)",
+        [](auto& c) -> auto& { return c.episode.termination.fall_head_share; }));
     keys.push_back(boolean(
         "termination.fall_on_body_contact",
         "a fall when a body other than the feet touches the ground",

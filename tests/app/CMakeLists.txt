@@ -31,3 +31,8 @@ add_test(NAME cli_export
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_export PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>"
   TIMEOUT 900)
+
+add_test(NAME cli_survey
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_survey_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_survey PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
