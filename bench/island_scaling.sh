@@ -16,7 +16,7 @@ if [ "$(id -u)" = 0 ]; then
 fi
 for ranks in 1 2; do
   start=$(date +%s.%N)
-  mpirun -np "$ranks" "$strider" evolve --config "$root/configs/quick.toml" \
+  mpirun -np "$ranks" "$strider" evolve --config "$root/configs/ode-feet-at-origin.toml" \
     --out "$work/r$ranks.h5" "$@" > "$work/r$ranks.txt" 2> /dev/null
   end=$(date +%s.%N)
   "${STRIDER_PYTHON:-/usr/bin/python3}" - "$work/r$ranks.h5" "$ranks" "$start" "$end" <<'PY'
