@@ -51,7 +51,12 @@ int fail(std::string_view message) {
         }
     }
     std::cout.flush();
-    std::cerr << "strider: " << line << '\n';
+    // One write of the whole line: under mpirun, stderr is forwarded in the pieces it
+    // is written in, and mpirun's own abort banner can land between "strider: " and
+    // the message when they are written apart.
+    const std::string text = "strider: " + line + "\n";
+    std::cerr.write(text.data(), static_cast<std::streamsize>(text.size()));
+    std::cerr.flush();
     return error_exit_code;
 }
 
