@@ -98,6 +98,21 @@ class SurveyOfRandomPrograms(unittest.TestCase):
         self.assertIn("F(i_c)", r.stdout)
 
 
+class SurveyInEvoDynMode(unittest.TestCase):
+
+    def test_random_programs_come_with_their_84_reals_and_evodyns_terminations(self):
+        evodyn = os.path.join(CONFIGS, "quick-evodyn.toml")
+        s = survey("--config", evodyn, "--programs", "6")
+        self.assertEqual((s["mode"], s["count"], s["full_steps"]), ("evodyn", 6, 10000))
+        self.assertEqual(sum(s["terminations"].values()), 6)
+        # Without torques the biped falls in 0.91 s; random sinusoids end it too, by a
+        # fall or the upper body below the waist (§3.2.3), not by ODE mode's budgets.
+        self.assertEqual(s["terminations"]["energy"] + s["terminations"]["early_stop"], 0)
+        r = strider("survey", "--config", evodyn, "--programs", "3")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("Eq. 2", r.stdout)
+
+
 class SurveyOfARun(unittest.TestCase):
 
     @classmethod
