@@ -36,8 +36,8 @@ namespace strider::app {
 
 namespace {
 
-// More would be a typo rather than a survey (a million 36 s episodes is a day's work).
-constexpr std::int64_t max_programs = 1000000;
+// More would be a typo rather than a survey (and its programs alone would take gigabytes).
+constexpr std::int64_t max_programs = 100000;
 
 struct SurveyOptions {
     ConfigOptions config;
