@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: a two-rank island-model evolution on configs/quick.toml (two demes,
-# one per core, about two minutes on a 2-core laptop), into runs/quick.h5, ending
+# one per core, about seven minutes on a 2-core laptop), into runs/quick.h5, ending
 # with the summary of both demes, the champion, and how to replay it.
 # Extra arguments go to `strider evolve` (e.g. --set run.seed=3); STRIDER_RANKS sets
 # the number of ranks (default 2).
