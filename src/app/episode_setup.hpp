@@ -6,6 +6,7 @@
 // control rate.
 
 #include "control/episode_config.hpp"
+#include "io/config.hpp"
 #include "lgp/program.hpp"
 
 #include <string>
@@ -13,6 +14,12 @@
 #include <vector>
 
 namespace strider::app {
+
+// Whether the configuration is EvoDyn mode's (run.mode = "evodyn"): its programs come
+// with 84 reals and run on biped14.
+inline bool evodyn_mode(const io::Config& config) {
+    return config.run.mode == "evodyn";
+}
 
 // A program for the ode layout: the file's header must say ode, or be absent (then ode).
 lgp::Program load_ode_program(const std::string& file);

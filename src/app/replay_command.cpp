@@ -60,10 +60,6 @@ struct Subject {
     std::optional<double> recorded_fitness;
 };
 
-bool evodyn_mode(const io::Config& config) {
-    return config.run.mode == "evodyn";
-}
-
 Subject subject_of(const ReplayOptions& opt) {
     if (opt.from.empty() == opt.program.empty()) {
         throw UsageError("give either --program FILE or --from RUN.h5");

@@ -7,6 +7,7 @@
 #include "app/survey_command.hpp"
 
 #include "app/config_options.hpp"
+#include "app/episode_setup.hpp"
 #include "app/json.hpp"
 #include "app/progress.hpp"
 #include "app/usage_error.hpp"
@@ -60,10 +61,6 @@ struct Survey {
     std::vector<Subject> subjects;
     std::string what;
 };
-
-bool evodyn_mode(const io::Config& config) {
-    return config.run.mode == "evodyn";
-}
 
 // N random individuals drawn as deme 0 draws its initial population (stream (seed, 0),
 // program then reals per individual), so the first P are that population.
