@@ -14,6 +14,7 @@ add_subdirectory(cluster)
 add_subdirectory(reliability)
 add_subdirectory(notebooks)
 add_subdirectory(robustness)
+add_subdirectory(golden)
 
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT})
