@@ -54,6 +54,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
 find_package(MPI REQUIRED COMPONENTS C) # Debian's Open MPI; only migration/ and src/app use it
 
 # One library per folder; the arrows in docs/design.md are the only includes allowed.
+add_subdirectory(src/hash)
 add_subdirectory(src/lgp)
 add_subdirectory(sim)
 add_subdirectory(src/control)

@@ -11,4 +11,4 @@ add_library(strider_deme
   statistics.cpp
 )
 target_include_directories(strider_deme PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_deme PUBLIC strider_control)
+target_link_libraries(strider_deme PUBLIC strider_control PRIVATE strider_hash)

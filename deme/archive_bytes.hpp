@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The bytes around a Boost binary archive that checkpoints and migrant messages
-// share: little-endian integers, an FNV-1a checksum, and the archive's signature.
+// share: little-endian integers and the archive's signature (the checksum is
+// hash::fnv1a, hash/fnv1a.hpp).
 
 #include <boost/archive/basic_archive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -13,15 +14,6 @@
 #include <string_view>
 
 namespace strider::deme {
-
-inline std::uint64_t fnv1a(std::string_view bytes) {
-    std::uint64_t hash = 14695981039346656037ULL;
-    for (const char c : bytes) {
-        hash ^= static_cast<unsigned char>(c);
-        hash *= 1099511628211ULL;
-    }
-    return hash;
-}
 
 // Appends the low `bytes` bytes of `value`, least significant first.
 inline void put_le(std::string& out, std::uint64_t value, int bytes) {

@@ -4,6 +4,8 @@
 
 #include "deme/evaluation_cache.hpp"
 
+#include "hash/fnv1a.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cassert>
@@ -11,20 +13,6 @@
 namespace strider::deme {
 
 namespace {
-
-constexpr std::uint64_t fnv_offset = 0xcbf29ce484222325ULL;
-constexpr std::uint64_t fnv_prime = 0x100000001b3ULL;
-
-void mix_byte(std::uint64_t& h, std::uint8_t byte) {
-    h ^= byte;
-    h *= fnv_prime;
-}
-
-void mix_word(std::uint64_t& h, std::uint64_t word) {
-    for (int b = 0; b < 8; ++b) {
-        mix_byte(h, static_cast<std::uint8_t>(word >> (8 * b)));
-    }
-}
 
 bool same_reals(const std::vector<double>& a, const std::vector<double>& b) {
     // Bit equality: -0.0 and 0.0 differ, and a NaN equals itself, as the key says.
@@ -37,20 +25,20 @@ bool same_reals(const std::vector<double>& a, const std::vector<double>& b) {
 
 std::uint64_t EvaluationCache::key(const lgp::Program& effective,
                                    const std::vector<double>& reals) {
-    std::uint64_t h = fnv_offset;
+    hash::Fnv1a h;
     // The lengths first, so that no program's bytes can run into the reals'.
-    mix_word(h, effective.size());
-    mix_word(h, reals.size());
+    h.word(effective.size());
+    h.word(reals.size());
     for (const lgp::Instruction& ins : effective) {
-        mix_byte(h, ins.src1);
-        mix_byte(h, ins.src2);
-        mix_byte(h, ins.op);
-        mix_byte(h, ins.dst);
+        h.byte(ins.src1);
+        h.byte(ins.src2);
+        h.byte(ins.op);
+        h.byte(ins.dst);
     }
     for (double r : reals) {
-        mix_word(h, std::bit_cast<std::uint64_t>(r));
+        h.real(r);
     }
-    return h;
+    return h.value();
 }
 
 std::optional<control::EpisodeResult>

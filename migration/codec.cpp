@@ -6,6 +6,7 @@
 #include "migration/codec.hpp"
 
 #include "deme/archive_bytes.hpp"
+#include "hash/fnv1a.hpp"
 
 #include "deme/serialization.hpp"
 
@@ -88,7 +89,7 @@ void check_frame(std::string_view bytes) {
         refuse((length > have ? "truncated: " : "trailing bytes: ") + std::to_string(have) +
                " payload bytes, the frame says " + std::to_string(length));
     }
-    if (deme::fnv1a(bytes.substr(frame_bytes)) != deme::get_le(bytes.data() + 20, 8)) {
+    if (hash::fnv1a(bytes.substr(frame_bytes)) != deme::get_le(bytes.data() + 20, 8)) {
         refuse("corrupt: the payload's checksum does not match");
     }
 }
@@ -177,7 +178,7 @@ std::string encode(const std::vector<deme::Individual>& migrants, int source_dem
     bytes.reserve(frame_bytes + payload.size());
     deme::put_le(bytes, codec_version, 4);
     deme::put_le(bytes, payload.size(), 8);
-    deme::put_le(bytes, deme::fnv1a(payload), 8);
+    deme::put_le(bytes, hash::fnv1a(payload), 8);
     bytes += payload;
     return bytes;
 }

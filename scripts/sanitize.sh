@@ -21,8 +21,8 @@ cmake -S "$root" -B "$build_dir" -G Ninja \
   -DSTRIDER_BUILD_BENCH=OFF -DSTRIDER_SANITIZE_TREE=ON >/dev/null
 
 # Only the GoogleTest executables (and the writer io_test starts), not strider itself.
-targets=(lgp_test sim_test control_test deme_test io_test run_file_writer migration_test golden_test
-         migration_mpi_test)
+targets=(hash_test lgp_test sim_test control_test deme_test io_test run_file_writer migration_test
+         migration_mpi_test golden_test)
 cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}"
 
 # Every report is fatal and shows its stack; leaks count too, except those the

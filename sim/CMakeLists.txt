@@ -13,4 +13,4 @@ add_library(strider_sim
   world_config.cpp
 )
 target_include_directories(strider_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strider_sim PUBLIC PkgConfig::ODE Eigen3::Eigen)
+target_link_libraries(strider_sim PUBLIC PkgConfig::ODE Eigen3::Eigen PRIVATE strider_hash)

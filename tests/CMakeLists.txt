@@ -2,6 +2,7 @@
 include(GoogleTest)
 find_program(STRIDER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
+add_subdirectory(hash)
 add_subdirectory(lgp)
 add_subdirectory(sim)
 add_subdirectory(control)

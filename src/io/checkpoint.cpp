@@ -7,6 +7,7 @@
 
 #include "deme/archive_bytes.hpp"
 #include "deme/individual.hpp"
+#include "hash/fnv1a.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_serialization.hpp"
 
@@ -207,7 +208,7 @@ std::optional<CheckpointName> parse_checkpoint_name(const fs::path& filename) {
 } // namespace
 
 std::uint64_t config_hash(const std::string& config_toml) {
-    return deme::fnv1a(config_toml);
+    return hash::fnv1a(config_toml);
 }
 
 fs::path checkpoint_folder(const fs::path& run_file) {
@@ -256,7 +257,7 @@ std::string checkpoint_bytes(const Checkpoint& checkpoint) {
     std::string bytes(magic);
     deme::put_le(bytes, checkpoint_format_version, 4);
     deme::put_le(bytes, payload.size(), 8);
-    deme::put_le(bytes, deme::fnv1a(payload), 8);
+    deme::put_le(bytes, hash::fnv1a(payload), 8);
     bytes += payload;
     return bytes;
 }
@@ -309,7 +310,7 @@ Checkpoint read_checkpoint_bytes(std::string_view bytes, const fs::path& path,
                          " payload bytes, the frame says " + std::to_string(length));
     }
     const std::string_view payload = bytes.substr(frame_bytes);
-    if (deme::fnv1a(payload) != checksum) {
+    if (hash::fnv1a(payload) != checksum) {
         refuse(path, "corrupt: the payload's checksum does not match");
     }
 

@@ -6,6 +6,6 @@ add_executable(deme_test
   real_variation_test.cpp
   statistics_test.cpp
 )
-target_link_libraries(deme_test PRIVATE strider_deme GTest::gtest_main)
+target_link_libraries(deme_test PRIVATE strider_deme strider_hash GTest::gtest_main)
 target_include_directories(deme_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(deme_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

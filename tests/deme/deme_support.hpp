@@ -7,11 +7,11 @@
 #include "deme/deme_core.hpp"
 #include "deme/evaluator.hpp"
 #include "deme/real_variation.hpp"
+#include "hash/fnv1a.hpp"
 #include "lgp/variation.hpp"
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -55,19 +55,19 @@ public:
         ++calls;
         control::EpisodeResult r;
         double distance = 0.0;
-        std::uint64_t hash = 0xcbf29ce484222325ULL;
+        hash::Fnv1a hash;
         for (std::size_t i = 0; i < reals.size(); ++i) {
             const RealGene& g = genes_[i];
             const double target = g.lower + 0.25 * (g.upper - g.lower);
             distance += std::abs(reals[i] - target);
-            hash = (hash ^ std::bit_cast<std::uint64_t>(reals[i])) * 0x100000001b3ULL;
+            hash.real(reals[i]);
         }
         const double program_term =
             effective.empty() ? 0.0 : 0.01 * static_cast<double>(effective.front().op);
         r.fitness = 100.0 - distance + program_term + 0.001 * static_cast<double>(effective.size());
         r.steps = static_cast<std::int64_t>(effective.size()) + 1;
         r.duration_s = 0.01 * static_cast<double>(r.steps);
-        r.state_hash = hash ^ effective.size();
+        r.state_hash = hash.value() ^ effective.size();
         return r;
     }
     std::int64_t calls = 0;
@@ -86,14 +86,9 @@ inline std::vector<RealGene> real_genes(std::size_t n) {
     return genes;
 }
 
-class Fnv {
+// FNV-1a (hash/fnv1a.hpp) that also takes a whole individual.
+class Fnv : public hash::Fnv1a {
 public:
-    void word(std::uint64_t w) {
-        for (int b = 0; b < 8; ++b) {
-            h_ = (h_ ^ ((w >> (8 * b)) & 0xff)) * 0x100000001b3ULL;
-        }
-    }
-    void real(double x) { word(std::bit_cast<std::uint64_t>(x)); }
     void individual(const Individual& i) {
         word(i.id);
         word(i.parents[0]);
@@ -119,10 +114,6 @@ public:
             word(id);
         }
     }
-    std::uint64_t value() const { return h_; }
-
-private:
-    std::uint64_t h_ = 0xcbf29ce484222325ULL;
 };
 
 // Everything that decides a deme's future, except the counters the cache changes.

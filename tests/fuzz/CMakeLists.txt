@@ -6,10 +6,10 @@ add_executable(program_text_fuzz program_text_fuzz.cpp)
 target_link_libraries(program_text_fuzz PRIVATE strider_lgp)
 
 add_executable(migrant_codec_fuzz migrant_codec_fuzz.cpp)
-target_link_libraries(migrant_codec_fuzz PRIVATE strider_migration)
+target_link_libraries(migrant_codec_fuzz PRIVATE strider_migration strider_hash)
 
 add_executable(checkpoint_fuzz checkpoint_fuzz.cpp)
-target_link_libraries(checkpoint_fuzz PRIVATE strider_io)
+target_link_libraries(checkpoint_fuzz PRIVATE strider_io strider_hash)
 
 add_executable(config_fuzz config_fuzz.cpp)
 target_link_libraries(config_fuzz PRIVATE strider_io)

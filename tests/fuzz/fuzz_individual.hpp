@@ -8,6 +8,7 @@
 #include "deme/archive_bytes.hpp"
 #include "deme/individual.hpp"
 #include "fuzz_check.hpp"
+#include "hash/fnv1a.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -58,7 +59,7 @@ inline std::string with_valid_frame(std::string_view bytes, std::string_view mag
     std::string framed(magic);
     deme::put_le(framed, version, 4);
     deme::put_le(framed, payload.size(), 8);
-    deme::put_le(framed, deme::fnv1a(payload), 8);
+    deme::put_le(framed, hash::fnv1a(payload), 8);
     framed += payload;
     return framed;
 }

@@ -6,7 +6,7 @@ add_executable(io_test
   run_lock_test.cpp
   trajectory_file_test.cpp
 )
-target_link_libraries(io_test PRIVATE strider_io GTest::gtest_main)
+target_link_libraries(io_test PRIVATE strider_io strider_hash GTest::gtest_main)
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Tests read files back with Debian's h5py, as a user's notebook does.
 target_compile_definitions(io_test PRIVATE STRIDER_PYTHON="${STRIDER_PYTHON}")

@@ -5,6 +5,7 @@
 
 #include "io/checkpoint.hpp"
 
+#include "hash/fnv1a.hpp"
 #include "io/checkpoint_serialization.hpp"
 #include "lgp/random.hpp"
 #include "lgp/register_layout.hpp"
@@ -98,14 +99,6 @@ std::string payload_of(const Checkpoint& c) {
     return std::move(stream).str();
 }
 
-std::uint64_t fnv1a(const std::string& bytes) {
-    std::uint64_t h = 14695981039346656037ULL;
-    for (const char ch : bytes) {
-        h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
-    }
-    return h;
-}
-
 void put_le(std::string& out, std::uint64_t value, int bytes) {
     for (int i = 0; i < bytes; ++i) {
         out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
@@ -117,7 +110,7 @@ std::string frame(const std::string& payload, std::uint32_t version = checkpoint
     std::string bytes = "STRIDERC";
     put_le(bytes, version, 4);
     put_le(bytes, payload.size(), 8);
-    put_le(bytes, fnv1a(payload), 8);
+    put_le(bytes, hash::fnv1a(payload), 8);
     return bytes + payload;
 }
 

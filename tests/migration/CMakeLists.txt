@@ -3,6 +3,6 @@ add_executable(migration_test
   policy_test.cpp
   topology_test.cpp
 )
-target_link_libraries(migration_test PRIVATE strider_migration GTest::gtest_main)
+target_link_libraries(migration_test PRIVATE strider_migration strider_hash GTest::gtest_main)
 target_include_directories(migration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(migration_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

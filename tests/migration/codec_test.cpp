@@ -5,6 +5,7 @@
 
 #include "migration/codec.hpp"
 
+#include "hash/fnv1a.hpp"
 #include "lgp/register_layout.hpp"
 #include "support/hex.hpp"
 
@@ -114,14 +115,6 @@ std::vector<deme::Individual> migrants(int n) {
 }
 
 // The frame written from the header's description, independently of the codec.
-std::uint64_t fnv1a(const std::string& bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (const char c : bytes) {
-        hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-    }
-    return hash;
-}
-
 std::string frame(const std::string& payload, std::uint32_t version = codec_version) {
     std::string out = "STRIDERM";
     const auto put = [&](std::uint64_t value, int bytes) {
@@ -131,7 +124,7 @@ std::string frame(const std::string& payload, std::uint32_t version = codec_vers
     };
     put(version, 4);
     put(payload.size(), 8);
-    put(fnv1a(payload), 8);
+    put(hash::fnv1a(payload), 8);
     return out + payload;
 }
 

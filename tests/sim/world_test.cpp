@@ -6,6 +6,7 @@
 
 #include "sim/errors.hpp"
 #include "sim/humanoid26.hpp"
+#include "sim/state_hash.hpp"
 
 #include <gtest/gtest.h>
 
@@ -129,25 +130,6 @@ TEST(World, BuildsAndDestroysWithARobotAThousandTimes) {
         robot.step(world);
         ASSERT_EQ(robot.bodies.size(), 15u);
     }
-}
-
-// FNV-1a over the bytes of every body's position, quaternion and velocities.
-std::uint64_t state_hash(const Robot& robot) {
-    std::uint64_t h = 14695981039346656037ull;
-    auto mix = [&h](const dReal* values, int n) {
-        unsigned char bytes[sizeof(dReal) * 4];
-        std::memcpy(bytes, values, sizeof(dReal) * static_cast<std::size_t>(n));
-        for (std::size_t i = 0; i < sizeof(dReal) * static_cast<std::size_t>(n); ++i) {
-            h = (h ^ bytes[i]) * 1099511628211ull;
-        }
-    };
-    for (const Body& b : robot.bodies) {
-        mix(dBodyGetPosition(b.id), 3);
-        mix(dBodyGetQuaternion(b.id), 4);
-        mix(dBodyGetLinearVel(b.id), 3);
-        mix(dBodyGetAngularVel(b.id), 3);
-    }
-    return h;
 }
 
 std::uint64_t hash_after_standing(const WorldConfig& config, int steps) {
