@@ -22,6 +22,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -136,6 +137,8 @@ void run_replay(const ReplayOptions& opt) {
     control::EpisodeOptions options;
     options.seconds = opt.seconds;
     options.no_budget = opt.no_budget;
+    sim::FootLifts feet;
+    options.foot_lifts = &feet;
     sim::Trajectory trajectory;
     if (!opt.record.empty()) {
         options.record = &trajectory;
@@ -155,24 +158,22 @@ void run_replay(const ReplayOptions& opt) {
         }
         io::write_trajectory(opt.record, trajectory, meta);
     }
+    JsonObject json = episode_json_object(result)
+                          .add("foot_lifts", feet.lifts)
+                          .add("max_foot_lift_m", feet.highest_m);
+    char feet_line[96];
+    std::snprintf(feet_line, sizeof feet_line, "feet         %lld lifts (highest %.4f m)\n",
+                  static_cast<long long>(feet.lifts), feet.highest_m);
+    std::string text = episode_text(result) + feet_line;
     if (subject.recorded_fitness) {
         // A run's champion must come out as the run recorded it, bit for bit.
         const bool same = std::bit_cast<std::uint64_t>(result.fitness) ==
                           std::bit_cast<std::uint64_t>(*subject.recorded_fitness);
-        if (opt.json) {
-            std::cout << episode_json_object(result)
-                             .add("recorded_fitness", *subject.recorded_fitness)
-                             .add("reproduced", same)
-                             .str()
-                      << "\n";
-        } else {
-            std::cout << episode_text(result) << "recorded     "
-                      << json_number(*subject.recorded_fitness)
-                      << (same ? " (reproduced exactly)\n" : " (NOT reproduced)\n");
-        }
-        return;
+        json.add("recorded_fitness", *subject.recorded_fitness).add("reproduced", same);
+        text += "recorded     " + json_number(*subject.recorded_fitness) +
+                (same ? " (reproduced exactly)\n" : " (NOT reproduced)\n");
     }
-    std::cout << (opt.json ? episode_json(result) + "\n" : episode_text(result));
+    std::cout << (opt.json ? json.str() + "\n" : text);
 }
 
 } // namespace
@@ -233,7 +234,8 @@ void add_replay_command(CLI::App& app) {
         ->type_name("N");
     sub->add_flag("--json", opt->json,
                   "print one JSON object: fitness, steps, duration_s, distance_m, "
-                  "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash");
+                  "mean_speed_mps, energy_j, foot_lifts, max_foot_lift_m, termination, fell, "
+                  "blew_up, state_hash");
     sub->callback([opt] { run_replay(*opt); });
 }
 

@@ -21,6 +21,7 @@
 #include "lgp/random.hpp"
 #include "lgp/register_layout.hpp"
 #include "lgp/variation.hpp"
+#include "sim/foot_lifts.hpp"
 #include "sim/termination.hpp"
 
 #include <algorithm>
@@ -140,6 +141,7 @@ Survey run_survey(const SurveyOptions& opt) {
 struct Outcome {
     control::EpisodeResult result;
     std::optional<double> fitness_at_ic;
+    sim::FootLifts feet;
 };
 
 // Quartiles and extremes of `values` (linear interpolation between order statistics).
@@ -229,6 +231,7 @@ void run_survey_command(const SurveyOptions& opt) {
         control::EpisodeOptions options;
         options.fitness_trace = &trace;
         Outcome outcome;
+        options.foot_lifts = &outcome.feet;
         outcome.result =
             evodyn ? control::evaluate_evodyn(subject.program, subject.reals, episode, options)
                    : control::evaluate(subject.program, episode, options);
@@ -247,8 +250,9 @@ void run_survey_command(const SurveyOptions& opt) {
 
     // The distributions; blow-ups (worst fitness, no metrics) are counted, not spread.
     std::array<std::size_t, sim::termination_count> ended{};
-    std::vector<double> fitness, duration, fall_time, distance, energy, at_ic;
+    std::vector<double> fitness, duration, fall_time, distance, energy, at_ic, lifts, lift_height;
     std::size_t passed_ic = 0;
+    std::size_t lifted = 0; // episodes with at least one foot lifted and set down
     for (const Outcome& o : outcomes) {
         const control::EpisodeResult& r = o.result;
         ++ended[static_cast<std::size_t>(r.termination)];
@@ -262,6 +266,9 @@ void run_survey_command(const SurveyOptions& opt) {
         }
         distance.push_back(r.distance_m);
         energy.push_back(r.energy_j);
+        lifts.push_back(static_cast<double>(o.feet.lifts));
+        lift_height.push_back(o.feet.highest_m);
+        lifted += o.feet.lifts > 0 ? 1 : 0;
         if (o.fitness_at_ic) {
             at_ic.push_back(*o.fitness_at_ic);
             passed_ic += *o.fitness_at_ic >= fc ? 1 : 0;
@@ -283,6 +290,8 @@ void run_survey_command(const SurveyOptions& opt) {
                 .add("duration_s", o.result.duration_s)
                 .add("distance_m", o.result.distance_m)
                 .add("energy_j", o.result.energy_j)
+                .add("foot_lifts", o.feet.lifts)
+                .add("max_foot_lift_m", o.feet.highest_m)
                 .add("termination", sim::termination_name(o.result.termination));
             if (o.fitness_at_ic) {
                 row.add("fitness_at_ic", *o.fitness_at_ic);
@@ -304,12 +313,15 @@ void run_survey_command(const SurveyOptions& opt) {
                          .add("F_c", fc)
                          .add("reached_ic", static_cast<std::int64_t>(at_ic.size()))
                          .add("passed_ic", static_cast<std::int64_t>(passed_ic))
+                         .add("lifted", static_cast<std::int64_t>(lifted))
                          .add_raw("fitness", spread_json(spread_of(fitness)))
                          .add_raw("duration", spread_json(spread_of(duration)))
                          .add_raw("fall_time", spread_json(spread_of(fall_time)))
                          .add_raw("distance", spread_json(spread_of(distance)))
                          .add_raw("energy", spread_json(spread_of(energy)))
                          .add_raw("fitness_at_ic", spread_json(spread_of(at_ic)))
+                         .add_raw("foot_lifts", spread_json(spread_of(lifts)))
+                         .add_raw("max_foot_lift", spread_json(spread_of(lift_height)))
                          .add_raw("episodes", json_array_of(std::span<const std::string>(rows),
                                                             [](const std::string& s) { return s; }))
                          .str()
@@ -331,13 +343,17 @@ void run_survey_command(const SurveyOptions& opt) {
         std::cout << "Eq. 2       " << at_ic.size() << " reached step i_c = " << ic << ", "
                   << passed_ic << " of them with F(i_c) >= F_c = " << fc << "\n";
     }
+    std::cout << "feet        " << share_text(lifted, n) << " lifted a foot by "
+              << sim::FootLiftMeter::lift_m * 100 << " cm or more and set it down\n";
     std::cout << "\n                              min        p25     median        p75        max"
                  "       mean\n";
     std::cout << spread_line("fitness F", spread_of(fitness))
               << spread_line("duration, s", spread_of(duration))
               << spread_line("time to a fall, s", spread_of(fall_time))
               << spread_line("distance, m", spread_of(distance))
-              << spread_line("energy at the end, J", spread_of(energy));
+              << spread_line("energy at the end, J", spread_of(energy))
+              << spread_line("foot lifts", spread_of(lifts))
+              << spread_line("highest foot lift, m", spread_of(lift_height));
     if (!evodyn) {
         std::cout << spread_line("F(i_c)", spread_of(at_ic));
     }
@@ -352,7 +368,8 @@ void add_survey_command(CLI::App& app) {
         "Run many episodes under one configuration and report how they end: the share of "
         "each termination (fall, energy budget E_i, Eq. 2's early stop, T, blow-up), the "
         "share that lasts T, time to a fall, F at step i_c against F_c (Eq. 2), energy at the "
-        "end and distance, as quartiles. The subjects are N random programs drawn as deme 0 "
+        "end, distance, and how often and how high the feet were lifted (steps, not shuffles), as "
+        "quartiles. The subjects are N random programs drawn as deme 0 "
         "draws its initial population (expected length ⟨L_i⟩ = population.initial_length), or "
         "with --from a run's last population or its champions. For comparing readings of the "
         "paper (--set) before any evolution is run.");

@@ -7,6 +7,7 @@
 #include "control/episode_config.hpp"
 #include "lgp/program.hpp"
 #include "lgp/vrm.hpp"
+#include "sim/foot_lifts.hpp"
 #include "sim/robot.hpp"
 #include "sim/termination.hpp"
 #include "sim/trajectory.hpp"
@@ -54,6 +55,7 @@ struct EpisodeOptions {
     std::vector<std::int8_t>* signals = nullptr; // when set, every update's motor signals appended
     std::vector<double>* torques = nullptr; // EvoDyn mode: every update's held torques appended
     std::vector<double>* fitness_trace = nullptr; // when set, F(i) after every step i appended
+    sim::FootLifts* foot_lifts = nullptr;         // when set, how often and how high the feet rose
     // Called before each step with the step number; tests push the robot with it.
     std::function<void(std::int64_t step, sim::Robot& robot)> before_step;
 };

@@ -93,6 +93,7 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
       sensors(robot_, settings.sensors, world_.config().dt),
       energy(robot_, settings.energy_of_holding_motors, settings.torques, settings.signed_energy),
       fitness(settings.fitness, position(left), position(right)),
+      feet(position(left)[2], position(right)[2]),
       com_start(robot_.centre_of_mass()) {}
 
 bool blown_up(const sim::Robot& robot, double speed_cap) {
@@ -144,6 +145,9 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     s.sensors.step(s.robot, s.world);
     s.energy.step(s.robot);
     s.fitness.step(position(s.left), position(s.right));
+    if (options.foot_lifts != nullptr) {
+        s.feet.step(position(s.left)[2], position(s.right)[2]);
+    }
     if (options.fitness_trace != nullptr) {
         options.fitness_trace->push_back(s.fitness.value());
     }

@@ -8,6 +8,7 @@
 #include "control/episode.hpp"
 #include "sim/energy.hpp"
 #include "sim/fitness.hpp"
+#include "sim/foot_lifts.hpp"
 #include "sim/robot.hpp"
 #include "sim/sensors.hpp"
 #include "sim/termination.hpp"
@@ -52,6 +53,7 @@ struct LoopState {
     sim::Sensors sensors;
     sim::EnergyMeter energy;
     sim::FitnessMeter fitness;
+    sim::FootLiftMeter feet; // stepped only when EpisodeOptions::foot_lifts asks
     sim::Vec3 com_start;
 };
 
@@ -106,6 +108,9 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
             result.fell = *reason == sim::Termination::fall;
             break;
         }
+    }
+    if (options.foot_lifts != nullptr) {
+        *options.foot_lifts = s.feet.summary();
     }
     return finish(s, result, step);
 }

@@ -14,7 +14,8 @@ import numpy as np
 STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
-        "termination", "fell", "blew_up", "state_hash"]
+        "termination", "fell", "blew_up", "state_hash", "foot_lifts", "max_foot_lift_m"]
+LIFT_M, LANDED_M = 0.02, 0.005  # sim/foot_lifts.hpp
 
 
 def strider(*args):
@@ -115,6 +116,32 @@ class ReplayTest(unittest.TestCase):
         self.assertIn(r["termination"], ["time_limit", "fall", "energy", "early_stop", "blow_up"])
         self.assertEqual(len(r["state_hash"]), 16)
         int(r["state_hash"], 16)
+
+    def test_foot_lifts_are_the_recorded_feet_heights(self):
+        # The lifts and the highest lift, recomputed from the recorded feet (every step;
+        # the first sample, after one step, stands in for the start height).
+        path = os.path.join(self.dir.name, "traj.h5")
+        found = False
+        for seed in range(11, 31):
+            out = strider("program", "random", "--layout", "ode", "--seed", str(seed))
+            with open(self.program, "w") as f:
+                f.write(out.stdout)
+            r = self.replay("--record", path)
+            with h5py.File(path, "r") as f:
+                heights = [f["observables/%s_foot/value" % side][:, 2] for side in ("left", "right")]
+            lifts, highest = 0, 0.0
+            for z in heights:
+                up = False
+                for rise in z - z[0]:
+                    highest = max(highest, rise)
+                    if not up and rise >= LIFT_M:
+                        up = True
+                    elif up and rise <= LANDED_M:
+                        up, lifts = False, lifts + 1
+            self.assertEqual(r["foot_lifts"], lifts, seed)
+            self.assertAlmostEqual(r["max_foot_lift_m"], highest, delta=1e-3)
+            found = found or lifts > 0
+        self.assertTrue(found, "no random program of 20 lifted a foot: the test saw only zeros")
 
     def test_same_program_gives_the_same_result(self):
         self.assertEqual(self.replay(), self.replay())

@@ -59,6 +59,14 @@ class SurveyOfRandomPrograms(unittest.TestCase):
         if falls:
             self.assertEqual(s["fall_time"]["max"], max(falls))
 
+    def test_foot_lifts_are_counted_per_episode(self):
+        s = self.s
+        kept = [e for e in s["episodes"] if e["termination"] != "blow_up"]
+        self.assertEqual(s["lifted"], sum(e["foot_lifts"] > 0 for e in kept))
+        self.assertEqual(s["foot_lifts"]["max"], max(e["foot_lifts"] for e in kept))
+        self.assertEqual(s["max_foot_lift"]["max"], max(e["max_foot_lift_m"] for e in kept))
+        self.assertGreaterEqual(s["max_foot_lift"]["min"], 0.0)
+
     def test_eq2_counts_f_at_step_ic_against_fc(self):
         s = self.s
         self.assertEqual((s["i_c"], s["F_c"]), (1000, 20.0))

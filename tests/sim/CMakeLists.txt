@@ -2,6 +2,7 @@ add_executable(sim_test
   biped14_test.cpp
   energy_test.cpp
   evodyn_termination_test.cpp
+  foot_lifts_test.cpp
   humanoid26_test.cpp
   sensors_test.cpp
   world_test.cpp
