@@ -135,7 +135,7 @@ void run_physics_bench(const BenchOptions& opt) {
     const double bare_rate = static_cast<double>(steps) / bare_seconds;
     if (opt.json) {
         std::cout << JsonObject()
-                         .add("model", episode.model)
+                         .add("model", std::string(sim::model_name(episode.model)))
                          .add("episodes", static_cast<std::int64_t>(opt.episodes))
                          .add("steps", steps)
                          .add("episode_steps_per_s", episode_rate)
@@ -146,7 +146,7 @@ void run_physics_bench(const BenchOptions& opt) {
                   << "\n";
         return;
     }
-    std::printf("model               %s\n", episode.model.c_str());
+    std::printf("model               %s\n", std::string(sim::model_name(episode.model)).c_str());
     std::printf("episodes            %d (%lld steps)\n", opt.episodes,
                 static_cast<long long>(steps));
     std::printf("episode steps/s     %.0f\n", episode_rate);

@@ -167,7 +167,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
         }
     });
     const fs::path out = config.run.output;
-    const bool sync = config.migration.mode == "sync";
+    const bool sync = config.migration.mode == io::MigrationMode::sync;
     std::unique_ptr<IslandRun> island;
     on_every_rank(rank, [&] { island = std::make_unique<IslandRun>(config, out, rank, ranks); });
 

@@ -66,7 +66,7 @@ std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
 
 IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks)
     : config_(config), out_(std::move(out)), rank_(rank), ranks_(ranks),
-      epochs_(config.migration.mode == "sync" && ranks > 1),
+      epochs_(config.migration.mode == io::MigrationMode::sync && ranks > 1),
       config_text_(io::format_config(config_)), layout_(lgp::layout_by_name(config_.run.mode)),
       evaluator_(make_evaluator(config_)),
       steady_(config_.evolution.replacement == deme::ReplacementScheme::steady_state

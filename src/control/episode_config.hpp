@@ -9,6 +9,7 @@
 #include "sim/evodyn_termination.hpp"
 #include "sim/fitness.hpp"
 #include "sim/humanoid26.hpp"
+#include "sim/model.hpp"
 #include "sim/world_config.hpp"
 
 #include <optional>
@@ -97,10 +98,11 @@ struct EvoDynConfig {
 };
 
 struct EpisodeConfig {
-    sim::WorldConfig world;           // world.*
-    std::string model = "humanoid26"; // model.name: "humanoid26" (ODE mode), "biped14" (EvoDyn)
-    sim::HumanBodyConfig humanoid;    // model.height, model.mass, model.foot_inertia_scale,
-                                      // model.start_x
+    sim::WorldConfig world; // world.*
+    // model.name: "humanoid26" (ODE mode), "biped14" (EvoDyn mode)
+    sim::Model model = sim::Model::humanoid26;
+    sim::HumanBodyConfig humanoid; // model.height, model.mass, model.foot_inertia_scale,
+                                   // model.start_x
     SensorConfig sensors;
     ControlConfig control;
     TerminationConfig termination;

@@ -79,12 +79,13 @@ sim::Vec3 position(dBodyID body) {
 
 sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std::string& mode,
                        const std::string& model) {
-    if (config.model != model) {
-        throw sim::SettingError("model.name = \"" + config.model + "\": " + mode +
-                                " has the model " + model);
+    const std::string name(sim::model_name(config.model));
+    if (name != model) {
+        throw sim::SettingError("model.name = \"" + name + "\": " + mode + " has the model " +
+                                model);
     }
-    return model == "biped14" ? sim::build_biped14(world, config.humanoid)
-                              : sim::build_humanoid26(world, config.humanoid);
+    return config.model == sim::Model::biped14 ? sim::build_biped14(world, config.humanoid)
+                                               : sim::build_humanoid26(world, config.humanoid);
 }
 
 LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings& settings)

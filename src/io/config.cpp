@@ -372,10 +372,10 @@ void resolve(Config& config) {
     }
     // Each mode has its robot: the registers and the controller are made for it.
     const bool evodyn = config.run.mode == "evodyn";
-    if (config.episode.model != (evodyn ? "biped14" : "humanoid26")) {
+    if (config.episode.model != (evodyn ? sim::Model::biped14 : sim::Model::humanoid26)) {
         throw ConfigError(
-            "config: model.name = \"" + config.episode.model + "\" with run.mode = \"" +
-            config.run.mode + "\": " +
+            "config: model.name = \"" + std::string(sim::model_name(config.episode.model)) +
+            "\" with run.mode = \"" + config.run.mode + "\": " +
             (evodyn ? "EvoDyn mode (§3.2) drives biped14" : "ODE mode (§3.1) drives humanoid26"));
     }
     const MigrationConfig& migration = config.migration;
@@ -385,7 +385,8 @@ void resolve(Config& config) {
                           std::to_string(config.evolution.population_size));
     }
     // Sync checkpoints are global ones, taken right after an epoch's exchange.
-    if (migration.mode == "sync" && config.run.checkpoint_interval % migration.sync_interval != 0) {
+    if (migration.mode == MigrationMode::sync &&
+        config.run.checkpoint_interval % migration.sync_interval != 0) {
         throw ConfigError(
             "config: run.checkpoint_interval = " + std::to_string(config.run.checkpoint_interval) +
             ": must be a multiple of migration.sync_interval = " +

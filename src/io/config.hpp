@@ -34,10 +34,16 @@ struct RunConfig {
     std::int64_t checkpoint_interval = 1000; // run.checkpoint_interval: C, tournaments
 };
 
+// How demes exchange migrants (migration.mode).
+enum class MigrationMode {
+    async, // sent and taken as they come: timing dependent
+    sync,  // exchanged at fixed tournament epochs: a whole run is reproducible
+};
+
 // The island model's migration (§2.3: demes exchange individuals with low probability).
 struct MigrationConfig {
-    std::string mode = "async";        // migration.mode: "async" or "sync"
-    double probability = 0.01;         // migration.probability: p_mig per tournament
+    MigrationMode mode = MigrationMode::async; // migration.mode: "async" or "sync"
+    double probability = 0.01;                 // migration.probability: p_mig per tournament
     int migrants = 1;                  // migration.migrants: individuals per migration event
     std::string topology = "ring";     // migration.topology: deme r sends to r + 1 mod N
     std::string selection = "best";    // migration.selection: best | tournament | random

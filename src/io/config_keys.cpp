@@ -220,8 +220,8 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.episode.world.contact.surface_layer; }));
 
     // [model]: the robot.
-    keys.push_back(choice<std::string>(
-        "model.name", {{"humanoid26", "humanoid26"}, {"biped14", "biped14"}},
+    keys.push_back(choice<sim::Model>(
+        "model.name", {{"humanoid26", sim::Model::humanoid26}, {"biped14", sim::Model::biped14}},
         "robot model (docs/models.md): \"humanoid26\", 26 DOFs (§3.1.1, ODE mode); "
         "\"biped14\", 14 DOFs (§3.2.1, EvoDyn mode)",
         [](auto& c) -> auto& { return c.episode.model; }));
@@ -463,8 +463,8 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.evolution.cache_capacity; }));
 
     // [migration]: the island model (§2.3).
-    keys.push_back(choice<std::string>(
-        "migration.mode", {{"async", "async"}, {"sync", "sync"}},
+    keys.push_back(choice<MigrationMode>(
+        "migration.mode", {{"async", MigrationMode::async}, {"sync", MigrationMode::sync}},
         "\"async\": migrants sent and taken as they come; \"sync\": at fixed epochs, reproducible",
         [](auto& c) -> auto& { return c.migration.mode; }));
     keys.push_back(number(

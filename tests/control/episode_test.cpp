@@ -168,7 +168,7 @@ TEST(Episode, RefusesAProgramForAnotherLayout) {
 
 TEST(Episode, RefusesAnUnknownModel) {
     EpisodeConfig config;
-    config.model = "biped99";
+    config.model = static_cast<sim::Model>(99); // as no config can name it
     EXPECT_THROW(evaluate(idle, config), sim::SettingError);
 }
 

@@ -32,7 +32,7 @@ constexpr double pi = std::numbers::pi;
 // EvoDyn mode's settings (§3.2.2): dt 0.002 s, T 20 s, K 25, a 25-step filter, Eq. 8.
 EpisodeConfig evodyn_config() {
     EpisodeConfig c;
-    c.model = "biped14";
+    c.model = sim::Model::biped14;
     c.world.dt = 0.002;
     c.termination.duration_s = 20.0;
     c.control.interval_steps = 25;
@@ -396,7 +396,7 @@ TEST(EvoDynEpisode, RefusesBadRealsAModelOtherThanBiped14AndTilt) {
     reals[50] = std::nan("");
     EXPECT_THROW(evaluate_evodyn(lgp::Program{}, reals, config), std::invalid_argument);
     EpisodeConfig humanoid = config;
-    humanoid.model = "humanoid26";
+    humanoid.model = sim::Model::humanoid26;
     EXPECT_THROW(evaluate_evodyn(lgp::Program{}, zero_reals(), humanoid), sim::SettingError);
     EpisodeConfig tilt = config;
     tilt.sensors.tilt = true;

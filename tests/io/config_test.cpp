@@ -496,7 +496,7 @@ TEST_F(ConfigTest, PaperOdeConfigHasTable2Values) {
     EXPECT_EQ(e.termination.duration_s, 36.0);     // T, s
     EXPECT_EQ(e.termination.energy_budget, 256.0); // E_i (Table 4's best)
     EXPECT_EQ(e.sensors.moving_average, 10);
-    EXPECT_EQ(e.model, "humanoid26");
+    EXPECT_EQ(e.model, sim::Model::humanoid26);
     EXPECT_EQ(e.fitness, sim::FitnessFunction::eq5);
 }
 
@@ -504,7 +504,7 @@ TEST_F(ConfigTest, EvoDynModeStartsFromItsOwnDefaults) {
     const Config c = load_config(std::nullopt, {"run.mode=evodyn"});
     EXPECT_EQ(c.run.mode, "evodyn");
     const control::EpisodeConfig& e = c.episode;
-    EXPECT_EQ(e.model, "biped14");
+    EXPECT_EQ(e.model, sim::Model::biped14);
     EXPECT_EQ(e.world.dt, 0.002);              // §3.2.2
     EXPECT_EQ(e.termination.duration_s, 20.0); // T
     EXPECT_EQ(e.control.interval_steps, 25);   // K
@@ -518,7 +518,7 @@ TEST_F(ConfigTest, EvoDynModeStartsFromItsOwnDefaults) {
     // ODE mode keeps the paper's Table 2.
     const Config ode = load_config(std::nullopt);
     EXPECT_EQ(ode.episode.world.dt, 0.009);
-    EXPECT_EQ(ode.episode.model, "humanoid26");
+    EXPECT_EQ(ode.episode.model, sim::Model::humanoid26);
 }
 
 TEST_F(ConfigTest, EvoDynDefaultsGiveWayToTheFileAndOverridesWhereverTheModeIsSet) {
@@ -535,7 +535,7 @@ TEST_F(ConfigTest, EvoDynDefaultsGiveWayToTheFileAndOverridesWhereverTheModeIsSe
     // The last mode given wins: back to ODE mode's defaults.
     const Config c = load_config(std::nullopt, {"run.mode=evodyn", "run.mode=ode"});
     EXPECT_EQ(c.episode.world.dt, 0.009);
-    EXPECT_EQ(c.episode.model, "humanoid26");
+    EXPECT_EQ(c.episode.model, sim::Model::humanoid26);
 }
 
 TEST_F(ConfigTest, EachModeDrivesItsOwnRobot) {
@@ -571,7 +571,7 @@ TEST_F(ConfigTest, PaperEvoDynConfigHasSection3Point2sValues) {
     const Config c = load_config(config_file("paper-evodyn.toml"));
     const control::EpisodeConfig& e = c.episode;
     EXPECT_EQ(c.run.mode, "evodyn");
-    EXPECT_EQ(e.model, "biped14");
+    EXPECT_EQ(e.model, sim::Model::biped14);
     EXPECT_EQ(e.world.dt, 0.002);              // "The time step length was 0.002 s"
     EXPECT_EQ(e.termination.duration_s, 20.0); // "the maximum simulation time ... 20 s"
     EXPECT_EQ(e.control.interval_steps, 25);   // K
