@@ -28,6 +28,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -71,8 +72,10 @@ std::vector<std::string> gather_hosts(int rank, int ranks) {
     const std::string name = host_name();
     std::copy_n(name.begin(), std::min(name.size(), mine.size() - 1), mine.begin());
     std::vector<char> all(rank == 0 ? mine.size() * static_cast<std::size_t>(ranks) : 0);
-    MPI_Gather(mine.data(), static_cast<int>(mine.size()), MPI_CHAR, all.data(),
-               static_cast<int>(mine.size()), MPI_CHAR, 0, MPI_COMM_WORLD);
+    if (MPI_Gather(mine.data(), static_cast<int>(mine.size()), MPI_CHAR, all.data(),
+                   static_cast<int>(mine.size()), MPI_CHAR, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
+        throw std::runtime_error("MPI_Gather of the ranks' host names failed");
+    }
     std::vector<std::string> hosts;
     for (std::size_t k = 0; rank == 0 && k < static_cast<std::size_t>(ranks); ++k) {
         hosts.emplace_back(all.data() + k * mine.size());
@@ -83,7 +86,9 @@ std::vector<std::string> gather_hosts(int rank, int ranks) {
 std::string mpi_library_version() {
     std::array<char, MPI_MAX_LIBRARY_VERSION_STRING> text{};
     int length = 0;
-    MPI_Get_library_version(text.data(), &length);
+    if (MPI_Get_library_version(text.data(), &length) != MPI_SUCCESS) {
+        throw std::runtime_error("MPI_Get_library_version failed");
+    }
     std::string version(text.data(), static_cast<std::size_t>(std::max(length, 0)));
     return version.substr(0, version.find_first_of(",\n")); // "Open MPI v4.1.4"
 }
@@ -181,7 +186,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
             }
             std::fprintf(stderr, "strider: deme %d: %s\n", rank, e.what());
             std::fflush(stderr);
-            MPI_Abort(MPI_COMM_WORLD, 2);
+            MPI_Abort(MPI_COMM_WORLD, 2); // takes every rank down: nothing to check after it
         }
     };
 
@@ -211,7 +216,9 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
                 checkpoints = resumable_checkpoints(out, ranks, sync);
             }
         });
-        MPI_Bcast(checkpoints.data(), ranks, MPI_INT64_T, 0, MPI_COMM_WORLD);
+        if (MPI_Bcast(checkpoints.data(), ranks, MPI_INT64_T, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
+            throw std::runtime_error("MPI_Bcast of the resumable checkpoints failed");
+        }
         on_every_rank(
             rank, [&] { island->resume(checkpoints[static_cast<std::size_t>(rank)], opt.force); });
         // Every deme can go on: only now is the run file rewritten for the resume.
