@@ -12,6 +12,7 @@
 namespace strider::sim {
 
 using Vec3 = std::array<double, 3>;
+using Quaternion = std::array<double, 4>; // w, x, y, z, as ODE's dBodyGetQuaternion
 
 // One sample, taken after a step.
 struct TrajectorySample {
@@ -27,6 +28,20 @@ struct TrajectorySample {
     // Trajectory::body_names order, and every joint's anchor in joint_names order (m).
     std::vector<Vec3> body_positions;
     std::vector<Vec3> joint_anchors;
+    // Every body's orientation (body frame to world), in body_names order; with the
+    // shapes below it draws the robot as it is. Empty in files written before it.
+    std::vector<Quaternion> body_orientations;
+};
+
+// One collision shape of a body, in the body's frame (a body may have several).
+struct BodyShape {
+    enum class Kind { box, capsule };
+    std::int64_t body = 0; // index into Trajectory::body_names
+    Kind kind = Kind::box;
+    // box: edge lengths along the body's x, y, z; capsule (along the body's z): radius,
+    // length caps included, 0 (m)
+    Vec3 size{};
+    Vec3 offset{}; // m, the shape's centre from the body's position, in the body's frame
 };
 
 struct Trajectory {
@@ -36,8 +51,9 @@ struct Trajectory {
     std::vector<std::string> joint_names; // in the robot's joint order
     // Per joint: its parent (body1) and child (body2), indices into body_names.
     std::vector<std::array<std::int64_t, 2>> joint_bodies;
-    double dt = 0.0;        // s, the step length
-    std::int64_t every = 1; // samples every `every` steps
+    std::vector<BodyShape> shapes; // empty in files written before shapes were recorded
+    double dt = 0.0;               // s, the step length
+    std::int64_t every = 1;        // samples every `every` steps
     std::vector<TrajectorySample> samples;
 };
 

@@ -58,6 +58,11 @@ sim::TrajectorySample sample(const LoopState& s) {
     for (std::size_t j = 0; j < robot.joints.size(); ++j) {
         out.joint_anchors.push_back(robot.anchor(j));
     }
+    out.body_orientations.reserve(robot.bodies.size());
+    for (const sim::Body& body : robot.bodies) {
+        const dReal* q = dBodyGetQuaternion(body.id);
+        out.body_orientations.push_back({q[0], q[1], q[2], q[3]});
+    }
     for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
         const std::size_t b = robot.body_of(contact.geom);
         if (b < robot.bodies.size() && robot.bodies[b].touches_ground_allowed) {
@@ -68,6 +73,31 @@ sim::TrajectorySample sample(const LoopState& s) {
         }
     }
     return out;
+}
+
+// Body `b`'s collision shapes as a viewer draws them: ODE's boxes and capsules (the
+// models' only kinds, never rotated on their bodies) with their offsets.
+void add_shapes(std::vector<sim::BodyShape>& shapes, const sim::Body& body, std::int64_t b) {
+    for (const dGeomID geom : body.geoms) {
+        sim::BodyShape shape;
+        shape.body = b;
+        if (dGeomGetClass(geom) == dBoxClass) {
+            dVector3 lengths;
+            dGeomBoxGetLengths(geom, lengths);
+            shape.size = {lengths[0], lengths[1], lengths[2]};
+        } else if (dGeomGetClass(geom) == dCapsuleClass) {
+            dReal radius = 0.0;
+            dReal cylinder = 0.0;
+            dGeomCapsuleGetParams(geom, &radius, &cylinder);
+            shape.kind = sim::BodyShape::Kind::capsule;
+            shape.size = {radius, cylinder + 2.0 * radius, 0.0};
+        } else {
+            continue;
+        }
+        const dReal* offset = dGeomGetOffsetPosition(geom);
+        shape.offset = {offset[0], offset[1], offset[2]};
+        shapes.push_back(shape);
+    }
 }
 
 } // namespace
@@ -130,7 +160,10 @@ void start_recording(const EpisodeOptions& options, const LoopState& s) {
     }
     // The skeleton: bodies and the joints between them, for stick figures.
     options.record->body_names.clear();
+    options.record->shapes.clear();
     for (const sim::Body& body : s.robot.bodies) {
+        add_shapes(options.record->shapes, body,
+                   static_cast<std::int64_t>(options.record->body_names.size()));
         options.record->body_names.push_back(body.name);
     }
     options.record->joint_names.clear();

@@ -499,6 +499,37 @@ void Group::read_dataset(std::string_view name, hid_t memory_type, void* data,
     }
 }
 
+std::vector<std::string> Group::read_strings(std::string_view name) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatatypeHandle type(H5Dget_type(dataset.get()));
+    const DataspaceHandle space(H5Dget_space(dataset.get()));
+    if (!type || !space) {
+        fail("read", at, "open dataset");
+    }
+    if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0 ||
+        H5Sget_simple_extent_ndims(space.get()) != 1) {
+        throw IoError("cannot read " + at.file + ": " + at.path +
+                      ": not a 1-D dataset of variable-length strings");
+    }
+    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
+    // Read in the file's own character set: HDF5 does not convert ASCII to UTF-8.
+    std::vector<char*> pointers(count, nullptr);
+    if (count > 0 &&
+        H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) < 0) {
+        fail("read", at, "read data");
+    }
+    std::vector<std::string> out;
+    out.reserve(count);
+    for (char* pointer : pointers) {
+        out.emplace_back(pointer != nullptr ? pointer : "");
+    }
+    if (count > 0) {
+        vlen_reclaim(type.get(), space.get(), pointers.data());
+    }
+    return out;
+}
+
 bool Group::table_has_field(std::string_view name, std::string_view field) const {
     const Location at = child(name);
     const DatasetHandle dataset = open_dataset(id(), name, at);

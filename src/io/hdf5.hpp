@@ -262,6 +262,10 @@ public:
         return values;
     }
 
+    // A 1-D dataset of variable-length strings (as write_strings writes them); throws
+    // IoError when it is missing or holds anything else.
+    std::vector<std::string> read_strings(std::string_view name) const;
+
     // Whether table `name` (a compound dataset) has a field called `field`; throws
     // IoError when `name` is not a table.
     bool table_has_field(std::string_view name, std::string_view field) const;

@@ -22,6 +22,16 @@ namespace strider::io {
 void write_trajectory(const std::filesystem::path& path, const sim::Trajectory& trajectory,
                       const std::map<std::string, std::string>& attributes = {});
 
+// Reads a trajectory file back: names, skeleton, shapes and every observable's samples
+// (step, time, values); a file written before orientations and shapes has none of them.
+// `attributes`, when given, receives the root's string attributes other than model (program,
+// config, result, …). Throws IoError naming the file and what is missing or malformed.
+sim::Trajectory read_trajectory(const std::filesystem::path& path,
+                                std::map<std::string, std::string>* attributes = nullptr);
+
+// Whether `path` is an HDF5 file laid out as a trajectory (has h5md/ and observables/).
+bool is_trajectory_file(const std::filesystem::path& path);
+
 // check_writable (io/atomic_file.hpp) checks before an episode that `path` can be
 // created, so that a bad --record fails at once.
 
