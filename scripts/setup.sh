@@ -37,6 +37,8 @@ packages=(
   python3-pil       # notebooks/: the gait animation (GIF) and its test
   jupyter-nbconvert # notebooks/: executed headless by the tests and by users
   python3-ipykernel # notebooks/: the Python kernel nbconvert executes them in
+  libjs-three       # strider view: three.js, inlined into the viewer's page
+  chromium          # strider view's tests open the page in a headless browser
 )
 
 missing=()

@@ -1,7 +1,16 @@
 # The strider executable and its subcommands.
+
+# The gait viewer's page and script (src/app/viewer/), compiled into strider as strings;
+# cmake configures again when they change.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS viewer/viewer.html viewer/viewer.js)
+file(READ viewer/viewer.html STRIDER_VIEWER_HTML)
+file(READ viewer/viewer.js STRIDER_VIEWER_JS)
+configure_file(viewer/viewer_assets.cpp.in viewer_assets.cpp @ONLY)
+
 add_executable(strider
   bench_command.cpp
   build_info.cpp
+  champion_replay.cpp
   config_command.cpp
   config_options.cpp
   episode_report.cpp
@@ -24,6 +33,9 @@ add_executable(strider
   stop_signal.cpp
   survey_command.cpp
   sweep_table.cpp
+  view_command.cpp
+  viewer_page.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 )
 target_link_libraries(strider PRIVATE strider_io strider_migration CLI11::CLI11)
 target_compile_definitions(strider PRIVATE STRIDER_VERSION="${PROJECT_VERSION}"

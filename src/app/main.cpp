@@ -12,6 +12,7 @@
 #include "app/report_command.hpp"
 #include "app/survey_command.hpp"
 #include "app/usage_error.hpp"
+#include "app/view_command.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/trajectory_file.hpp"
@@ -116,6 +117,7 @@ int main(int argc, char** argv) {
         strider::app::add_report_command(app);
         strider::app::add_export_command(app);
         strider::app::add_survey_command(app);
+        strider::app::add_view_command(app);
         strider::app::add_config_command(app);
         strider::app::add_bench_command(app);
         try {

@@ -5,26 +5,21 @@
 
 #include "app/replay_command.hpp"
 
+#include "app/champion_replay.hpp"
 #include "app/config_options.hpp"
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
 #include "app/real_lines.hpp"
-#include "app/run_champion.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
-#include "control/evodyn_episode.hpp"
 #include "io/config.hpp"
-#include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
-#include "lgp/register_layout.hpp"
-#include "lgp/text_format.hpp"
 
 #include <bit>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,14 +49,7 @@ struct ReplayOptions {
 
 // The program and configuration to replay: a program file with --config, or a run's
 // champion with the configuration stored in its run file.
-struct Subject {
-    io::Config config;
-    lgp::Program program;
-    std::vector<double> reals; // EvoDyn mode's 84; empty in ODE mode
-    std::optional<double> recorded_fitness;
-};
-
-Subject subject_of(const ReplayOptions& opt) {
+ReplaySubject subject_of(const ReplayOptions& opt) {
     if (opt.from.empty() == opt.program.empty()) {
         throw UsageError("give either --program FILE or --from RUN.h5");
     }
@@ -71,11 +59,7 @@ Subject subject_of(const ReplayOptions& opt) {
                              " goes with --program; --from uses the run's stored config and "
                              "champion");
         }
-        const io::RunContents run = io::read_run_file(opt.from);
-        const io::ChampionRecord& champion = chosen_champion(run, opt.deme, opt.from);
-        return {io::load_config_text(run.metadata.config_toml, opt.from, opt.config.sets),
-                champion.individual.program, champion.individual.reals,
-                champion.individual.fitness()};
+        return champion_subject(opt.from, opt.deme, opt.config.sets);
     }
     if (opt.deme) {
         throw UsageError("--deme goes with --from");
@@ -103,16 +87,8 @@ Subject subject_of(const ReplayOptions& opt) {
     return {std::move(config), std::move(program), std::move(reals), std::nullopt};
 }
 
-std::string reals_text(const std::vector<double>& reals) {
-    std::string text;
-    for (const double x : reals) {
-        text += json_number(x) + "\n";
-    }
-    return text;
-}
-
 void run_replay(const ReplayOptions& opt) {
-    Subject subject = subject_of(opt);
+    ReplaySubject subject = subject_of(opt);
     io::Config& config = subject.config;
     control::EpisodeConfig& episode = config.episode;
     if (!opt.stepper.empty()) {
@@ -129,7 +105,6 @@ void run_replay(const ReplayOptions& opt) {
         throw UsageError("--record-every " + std::to_string(opt.record_every) +
                          ": must be at least 1");
     }
-    const lgp::Program& program = subject.program;
     if (!opt.record.empty()) {
         io::check_writable(opt.record); // before the episode, not after it
     }
@@ -144,19 +119,9 @@ void run_replay(const ReplayOptions& opt) {
         options.record = &trajectory;
         options.record_every = opt.record_every;
     }
-    const bool evodyn = evodyn_mode(config);
-    const control::EpisodeResult result =
-        evodyn ? control::evaluate_evodyn(program, subject.reals, episode, options)
-               : control::evaluate(program, episode, options);
+    const control::EpisodeResult result = replay_episode(subject, options);
     if (!opt.record.empty()) {
-        std::map<std::string, std::string> meta = {
-            {"program", lgp::format_program_text(program, lgp::layout_by_name(config.run.mode))},
-            {"config", io::format_config(config)},
-            {"result", episode_json(result)}};
-        if (evodyn) {
-            meta.emplace("reals", reals_text(subject.reals));
-        }
-        io::write_trajectory(opt.record, trajectory, meta);
+        io::write_trajectory(opt.record, trajectory, trajectory_attributes(subject, result));
     }
     JsonObject json = episode_json_object(result)
                           .add("foot_lifts", feet.lifts)

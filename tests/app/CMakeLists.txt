@@ -36,3 +36,10 @@ add_test(NAME cli_survey
   COMMAND ${STRIDER_PYTHON} -m unittest -v test_survey_cli
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_survey PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>")
+
+# The gait viewer's page in a headless Chromium (Debian's chromium, from scripts/setup.sh).
+add_test(NAME cli_view
+  COMMAND ${STRIDER_PYTHON} -m unittest -v test_view_cli
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli_view PROPERTIES ENVIRONMENT "STRIDER_BIN=$<TARGET_FILE:strider>"
+  TIMEOUT 300)
