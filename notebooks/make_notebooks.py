@@ -196,7 +196,7 @@ Replays the run's champion with `strider replay --from RUN --record`, then draws
 as the paper's Fig. 5 (bottom) the feet's heights h(t) with the support phases, as
 its Fig. 6 the distance d(t) covered by the champion and by two other champions
 of the run (replayed from the program text and the configuration stored in the run
-file), a strip of stick-figure snapshots and an animation.'''),
+file), a strip of stick-figure snapshots, an animation and the 3-D viewer.'''),
     ("parameters", '''\
 # Parameters: each can be overridden by the environment variable of the same name.
 import os
@@ -372,6 +372,25 @@ animation.save(gif, writer=PillowWriter(fps=12), dpi=60)
 plt.close(fig)
 print("saved", gif)
 display(Image(filename=gif))'''),
+    ("markdown", '''\
+## In 3-D
+
+`strider view` replays the champion once more and writes the gait viewer: one HTML file
+that plays the episode with every body's shape, the feet coloured while they touch, the
+centre of mass, h(t) and d(t) beside it (play/pause, speed, timeline, camera; drag to
+turn the view). It is shown here inline and saved as `gait_view.html`, which opens in
+any browser, offline.'''),
+    ("code", '''\
+import html
+
+from IPython.display import HTML
+
+page = os.path.join(STRIDER_FIGURES, "gait_view.html")
+print(sr.run_strider("view", STRIDER_RUN, "--out", page, binary=binary).stdout.strip())
+with open(page, encoding="utf-8") as f:
+    srcdoc = html.escape(f.read(), quote=True)
+display(HTML(f'<iframe srcdoc="{srcdoc}" style="width: 100%; height: 640px; '
+             'border: 1px solid #ccc"></iframe>'))'''),
 ]
 
 # ------------------------------------------------------------------------- sweep_table5

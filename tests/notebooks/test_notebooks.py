@@ -28,7 +28,7 @@ FIGURES = {
     "run_overview": ["overview_fitness.png", "overview_length.png",
                      "overview_terminations.png", "overview_migration.png"],
     "gait": ["gait_feet.png", "gait_distance.png", "gait_snapshots.png",
-             "gait_animation.gif"],
+             "gait_animation.gif", "gait_view.html"],
     "sweep_table5": ["sweep_table5.csv", "sweep_table5.png"],
 }
 
@@ -110,6 +110,7 @@ class NotebooksTest(unittest.TestCase):
         with Image.open(os.path.join(figures, "gait_animation.gif")) as gif:
             self.assertGreater(gif.n_frames, 1)
             self.assertLessEqual(gif.n_frames, 60)
+        self.assertIn("<iframe srcdoc=", self.text_of(executed))  # the 3-D viewer inline
 
     def test_sweep_table5(self):
         # The numbers are strider report's (the real command); the notebook lays them out.

@@ -116,23 +116,25 @@
     };
     scene.add(lines(fine, 0xb4baae));
     scene.add(lines(metre, 0x6d7368));
-    for (let x = x0; x <= x1; ++x) scene.add(mark(x + " m", x, -yHalf + 0.25));
+    // The marks run just beside the robots (on the camera's side), every metre of x.
+    const markY = -(robots.length * lane) / 2 - 0.2;
+    for (let x = x0; x <= x1; ++x) scene.add(mark("x = " + x + " m", x, markY));
   }
 
   // A distance mark: text on a sprite lying on the ground.
   function mark(text, x, y) {
     const c = document.createElement("canvas");
-    c.width = 128; c.height = 64;
+    c.width = 256; c.height = 64;
     const g = c.getContext("2d");
-    g.font = "bold 36px sans-serif";
+    g.font = "bold 40px sans-serif";
     g.fillStyle = "#333";
     g.textAlign = "center";
     g.textBaseline = "middle";
-    g.fillText(text, 64, 32);
+    g.fillText(text, 128, 32);
     const texture = new THREE.CanvasTexture(c);
-    const plane = new THREE.Mesh(new THREE.PlaneBufferGeometry(0.4, 0.2),
+    const plane = new THREE.Mesh(new THREE.PlaneBufferGeometry(0.5, 0.125),
                                  new THREE.MeshBasicMaterial({ map: texture, transparent: true }));
-    plane.position.set(x, y, 0.002);
+    plane.position.set(x + 0.27, y, 0.002); // the text starts at its mark
     return plane;
   }
 
