@@ -368,10 +368,15 @@ sim::Trajectory read_trajectory(const fs::path& path,
     if (pairs.size() != 2 * t.joint_names.size()) {
         cannot_read(path, "/joint_bodies: not one (parent, child) pair per joint name");
     }
+    const std::size_t bodies = t.body_names.size();
     for (std::size_t j = 0; j < t.joint_names.size(); ++j) {
+        for (const std::int64_t b : {pairs[2 * j], pairs[2 * j + 1]}) {
+            if (b < 0 || static_cast<std::size_t>(b) >= bodies) {
+                cannot_read(path, "/joint_bodies: " + std::to_string(b) + " is not a body index");
+            }
+        }
         t.joint_bodies.push_back({pairs[2 * j], pairs[2 * j + 1]});
     }
-    const std::size_t bodies = t.body_names.size();
     const std::size_t joints = t.joint_names.size();
     if (root.has("shapes")) {
         t.shapes = read_shapes(path, root.open_group("shapes"), bodies);

@@ -238,6 +238,10 @@ class ViewTest(unittest.TestCase):
         with h5py.File(broken, "a") as f:
             del f["observables/body_positions"]
         self.assert_refused(broken, words=["body_positions"])
+        with h5py.File(broken, "a") as f:
+            f["observables/body_positions"] = np.zeros(1)  # back, but joints name no bodies
+            f["joint_bodies"][0, 1] = 99
+        self.assert_refused(broken, words=["joint_bodies", "99"])
         self.assert_refused(self.path("h26.h5"), "--deme", "1", words=["--deme"])
 
 
