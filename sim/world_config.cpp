@@ -93,6 +93,16 @@ void validate(const WorldConfig& config) {
               *c.spring_kp, "finite and > 0 (N/m)");
         check(*c.damper_kd >= 0.0 && std::isfinite(*c.damper_kd), "world.contact.damper_kd",
               *c.damper_kd, "finite and ≥ 0 (N·s/m)");
+        // A spring too weak for the step with no damper gives ERP = 0/0 and CFM = 1/0:
+        // NaN in every contact, and ODE aborts inside the step.
+        const ErpCfm spring = erp_cfm_from_spring(*c.spring_kp, *c.damper_kd, config.dt);
+        if (!std::isfinite(spring.erp) || !std::isfinite(spring.cfm)) {
+            throw SettingError("world.contact.spring_kp = " + number_text(*c.spring_kp) +
+                               " with damper_kd = " + number_text(*c.damper_kd) +
+                               " and world.dt = " + number_text(config.dt) +
+                               ": the contact's ERP dt·kp/(dt·kp + kd) and CFM 1/(dt·kp + kd) "
+                               "are not finite; give a stiffer spring or a damper");
+        }
     }
     // Checked even when the spring overrides them: a bad value is a bad config either way.
     check(c.erp >= 0.0 && c.erp <= 1.0, "world.contact.erp", c.erp, "in [0, 1]");

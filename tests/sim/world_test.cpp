@@ -108,6 +108,23 @@ TEST(ValidateWorldConfig, RejectsASpringWithoutItsDamper) {
     EXPECT_NE(message.find("world.contact.damper_kd"), std::string::npos) << message;
 }
 
+TEST(ValidateWorldConfig, RejectsASpringWhoseContactIsNotFinite) {
+    // dt·kp underflows to 0 and there is no damper: ERP = 0/0, CFM = 1/0.
+    const std::string message = message_after([](WorldConfig& c) {
+        c.dt = 2e-5;
+        c.contact.spring_kp = 5e-324;
+        c.contact.damper_kd = 0.0;
+    });
+    EXPECT_NE(message.find("world.contact.spring_kp = "), std::string::npos) << message;
+    EXPECT_NE(message.find("are not finite"), std::string::npos) << message;
+    // A soft spring with a damper is a valid (if odd) contact.
+    EXPECT_EQ(message_after([](WorldConfig& c) {
+                  c.contact.spring_kp = 5e-324;
+                  c.contact.damper_kd = 1.0;
+              }),
+              "");
+}
+
 TEST(World, RefusesAnInvalidConfig) {
     WorldConfig config;
     config.dt = 0.0;
