@@ -5,6 +5,7 @@
 #include "deme/evaluator.hpp"
 
 #include "control/evodyn_episode.hpp"
+#include "control/ode_controller.hpp"
 #include "lgp/register_layout.hpp"
 #include "lgp/vrm.hpp"
 
@@ -14,7 +15,8 @@ control::EpisodeResult OdeEvaluator::evaluate(const lgp::Program& effective,
                                               const std::vector<double>& /*reals*/) {
     // The program is already effective: decoding it directly skips a second
     // intron removal. ODE mode has no real chromosome.
-    return control::evaluate(lgp::DecodedProgram(effective, lgp::ode_layout()), config_);
+    return control::evaluate(lgp::DecodedProgram(effective, control::ode_layout_for(config_)),
+                             config_);
 }
 
 control::EpisodeResult EvoDynEvaluator::evaluate(const lgp::Program& effective,

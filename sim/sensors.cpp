@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace strider::sim {
 
@@ -22,7 +23,10 @@ Sensors::Sensors(const Robot& robot, const SensorSettings& settings, double dt)
     : inverse_dt_(1.0 / dt),
       accelerations_(settings.accelerations ? acceleration_channels : 0, settings.moving_average),
       touch_(settings.touch ? touch_channels : 0, settings.moving_average),
-      tilt_(settings.tilt ? tilt_channels : 0, settings.moving_average) {
+      tilt_(settings.tilt ? tilt_channels : 0, settings.moving_average),
+      clock_step_(settings.clock_period_s > 0.0
+                      ? 2.0 * std::numbers::pi * dt / settings.clock_period_s
+                      : 0.0) {
     if (settings.accelerations) {
         // A model without a head (biped14) has no head accelerations to give.
         sensed_ = {robot.body(Role::left_foot).id, robot.body(Role::right_foot).id,
@@ -47,12 +51,32 @@ void Sensors::step(const Robot& robot, const World& world) {
     if (accelerations_.channels() > 0) {
         read_accelerations(robot);
     }
-    if (touch_.channels() > 0) {
+    if (touch_.channels() > 0 || clock_step_ > 0.0) {
         read_touch(robot, world);
     }
     if (tilt_.channels() > 0) {
         read_tilt(robot);
     }
+    if (clock_step_ > 0.0) {
+        advance_clock();
+    }
+}
+
+void Sensors::advance_clock() {
+    const auto down = [&](std::size_t first) {
+        return std::any_of(touch_sample_.begin() + static_cast<long>(first),
+                           touch_sample_.begin() + static_cast<long>(first + 4),
+                           [](double c) { return c > 0.0; });
+    };
+    const std::array<bool, 2> now{down(0), down(4)};
+    if (now[0] && !foot_down_[0]) {
+        phase_ = 0.0;
+    } else if (now[1] && !foot_down_[1]) {
+        phase_ = std::numbers::pi;
+    } else {
+        phase_ = std::fmod(phase_ + clock_step_, 2.0 * std::numbers::pi);
+    }
+    foot_down_ = now;
 }
 
 void Sensors::read_accelerations(const Robot&) {
@@ -104,7 +128,9 @@ void Sensors::read_touch(const Robot& robot, const World& world) {
         const std::size_t channel = (left ? 0 : 4) + (toe ? 2 : 0) + (outer ? 0 : 1);
         touch_sample_[channel] = 1.0;
     }
-    touch_.push(touch_sample_);
+    if (touch_.channels() > 0) {
+        touch_.push(touch_sample_);
+    }
 }
 
 void Sensors::read_tilt(const Robot& robot) {
@@ -125,6 +151,10 @@ std::span<const double> Sensors::filtered() {
             const std::span<const double> m = filter->mean();
             out = std::copy(m.begin(), m.end(), out);
         }
+    }
+    if (clock_step_ > 0.0) {
+        *out++ = std::sin(phase_);
+        *out = std::cos(phase_);
     }
     return all_;
 }

@@ -21,7 +21,8 @@ struct SensorSettings {
     int moving_average = 10; // steps
     bool touch = false;
     bool tilt = false;
-    bool accelerations = true; // off for EvoDyn mode, whose registers hold only touch
+    bool accelerations = true;   // off for EvoDyn mode, whose registers hold only touch
+    double clock_period_s = 0.0; // the phase clock's period; 0: no clock
 };
 
 // Channel order, which is also register order after the joint angles in ODE mode:
@@ -35,10 +36,15 @@ struct SensorSettings {
 // counts for the foot whose centre is nearer in that foot's x–y plane. On a box foot the contacts
 // are the box's corners, so each channel is the contact of one corner; tilt (when on): torso
 // forward, torso sideways, head forward, head sideways — rad, the angle of the body's up axis from
-// the vertical in the x–z and y–z planes.
+// the vertical in the x–z and y–z planes; clock (when on): sin φ, cos φ of a phase φ that
+// turns by 2π per clock period and is reset at heel strike, to 0 when the left foot comes
+// down (none of its contacts in the step before, some in this one) and to π when the right
+// one does (both at once: the left), so that the clock can fall into step with a gait.
+// The clock is not filtered.
 inline constexpr std::size_t acceleration_channels = 12;
 inline constexpr std::size_t touch_channels = 8;
 inline constexpr std::size_t tilt_channels = 4;
+inline constexpr std::size_t clock_channels = 2;
 
 class Sensors {
 public:
@@ -46,7 +52,8 @@ public:
     Sensors(const Robot& robot, const SensorSettings& settings, double dt);
 
     std::size_t channels() const {
-        return accelerations_.channels() + touch_.channels() + tilt_.channels();
+        return accelerations_.channels() + touch_.channels() + tilt_.channels() +
+               (clock_step_ > 0.0 ? clock_channels : 0);
     }
 
     // After each world step.
@@ -59,6 +66,7 @@ private:
     void read_accelerations(const Robot& robot);
     void read_touch(const Robot& robot, const World& world);
     void read_tilt(const Robot& robot);
+    void advance_clock();
 
     double inverse_dt_;
     std::array<dBodyID, 3> sensed_{}; // left foot, right foot, head
@@ -68,6 +76,9 @@ private:
     MovingAverage touch_;
     MovingAverage tilt_;
     std::size_t left_foot_ = 0, right_foot_ = 0;
+    double clock_step_ = 0.0; // 2π·dt / period: the phase's turn per step (0: no clock)
+    double phase_ = 0.0;
+    std::array<bool, 2> foot_down_{true, true}; // in the last step (the start pose stands)
     std::array<double, acceleration_channels> sample_{};
     std::array<double, touch_channels> touch_sample_{};
     std::array<double, tilt_channels> tilt_sample_{};

@@ -8,6 +8,7 @@
 
 #include "app/config_options.hpp"
 #include "app/episode_report.hpp"
+#include "app/episode_setup.hpp"
 #include "app/json.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
@@ -87,7 +88,7 @@ void run_physics_bench(const BenchOptions& opt) {
     const io::Config config = bench_config(opt);
     const control::EpisodeConfig& episode = config.episode;
     const bool evodyn = config.run.mode == "evodyn";
-    const lgp::RegisterLayout& layout = lgp::layout_by_name(config.run.mode);
+    const lgp::RegisterLayout& layout = mode_layout(config);
     lgp::Rng rng(opt.seed);
 
     std::int64_t steps = 0;

@@ -7,6 +7,7 @@
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_genome.hpp"
+#include "control/ode_controller.hpp"
 #include "lgp/errors.hpp"
 #include "lgp/text_format.hpp"
 
@@ -19,17 +20,20 @@
 
 namespace strider::app {
 
+const lgp::RegisterLayout& mode_layout(const io::Config& config) {
+    return evodyn_mode(config) ? lgp::evodyn_layout() : control::ode_layout_for(config.episode);
+}
+
 lgp::Program load_ode_program(const std::string& file) {
     return load_mode_program(file, "ode");
 }
 
-lgp::Program load_mode_program(const std::string& file, const std::string& mode) {
-    // run.mode names the mode's layout: "ode" and "evodyn" alike.
-    const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, mode);
-    if (loaded.layout->name != mode) {
+lgp::Program load_mode_program(const std::string& file, const std::string& layout) {
+    const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, layout);
+    if (loaded.layout->name != layout) {
         throw lgp::ProgramError(file + ": a program for layout " + loaded.layout->name + "; " +
-                                (mode == "evodyn" ? "EvoDyn" : "ODE") +
-                                "-mode episodes run programs for layout " + mode);
+                                (layout == "evodyn" ? "EvoDyn" : "ODE") +
+                                "-mode episodes run programs for layout " + layout);
     }
     return loaded.program;
 }

@@ -8,6 +8,7 @@
 #include "control/episode_config.hpp"
 #include "io/config.hpp"
 #include "lgp/program.hpp"
+#include "lgp/register_layout.hpp"
 
 #include <string>
 #include <string_view>
@@ -21,11 +22,15 @@ inline bool evodyn_mode(const io::Config& config) {
     return config.run.mode == "evodyn";
 }
 
+// The register layout of the configuration's programs: evodyn's, or the ode layout with
+// the sensor registers the configuration asks for (control::ode_layout_for).
+const lgp::RegisterLayout& mode_layout(const io::Config& config);
+
 // A program for the ode layout: the file's header must say ode, or be absent (then ode).
 lgp::Program load_ode_program(const std::string& file);
-// A program for the layout of run.mode `mode` ("ode" or "evodyn"): the file's header
+// A program for the layout named `layout` (mode_layout(config).name): the file's header
 // must name it, or be absent.
-lgp::Program load_mode_program(const std::string& file, const std::string& mode);
+lgp::Program load_mode_program(const std::string& file, const std::string& layout);
 
 // EvoDyn mode's 84 reals (A_i, k_i, δ_i, then their rate constants c; the order of
 // src/control/evodyn_genome.hpp) from a text file: one number per line, anything after

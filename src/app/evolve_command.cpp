@@ -7,6 +7,7 @@
 
 #include "app/build_info.hpp"
 #include "app/config_options.hpp"
+#include "app/episode_setup.hpp"
 #include "app/island_run.hpp"
 #include "app/stop_signal.hpp"
 #include "app/usage_error.hpp"
@@ -102,6 +103,7 @@ io::RunMetadata metadata(const io::Config& config, const std::string& command_li
     m.command_line = command_line;
     m.config_toml = io::format_config(config);
     m.mode = config.run.mode;
+    m.layout = mode_layout(config).name;
     m.seed = config.run.seed;
     m.ranks = ranks;
     m.hosts = std::move(hosts);

@@ -163,7 +163,7 @@ void run_export(const ExportOptions& opt) {
     }
     const io::RunContents run = io::read_run_file(opt.file);
     const io::ChampionRecord& champion = chosen_champion(run, opt.deme, opt.file);
-    const lgp::RegisterLayout& layout = lgp::layout_by_name(run.metadata.mode);
+    const lgp::RegisterLayout& layout = lgp::layout_by_name(io::layout_name(run.metadata));
     if (opt.format == "c") {
         std::cout << c_export(opt.file, champion, layout, opt.name.value_or(default_function_name));
     } else if (opt.format == "json") {

@@ -5,6 +5,7 @@
 #include "app/island_run.hpp"
 
 #include "app/build_info.hpp"
+#include "app/episode_setup.hpp"
 #include "app/stop_signal.hpp"
 #include "app/usage_error.hpp"
 #include "control/evodyn_genome.hpp"
@@ -67,7 +68,7 @@ std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
 IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks)
     : config_(config), out_(std::move(out)), rank_(rank), ranks_(ranks),
       epochs_(config.migration.mode == io::MigrationMode::sync && ranks > 1),
-      config_text_(io::format_config(config_)), layout_(lgp::layout_by_name(config_.run.mode)),
+      config_text_(io::format_config(config_)), layout_(mode_layout(config_)),
       evaluator_(make_evaluator(config_)),
       steady_(config_.evolution.replacement == deme::ReplacementScheme::steady_state
                   ? std::make_unique<deme::Deme>(config_.evolution, layout_, rank, config_.run.seed,

@@ -68,7 +68,7 @@ ReplaySubject subject_of(const ReplayOptions& opt) {
     if (!evodyn_mode(config) && !opt.reals.empty()) {
         throw UsageError("--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
     }
-    lgp::Program program = load_mode_program(opt.program, config.run.mode);
+    lgp::Program program = load_mode_program(opt.program, mode_layout(config).name);
     std::vector<double> reals;
     if (evodyn_mode(config)) {
         // --reals wins over the program file's own '# real' lines, which are then not read.

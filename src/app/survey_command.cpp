@@ -76,7 +76,7 @@ Survey random_survey(const SurveyOptions& opt) {
     if (opt.seed && *opt.seed < 0) {
         throw UsageError("--seed " + std::to_string(*opt.seed) + ": must be at least 0");
     }
-    const lgp::RegisterLayout& layout = lgp::layout_by_name(config.run.mode);
+    const lgp::RegisterLayout& layout = mode_layout(config);
     std::vector<deme::RealGene> genes;
     if (evodyn_mode(config)) {
         const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
@@ -117,7 +117,7 @@ Survey run_survey(const SurveyOptions& opt) {
         survey.what = std::to_string(survey.subjects.size()) + " champions of " + opt.from;
         return survey;
     }
-    const lgp::RegisterLayout& layout = lgp::layout_by_name(survey.config.run.mode);
+    const lgp::RegisterLayout& layout = mode_layout(survey.config);
     for (std::size_t deme = 0; deme < run.checkpoints.size(); ++deme) {
         const std::int64_t tournament = run.checkpoints[deme];
         if (tournament < 0) {

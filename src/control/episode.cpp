@@ -51,15 +51,6 @@ bool fallen(const sim::Robot& robot, const sim::World& world, const TerminationC
     return false;
 }
 
-void check(const EpisodeConfig& config) {
-    if (config.sensors.touch || config.sensors.tilt) {
-        throw sim::SettingError(
-            std::string(config.sensors.touch ? "sensors.touch" : "sensors.tilt") +
-            " = true: the ode layout has no registers for it (r56–r67 hold the 12 "
-            "accelerations of §3.1.3)");
-    }
-}
-
 } // namespace
 
 int control_interval_steps(const EpisodeConfig& config) {
@@ -76,7 +67,7 @@ std::int64_t steps_for(double seconds, const EpisodeConfig& config) {
 
 EpisodeResult evaluate(const lgp::Program& program, const EpisodeConfig& config,
                        const EpisodeOptions& options) {
-    const lgp::RegisterLayout& layout = lgp::ode_layout();
+    const lgp::RegisterLayout& layout = ode_layout_for(config);
     lgp::validate(program, layout); // the whole program: an invalid intron is still invalid
     return evaluate(lgp::DecodedProgram(lgp::effective_program(program, layout), layout), config,
                     options);
@@ -84,15 +75,15 @@ EpisodeResult evaluate(const lgp::Program& program, const EpisodeConfig& config,
 
 EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& config,
                        const EpisodeOptions& options) {
-    check(config);
     sim::validate(config.world);
     sim::World world(config.world);
     sim::Robot robot = detail::build_robot(world, config, "ODE mode", "humanoid26");
-    OdeController controller(program, config.control, robot.dof_count());
+    OdeController controller(program, ode_layout_for(config), config.control, robot.dof_count());
 
     const TerminationConfig& limits = config.termination;
     detail::LoopSettings settings;
-    settings.sensors = {config.sensors.moving_average, false, false};
+    settings.sensors = {config.sensors.moving_average, config.sensors.touch, config.sensors.tilt,
+                        true, config.sensors.clock_period_s.value_or(0.0)};
     settings.energy_of_holding_motors = limits.energy_of_holding_motors;
     settings.signed_energy = limits.energy_measure == EnergyMeasure::net;
     settings.fitness = config.fitness;

@@ -41,6 +41,9 @@ struct SensorConfig {
     int moving_average = 10; // sensors.moving_average: window of the sensor filter, steps
     bool touch = false;      // sensors.touch: 4 touch sensors per foot (§5 extension)
     bool tilt = false;       // sensors.tilt: tilt of torso and head from the vertical (§5)
+    // sensors.clock_period_s: a phase clock (sin φ, cos φ) of this period, reset at heel
+    // strike (sim/sensors.hpp); none: no clock, as in the paper.
+    std::optional<double> clock_period_s;
 };
 
 struct ControlConfig {

@@ -124,8 +124,7 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
       sensors(robot_, settings.sensors, world_.config().dt),
       energy(robot_, settings.energy_of_holding_motors, settings.torques, settings.signed_energy),
       fitness(settings.fitness, position(left), position(right)),
-      feet(position(left)[2], position(right)[2]),
-      com_start(robot_.centre_of_mass()) {}
+      feet(position(left)[2], position(right)[2]), com_start(robot_.centre_of_mass()) {}
 
 bool blown_up(const sim::Robot& robot, double speed_cap) {
     const double cap2 = speed_cap * speed_cap;

@@ -22,9 +22,11 @@ namespace strider::control {
 namespace {
 
 void check(const EpisodeConfig& config) {
-    if (config.sensors.tilt) {
-        throw sim::SettingError("sensors.tilt = true: the evodyn layout has no registers for it "
-                                "(r63–r70 hold the 8 touch sensors of §3.2.2)");
+    if (config.sensors.tilt || config.sensors.clock_period_s) {
+        throw sim::SettingError(
+            std::string(config.sensors.tilt ? "sensors.tilt = true" : "sensors.clock_period_s") +
+            ": the evodyn layout has no registers for it (r63–r70 hold the 8 touch sensors of "
+            "§3.2.2)");
     }
     sim::validate(config.world);
 }

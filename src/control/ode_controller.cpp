@@ -12,9 +12,14 @@
 
 namespace strider::control {
 
-OdeController::OdeController(const lgp::DecodedProgram& program, const ControlConfig& config,
-                             std::size_t dofs)
-    : program_(program), layout_(lgp::ode_layout()), config_(config),
+const lgp::RegisterLayout& ode_layout_for(const EpisodeConfig& config) {
+    return lgp::ode_layout_with(
+        {config.sensors.touch, config.sensors.tilt, config.sensors.clock_period_s.has_value()});
+}
+
+OdeController::OdeController(const lgp::DecodedProgram& program, const lgp::RegisterLayout& layout,
+                             const ControlConfig& config, std::size_t dofs)
+    : program_(program), layout_(layout), config_(config),
       registers_(static_cast<std::size_t>(layout_.count), 0.0), signals_(dofs, 0) {
     if (dofs != static_cast<std::size_t>(layout_.io.size())) {
         throw sim::SettingError("model: the ode layout drives " +

@@ -15,16 +15,23 @@
 
 namespace strider::control {
 
+// The register layout of ODE-mode programs under `config`: the paper's ode layout, or,
+// with sensors.touch, sensors.tilt or sensors.clock_period_s, the ode layout with those
+// sensor registers after r67 (lgp::ode_layout_with).
+const lgp::RegisterLayout& ode_layout_for(const EpisodeConfig& config);
+
 class OdeController {
 public:
-    // `program` must be decoded for the ode layout; the robot needs one DOF per I/O register.
-    OdeController(const lgp::DecodedProgram& program, const ControlConfig& config,
-                  std::size_t dofs);
+    // `program` must be decoded for `layout` (ode_layout_for the episode's config); the
+    // robot needs one DOF per I/O register.
+    OdeController(const lgp::DecodedProgram& program, const lgp::RegisterLayout& layout,
+                  const ControlConfig& config, std::size_t dofs);
 
     // One update, every K steps: (1) the joint angles go to r1–r26 and, by the
     // layout's load, to r27–r52; the constants to r53–r55; the filtered sensors to
-    // r56–r67; (2) the VRM runs the program; (3) ε(r27…r52) goes to r1…r26; (4) each
-    // motor is set to drive at signal × motor_speed with at most τ_max, until the next update.
+    // r56–r67 (and the extensions' after them); (2) the VRM runs the program; (3) ε(r27…r52) goes
+    // to r1…r26; (4) each motor is set to drive at signal × motor_speed with at most τ_max, until
+    // the next update.
     void update(sim::Robot& robot, std::span<const double> sensors);
 
     std::span<const std::int8_t> signals() const { return signals_; }

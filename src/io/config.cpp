@@ -378,6 +378,14 @@ void resolve(Config& config) {
             "\" with run.mode = \"" + config.run.mode + "\": " +
             (evodyn ? "EvoDyn mode (§3.2) drives biped14" : "ODE mode (§3.1) drives humanoid26"));
     }
+    // The evodyn layout's sensor registers hold only its 8 touch sensors (§3.2.2).
+    if (evodyn && (config.episode.sensors.tilt || config.episode.sensors.clock_period_s)) {
+        throw ConfigError(
+            std::string("config: ") +
+            (config.episode.sensors.tilt ? "sensors.tilt = true" : "sensors.clock_period_s") +
+            " with run.mode = \"evodyn\": the evodyn layout has no registers for it "
+            "(r63–r70 hold the 8 touch sensors of §3.2.2); ODE mode has them");
+    }
     const MigrationConfig& migration = config.migration;
     if (migration.migrants > config.evolution.population_size) {
         throw ConfigError("config: migration.migrants = " + std::to_string(migration.migrants) +

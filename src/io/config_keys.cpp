@@ -274,11 +274,19 @@ std::vector<ConfigKey> make_keys() {
         "sensors, §3.2.2: 25)",
         [](auto& c) -> auto& { return c.episode.sensors.moving_average; }));
     keys.push_back(boolean(
-        "sensors.touch", "4 touch sensors per foot (§5 extension)",
+        "sensors.touch",
+        "4 touch sensors per foot (§5 extension; in ODE mode 8 sensor registers after r67)",
         [](auto& c) -> auto& { return c.episode.sensors.touch; }));
     keys.push_back(boolean(
-        "sensors.tilt", "tilt of torso and head from the vertical as sensors (§5 extension)",
+        "sensors.tilt",
+        "tilt of torso and head from the vertical as sensors (§5 extension; ODE mode: 4 sensor "
+        "registers after r67 and the touch sensors)",
         [](auto& c) -> auto& { return c.episode.sensors.tilt; }));
+    keys.push_back(optional_number(
+        "sensors.clock_period_s", left_open(0.0, 100.0),
+        "ODE mode: a phase clock of this period, s, as two sensor registers (sin φ, cos φ) after "
+        "the others, reset at heel strike (\"none\": no clock, as in the paper)",
+        [](auto& c) -> auto& { return c.episode.sensors.clock_period_s; }));
 
     // [control]: the control loop of §3.1.2.
     // Setting K in steps drops a K in seconds given earlier, so that the last one given wins.

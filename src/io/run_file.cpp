@@ -85,12 +85,14 @@ void check_individual(std::string_view verb, const fs::path& path, const std::st
     }
 }
 
+// The programs' layout: named by the metadata's layout, or by its mode.
 const lgp::RegisterLayout& layout_of_mode(std::string_view verb, const fs::path& path,
-                                          const std::string& mode) {
+                                          const RunMetadata& metadata) {
     try {
-        return lgp::layout_by_name(mode);
+        return lgp::layout_by_name(layout_name(metadata));
     } catch (const lgp::LayoutError& e) {
-        throw IoError("cannot " + std::string(verb) + " " + path.string() + ": mode '" + mode +
+        throw IoError("cannot " + std::string(verb) + " " + path.string() + ": " +
+                      (metadata.layout.empty() ? "mode '" : "layout '") + layout_name(metadata) +
                       "': " + e.what());
     }
 }
@@ -265,6 +267,9 @@ void write_metadata(const hdf5::Group& root, const RunContents& c) {
     root.write_attribute("command_line", m.command_line);
     root.write_attribute("config", m.config_toml);
     root.write_attribute("mode", m.mode);
+    if (!m.layout.empty() && m.layout != m.mode) {
+        root.write_attribute("layout", m.layout); // only where it is not the mode's
+    }
     root.write_attribute("seed", m.seed);
     root.write_attribute("ranks", std::int64_t{m.ranks});
     root.write_attribute("hosts", m.hosts);
@@ -541,6 +546,9 @@ RunMetadata read_metadata(const hdf5::Group& root) {
     m.command_line = root.read_string_attribute("command_line");
     m.config_toml = root.read_string_attribute("config");
     m.mode = root.read_string_attribute("mode");
+    if (root.has_attribute("layout")) {
+        m.layout = root.read_string_attribute("layout");
+    }
     m.seed = root.read_attribute<std::uint64_t>("seed");
     m.ranks = static_cast<int>(root.read_attribute<std::int64_t>("ranks"));
     m.hosts = root.read_strings_attribute("hosts");
@@ -606,7 +614,7 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
         throw IoError("cannot create run file " + path.string() +
                       ": it exists (pass --overwrite or --resume)");
     }
-    layout_of_mode("write", path, metadata.mode);
+    layout_of_mode("write", path, metadata);
     remove_stale_temporaries(path);
     RunContents contents;
     contents.metadata = metadata;
@@ -684,7 +692,7 @@ void RunFile::add_champion(const ChampionRecord& record) {
     }
     const std::string where = champion_where(record.deme, record.tournament);
     check_individual("write", path_, where, record.individual,
-                     layout_of_mode("write", path_, contents_.metadata.mode));
+                     layout_of_mode("write", path_, contents_.metadata));
     auto& champions = contents_.champions[static_cast<std::size_t>(record.deme)];
     if (!champions.empty() && record.tournament < champions.back().tournament) {
         throw IoError("cannot write " + path_.string() + ": " + where + " comes after tournament " +
@@ -771,7 +779,7 @@ void RunFile::mark_produced_best(int destination, std::span<const std::uint64_t>
 }
 
 void RunFile::flush() {
-    const lgp::RegisterLayout& layout = layout_of_mode("write", path_, contents_.metadata.mode);
+    const lgp::RegisterLayout& layout = layout_of_mode("write", path_, contents_.metadata);
     // Errors name the run file, not the temporary one.
     replace_file(path_, [&](const fs::path& temporary) {
         const hdf5::File file = hdf5::File::create_in_memory(path_.string());
@@ -809,7 +817,7 @@ RunContents read_run_file(const fs::path& path) {
     c.schema_version = static_cast<int>(schema);
     c.metadata = read_metadata(root);
     c.status = parse_status(path, root.read_string_attribute("status"));
-    const lgp::RegisterLayout& layout = layout_of_mode("read", path, c.metadata.mode);
+    const lgp::RegisterLayout& layout = layout_of_mode("read", path, c.metadata);
 
     const std::int64_t demes = root.read_attribute<std::int64_t>("demes");
     if (demes < 1 || demes > max_demes) {

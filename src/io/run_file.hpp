@@ -36,6 +36,9 @@ struct RunMetadata {
     std::string command_line;
     std::string config_toml;  // the resolved configuration (format_config)
     std::string mode = "ode"; // "ode" or "evodyn"
+    // The programs' register layout: the mode's ("ode", "evodyn"), or an ode layout with
+    // sensor extensions ("ode+tilt+clock", lgp::ode_layout_with). Empty: the mode's.
+    std::string layout;
     std::uint64_t seed = 0;
     int ranks = 1;
     std::vector<std::string> hosts; // one per rank
@@ -45,6 +48,11 @@ struct RunMetadata {
 
     friend bool operator==(const RunMetadata&, const RunMetadata&) = default;
 };
+
+// The run's register layout: RunMetadata::layout, or the mode's when it is empty.
+inline const std::string& layout_name(const RunMetadata& m) {
+    return m.layout.empty() ? m.mode : m.layout;
+}
 
 struct ChampionRecord {
     int deme = 0;

@@ -79,8 +79,54 @@ const RegisterLayout& evodyn_layout() {
     return layout;
 }
 
+namespace {
+
+std::string extensions_name(OdeExtensions e) {
+    return std::string("ode") + (e.touch ? "+touch" : "") + (e.tilt ? "+tilt" : "") +
+           (e.clock ? "+clock" : "");
+}
+
+RegisterLayout extended(OdeExtensions e) {
+    RegisterLayout l = ode_layout();
+    l.name = extensions_name(e);
+    l.count += (e.touch ? touch_registers : 0) + (e.tilt ? tilt_registers : 0) +
+               (e.clock ? clock_registers : 0);
+    l.sensors.last = l.count;
+    return l;
+}
+
+// Every combination, index = touch + 2·tilt + 4·clock; built once.
+const std::array<RegisterLayout, 8>& ode_layouts() {
+    static const std::array<RegisterLayout, 8> layouts = [] {
+        std::array<RegisterLayout, 8> all;
+        for (int k = 0; k < 8; ++k) {
+            all[static_cast<std::size_t>(k)] = extended({(k & 1) != 0, (k & 2) != 0, (k & 4) != 0});
+        }
+        return all;
+    }();
+    return layouts;
+}
+
+} // namespace
+
+const RegisterLayout& ode_layout_with(OdeExtensions e) {
+    if (!e.touch && !e.tilt && !e.clock) {
+        return ode_layout();
+    }
+    return ode_layouts()[static_cast<std::size_t>((e.touch ? 1 : 0) + (e.tilt ? 2 : 0) +
+                                                  (e.clock ? 4 : 0))];
+}
+
 std::vector<std::string> layout_names() {
-    return {"ode", "evodyn"};
+    std::vector<std::string> names = {"ode", "evodyn"};
+    for (std::size_t k = 1; k < ode_layouts().size(); ++k) {
+        names.push_back(ode_layouts()[k].name);
+    }
+    return names;
+}
+
+std::string layout_choices() {
+    return "ode, evodyn, or ode with +touch, +tilt, +clock (in that order)";
 }
 
 const RegisterLayout& layout_by_name(std::string_view name) {
@@ -90,7 +136,13 @@ const RegisterLayout& layout_by_name(std::string_view name) {
     if (name == "evodyn") {
         return evodyn_layout();
     }
-    throw LayoutError("unknown layout '" + std::string(name) + "' (layouts: ode, evodyn)");
+    for (const RegisterLayout& layout : ode_layouts()) {
+        if (layout.name == name) {
+            return layout;
+        }
+    }
+    throw LayoutError("unknown layout '" + std::string(name) + "' (layouts: " + layout_choices() +
+                      ")");
 }
 
 void validate_layout(const RegisterLayout& layout) {

@@ -55,9 +55,28 @@ const RegisterLayout& ode_layout();
 // zeroed, r60–r62 = 0.1, 0.01, 0.001, r63–r70 touch sensors; outputs r15–r56.
 const RegisterLayout& evodyn_layout();
 
-// The built-in layouts by name ("ode", "evodyn"); throws LayoutError naming the choices.
+// ODE mode with the §5 extensions as sensor registers after r67, each group present
+// only when asked for, in this order: touch (8: per foot heel-outer, heel-inner,
+// toe-outer, toe-inner; left then right), tilt (4: torso forward and sideways, head
+// forward and sideways), clock (2: sin φ, cos φ of a phase clock). r1–r67 are the
+// ode layout's, so a program that reads none of the new registers behaves as it does
+// under ode. Named "ode+touch", "ode+tilt+clock", …; no extension is ode_layout().
+struct OdeExtensions {
+    bool touch = false;
+    bool tilt = false;
+    bool clock = false;
+};
+inline constexpr int touch_registers = 8;
+inline constexpr int tilt_registers = 4;
+inline constexpr int clock_registers = 2;
+const RegisterLayout& ode_layout_with(OdeExtensions extensions);
+
+// The built-in layouts by name ("ode", "evodyn", and the ode layouts with extensions,
+// "ode+touch" … "ode+touch+tilt+clock"); throws LayoutError naming the choices.
 const RegisterLayout& layout_by_name(std::string_view name);
 std::vector<std::string> layout_names();
+// The choices for messages: "ode, evodyn, or ode with +touch, +tilt, +clock (in that order)".
+std::string layout_choices();
 
 // Checks a (possibly user-made) layout for consistency; throws LayoutError.
 // Ranges inside 1..count (count ≤ 255), role ranges disjoint, one value per

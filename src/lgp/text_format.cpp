@@ -38,14 +38,6 @@ struct CloseFile {
     void operator()(std::FILE* file) const { std::fclose(file); }
 };
 
-std::string layout_choices() {
-    std::string text;
-    for (const std::string& name : layout_names()) {
-        text += (text.empty() ? "" : ", ") + name;
-    }
-    return text;
-}
-
 [[noreturn]] void fail(std::string_view source, int line, const std::string& what) {
     throw ProgramError(std::string(source) + ":" + std::to_string(line) + ": " + what);
 }

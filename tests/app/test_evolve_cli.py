@@ -248,6 +248,54 @@ def run_hash(path):
     return h.hexdigest()
 
 
+class SensorExtensionsEvolveTest(RunsInAFolder):
+    """ODE mode with the §5 sensors and a phase clock (lgp::ode_layout_with): programs read
+    registers past r67, and the run file says which layout they are for."""
+
+    EXTENDED = ["--set", "sensors.tilt=true", "--set", "sensors.touch=true",
+                "--set", "sensors.clock_period_s=0.8"]
+
+    def test_a_run_with_extended_sensors_records_its_layout_and_replays_exactly(self):
+        out = self.path("run.h5")
+        self.evolve(out, *self.EXTENDED)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["mode"], "ode")
+            self.assertEqual(f.attrs["layout"], "ode+touch+tilt+clock")
+            programs = f["demes/0/champions"][:]
+        r = strider("replay", "--from", out, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(json.loads(r.stdout)["reproduced"])
+        r = strider("export", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("# layout: ode+touch+tilt+clock", r.stdout)
+        # The exported program replays under the same sensors, and is refused without them.
+        program = self.path("champion.txt")
+        with open(program, "w") as f:
+            f.write(r.stdout)
+        r = strider("replay", "--program", program, *self.SETTINGS, *self.EXTENDED, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = strider("replay", "--program", program, "--json")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("layout ode+touch+tilt+clock", r.stderr)
+        self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
+        self.assertGreater(len(programs), 0)
+
+    def test_a_paper_run_has_no_layout_attribute(self):
+        out = self.path("run.h5")
+        self.evolve(out)
+        with h5py.File(out, "r") as f:
+            self.assertNotIn("layout", f.attrs)
+
+    def test_evodyn_mode_refuses_tilt_and_the_clock_in_one_line(self):
+        for key in ("sensors.tilt=true", "sensors.clock_period_s=1"):
+            r = strider("evolve", "--out", self.path("x.h5"), "--config",
+                        os.path.join(CONFIGS, "quick-evodyn.toml"), "--set", key)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
+            self.assertIn("the evodyn layout has no registers for it", r.stderr)
+            self.assertFalse(os.path.exists(self.path("x.h5")))
+
+
 class EvoDynEvolveTest(RunsInAFolder):
     """EvoDyn mode end to end on one rank: generational invariants, a seed's hash,
     a stop and resume that lands on the same run, and the champion replayed exactly."""

@@ -3,6 +3,7 @@ add_executable(control_test
   evodyn_test.cpp
   motor_signal_test.cpp
   readings_test.cpp
+  sensor_extensions_test.cpp
 )
 target_link_libraries(control_test PRIVATE strider_control GTest::gtest_main)
 target_include_directories(control_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

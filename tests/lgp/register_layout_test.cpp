@@ -59,8 +59,35 @@ TEST(RegisterLayout, FindsBuiltInLayoutsByNameAndListsThemWhenUnknown) {
         layout_by_name("odee");
         FAIL() << "no error";
     } catch (const LayoutError& e) {
-        EXPECT_STREQ(e.what(), "unknown layout 'odee' (layouts: ode, evodyn)");
+        EXPECT_STREQ(e.what(), "unknown layout 'odee' (layouts: ode, evodyn, or ode with +touch, "
+                               "+tilt, +clock (in that order))");
     }
+}
+
+TEST(RegisterLayout, OdeExtensionsAddSensorRegistersAfterR67) {
+    const RegisterLayout& ode = ode_layout();
+    EXPECT_EQ(&ode_layout_with({}), &ode);
+    const RegisterLayout& all = ode_layout_with({true, true, true});
+    EXPECT_EQ(all.name, "ode+touch+tilt+clock");
+    EXPECT_EQ(all.count, 67 + 8 + 4 + 2);
+    EXPECT_EQ(all.sensors, (RegisterRange{56, 81}));
+    // r1–r67 are the paper's: a program that reads no new register runs as under ode.
+    EXPECT_EQ(all.io, ode.io);
+    EXPECT_EQ(all.calculation, ode.calculation);
+    EXPECT_EQ(all.constants, ode.constants);
+    EXPECT_EQ(all.constant_values, ode.constant_values);
+    EXPECT_EQ(all.outputs, ode.outputs);
+    EXPECT_EQ(all.calculation_load, ode.calculation_load);
+    EXPECT_EQ(layout_by_name("ode+clock").count, 69);
+    EXPECT_EQ(layout_by_name("ode+tilt").sensors, (RegisterRange{56, 71}));
+    EXPECT_EQ(&layout_by_name("ode+touch+clock"), &ode_layout_with({true, false, true}));
+    const std::vector<std::string> names = layout_names();
+    EXPECT_EQ(names.size(), 9u); // ode, evodyn and the seven extended ode layouts
+    for (const std::string& name : names) {
+        EXPECT_EQ(layout_by_name(name).name, name);
+        EXPECT_NO_THROW(validate_layout(layout_by_name(name))) << name;
+    }
+    EXPECT_THROW(layout_by_name("ode+tilt+touch"), LayoutError); // one order only
 }
 
 TEST(RegisterLayout, OdeLoadCopiesJointAnglesIntoCalculationRegisters) {

@@ -154,9 +154,13 @@ ConfigValue draw_value(const ConfigKey& key, const std::string& mode, Rng& rng) 
     if (key.name == "model.name") {
         return ConfigValue{std::string(mode == "evodyn" ? "biped14" : "humanoid26")};
     }
-    // The ode layout has no touch or tilt registers, the evodyn layout no tilt registers.
-    if (key.name == "sensors.tilt" || (key.name == "sensors.touch" && mode == "ode")) {
+    // The evodyn layout has no tilt or clock registers; the ode layout has all three
+    // extensions (lgp::ode_layout_with).
+    if (mode == "evodyn" && key.name == "sensors.tilt") {
         return ConfigValue{false};
+    }
+    if (mode == "evodyn" && key.name == "sensors.clock_period_s") {
+        return ConfigValue{};
     }
     if (key.optional && rng.bernoulli(0.5)) {
         return ConfigValue{};
@@ -201,7 +205,8 @@ Drawn draw_config(const std::string& mode, Rng& rng) {
             // range would end nearly every episode in its first step (a fall height
             // of several metres), and the dynamics would go untested.
             const bool forced = key.name == "run.mode" || key.name == "model.name" ||
-                                key.name.starts_with("sensors.t");
+                                key.name.starts_with("sensors.t") ||
+                                key.name == "sensors.clock_period_s";
             if (!forced && rng.bernoulli(0.5)) {
                 continue;
             }

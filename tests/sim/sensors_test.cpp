@@ -124,5 +124,65 @@ TEST(Sensors, TiltFollowsTheTorsosLean) {
     EXPECT_NEAR(sensors.filtered()[acceleration_channels + 1], 0.0, 1e-12);
 }
 
+// The clock's phase after `steps` steps with no heel strike: 2π·steps·dt / period.
+TEST(Sensors, ClockTurnsOncePerPeriodWhileTheFeetStayDown) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    SensorSettings settings;
+    settings.clock_period_s = 0.9; // 100 steps of 0.009 s
+    Sensors sensors(robot, settings, config.dt);
+    ASSERT_EQ(sensors.channels(), acceleration_channels + clock_channels);
+    EXPECT_EQ(sensors.filtered()[acceleration_channels], 0.0); // sin 0, before any step
+    EXPECT_EQ(sensors.filtered()[acceleration_channels + 1], 1.0);
+    for (std::size_t d = 0; d < robot.dof_count(); ++d) {
+        robot.set_motor(d, 0.0, 10.0);
+    }
+    for (int step = 1; step <= 125; ++step) {
+        robot.step(world);
+        sensors.step(robot, world);
+        if (step == 25 || step == 125) { // a quarter turn, then one and a quarter
+            EXPECT_NEAR(sensors.filtered()[acceleration_channels], 1.0, 1e-9) << step;
+            EXPECT_NEAR(sensors.filtered()[acceleration_channels + 1], 0.0, 1e-9) << step;
+        }
+        if (step == 50) {
+            EXPECT_NEAR(sensors.filtered()[acceleration_channels], 0.0, 1e-9);
+            EXPECT_NEAR(sensors.filtered()[acceleration_channels + 1], -1.0, 1e-9);
+        }
+    }
+}
+
+TEST(Sensors, ClockIsResetToZeroWhenTheLeftFootComesDown) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    // Drop the robot from 3 cm: both feet leave the ground, then land together.
+    for (const Body& body : robot.bodies) {
+        const dReal* p = dBodyGetPosition(body.id);
+        dBodySetPosition(body.id, p[0], p[1], p[2] + 0.03);
+    }
+    SensorSettings settings;
+    settings.clock_period_s = 10.0;
+    Sensors sensors(robot, settings, config.dt);
+    for (std::size_t d = 0; d < robot.dof_count(); ++d) {
+        robot.set_motor(d, 0.0, 10.0);
+    }
+    int steps = 0;
+    double before = 0.0; // the phase's sine in the step before the touchdown
+    bool landed = false;
+    while (steps < 100 && !landed) {
+        before = sensors.filtered()[acceleration_channels];
+        robot.step(world);
+        sensors.step(robot, world);
+        ++steps;
+        landed = !world.ground_contacts().empty();
+    }
+    ASSERT_TRUE(landed);
+    ASSERT_GT(steps, 2); // it fell for a while
+    EXPECT_NEAR(before, std::sin(2.0 * M_PI * (steps - 1) * config.dt / 10.0), 1e-12);
+    EXPECT_EQ(sensors.filtered()[acceleration_channels], 0.0); // reset: sin 0, cos 1
+    EXPECT_EQ(sensors.filtered()[acceleration_channels + 1], 1.0);
+}
+
 } // namespace
 } // namespace strider::sim
