@@ -24,10 +24,6 @@ const lgp::RegisterLayout& mode_layout(const io::Config& config) {
     return evodyn_mode(config) ? lgp::evodyn_layout() : control::ode_layout_for(config.episode);
 }
 
-lgp::Program load_ode_program(const std::string& file) {
-    return load_mode_program(file, "ode");
-}
-
 lgp::Program load_mode_program(const std::string& file, const std::string& layout) {
     const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, layout);
     if (loaded.layout->name != layout) {

@@ -26,8 +26,6 @@ inline bool evodyn_mode(const io::Config& config) {
 // the sensor registers the configuration asks for (control::ode_layout_for).
 const lgp::RegisterLayout& mode_layout(const io::Config& config);
 
-// A program for the ode layout: the file's header must say ode, or be absent (then ode).
-lgp::Program load_ode_program(const std::string& file);
 // A program for the layout named `layout` (mode_layout(config).name): the file's header
 // must name it, or be absent.
 lgp::Program load_mode_program(const std::string& file, const std::string& layout);

@@ -77,7 +77,7 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
                        const EpisodeOptions& options) {
     sim::validate(config.world);
     sim::World world(config.world);
-    sim::Robot robot = detail::build_robot(world, config, "ODE mode", "humanoid26");
+    sim::Robot robot = detail::build_robot(world, config, "ODE mode", sim::Model::humanoid26);
     OdeController controller(program, ode_layout_for(config), config.control, robot.dof_count());
 
     const TerminationConfig& limits = config.termination;
@@ -127,7 +127,7 @@ std::uint64_t drive_open_loop(const std::vector<std::int8_t>& signals, std::int6
                               const EpisodeConfig& config) {
     const std::size_t dofs = sim::humanoid26_dofs;
     return detail::drive_recorded(
-        config, "ODE mode", "humanoid26", signals.size() / dofs, steps,
+        config, "ODE mode", sim::Model::humanoid26, signals.size() / dofs, steps,
         [&](sim::Robot& robot, std::size_t update) {
             drive_motors(robot, std::span<const std::int8_t>(signals.data() + update * dofs, dofs),
                          config.control);

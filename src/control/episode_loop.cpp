@@ -108,14 +108,14 @@ sim::Vec3 position(dBodyID body) {
 }
 
 sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std::string& mode,
-                       const std::string& model) {
-    const std::string name(sim::model_name(config.model));
-    if (name != model) {
-        throw sim::SettingError("model.name = \"" + name + "\": " + mode + " has the model " +
-                                model);
+                       sim::Model model) {
+    if (config.model != model) {
+        throw sim::SettingError("model.name = \"" + std::string(sim::model_name(config.model)) +
+                                "\": " + mode + " has the model " +
+                                std::string(sim::model_name(model)));
     }
-    return config.model == sim::Model::biped14 ? sim::build_biped14(world, config.humanoid)
-                                               : sim::build_humanoid26(world, config.humanoid);
+    return model == sim::Model::biped14 ? sim::build_biped14(world, config.humanoid)
+                                        : sim::build_humanoid26(world, config.humanoid);
 }
 
 LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings& settings)

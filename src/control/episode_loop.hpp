@@ -9,6 +9,7 @@
 #include "sim/energy.hpp"
 #include "sim/fitness.hpp"
 #include "sim/foot_lifts.hpp"
+#include "sim/model.hpp"
 #include "sim/robot.hpp"
 #include "sim/sensors.hpp"
 #include "sim/termination.hpp"
@@ -25,7 +26,7 @@ sim::Vec3 position(dBodyID body);
 // The robot a mode drives, in its start pose: `config.model` must be `model`, else
 // sim::SettingError "model.name = "biped14": ODE mode has the model humanoid26".
 sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std::string& mode,
-                       const std::string& model);
+                       sim::Model model);
 
 // What one mode's loop is made of.
 struct LoopSettings {
@@ -119,9 +120,8 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
 // step of each of the first `updates` control updates (every K steps), nothing else;
 // `steps` steps, then the final state's hash.
 template <class Apply>
-std::uint64_t drive_recorded(const EpisodeConfig& config, const std::string& mode,
-                             const std::string& model, std::size_t updates, std::int64_t steps,
-                             Apply&& apply) {
+std::uint64_t drive_recorded(const EpisodeConfig& config, const std::string& mode, sim::Model model,
+                             std::size_t updates, std::int64_t steps, Apply&& apply) {
     sim::World world(config.world);
     sim::Robot robot = build_robot(world, config, mode, model);
     const int interval = control_interval_steps(config);

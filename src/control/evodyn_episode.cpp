@@ -46,7 +46,7 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     check_evodyn_reals(reals);
     check(config);
     sim::World world(config.world);
-    sim::Robot robot = detail::build_robot(world, config, "EvoDyn mode", "biped14");
+    sim::Robot robot = detail::build_robot(world, config, "EvoDyn mode", sim::Model::biped14);
     const int interval = control_interval_steps(config);
     EvoDynController controller(program, reals, interval * config.world.dt,
                                 config.evodyn.max_torque);
@@ -82,8 +82,8 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
 std::uint64_t drive_open_loop_torques(const std::vector<double>& torques, std::int64_t steps,
                                       const EpisodeConfig& config) {
     constexpr std::size_t dofs = sim::biped14_dofs;
-    return detail::drive_recorded(config, "EvoDyn mode", "biped14", torques.size() / dofs, steps,
-                                  [&](sim::Robot& robot, std::size_t update) {
+    return detail::drive_recorded(config, "EvoDyn mode", sim::Model::biped14, torques.size() / dofs,
+                                  steps, [&](sim::Robot& robot, std::size_t update) {
                                       for (std::size_t d = 0; d < dofs; ++d) {
                                           robot.set_torque(d, torques[update * dofs + d],
                                                            config.evodyn.max_torque);
