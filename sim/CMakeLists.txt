@@ -3,12 +3,14 @@ add_library(strider_sim
   biped14.cpp
   energy.cpp
   evodyn_termination.cpp
+  fitness.cpp
   human_body.cpp
   humanoid26.cpp
   model_builder.cpp
   robot.cpp
   sensors.cpp
   state_hash.cpp
+  torso_support.cpp
   world.cpp
   world_config.cpp
 )

@@ -1,42 +1,72 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// The paper's fitness measures: Eq. 5 (distance of the feet along the initial
-// heading, summed over steps) and Eq. 8 (the same with a sideways penalty).
+// Fitness, summed one step at a time: the paper's Eq. 5 (distance of the feet along
+// the initial heading, summed over steps) and Eq. 8 (the same with a sideways penalty),
+// and beside them a gated speed fitness that pays forward progress only while the
+// robot is upright.
 
-#include "sim/trajectory.hpp"
+#include "sim/robot.hpp"
 
-#include <cmath>
+#include <ode/ode.h>
+
+#include <array>
 
 namespace strider::sim {
 
 enum class FitnessFunction {
     eq5, // F = Σ_t (x_R + x_L)
     eq8, // F = Σ_t (x_R + x_L − |y_R − y_R⁰| − |y_L − y_L⁰|)
+    // F = Σ_t clamp(Δx_CoM, −v·dt, v·dt) over the steps in which the robot is upright
+    // (see GatedSpeed): metres gained upright, each step's gain capped at the target
+    // speed, less w times the feet's sliding on the ground
+    gated_speed,
 };
 
-// Accumulates F one step at a time from the feet's positions (world frame; the
-// robot starts facing +x, so x is the initial heading).
+// The gated speed fitness's settings (fitness.* keys). Upright: the torso's up axis
+// within max_tilt_rad of the vertical and the head (a model without one: the torso)
+// at least min_head_share of its start height.
+struct GatedSpeed {
+    double target_speed_mps = 0.3; // v: a step's gain counts up to v·dt, m/s
+    double max_tilt_rad = 0.35;    // about 20°
+    double min_head_share = 0.85;
+    // w: each step, w times the horizontal distance each foot on the ground moved is
+    // taken off, upright or not (shuffling and sliding feet, which a harness makes easy)
+    double slide_penalty = 0.0;
+};
+
+// Accumulates F from the robot's state after each step (world frame; the robot starts
+// facing +x, so x is the initial heading).
 class FitnessMeter {
 public:
-    FitnessMeter(FitnessFunction function, const Vec3& left_start, const Vec3& right_start)
-        : function_(function), left_y0_(left_start[1]), right_y0_(right_start[1]) {}
+    // Reads the start state: the feet's y⁰ (Eq. 8), the head's height and the centre of
+    // mass (the gated speed).
+    FitnessMeter(FitnessFunction function, const GatedSpeed& gate, const Robot& robot, double dt);
 
-    void step(const Vec3& left, const Vec3& right) {
-        double contribution = right[0] + left[0];
-        if (function_ == FitnessFunction::eq8) {
-            contribution -= std::fabs(right[1] - right_y0_) + std::fabs(left[1] - left_y0_);
-        }
-        value_ += contribution;
-    }
+    // `on_ground`: whether the left and the right foot touch the ground in this step
+    // (read only when needs_contacts()).
+    void step(const Robot& robot, const std::array<bool, 2>& on_ground);
+    bool needs_contacts() const { return slide_penalty_ > 0.0; }
 
     // F(i): the sum over the steps so far (Eq. 2 reads it at every step).
     double value() const { return value_; }
 
 private:
+    bool upright() const;
+
     FitnessFunction function_;
+    dBodyID left_;
+    dBodyID right_;
+    dBodyID torso_;
+    dBodyID head_; // the torso when the model has no head
     double left_y0_;
     double right_y0_;
+    double max_gain_;      // v·dt, m
+    double min_up_z_;      // cos(max_tilt_rad): the torso's up axis's least z component
+    double min_head_z_;    // m
+    double last_com_x_;    // m
+    double slide_penalty_; // 0 unless the gated speed's w is
+    std::array<std::array<double, 2>, 2> last_feet_xy_{}; // left, right; m
     double value_ = 0.0;
 };
 

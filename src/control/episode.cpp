@@ -87,6 +87,8 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
     settings.energy_of_holding_motors = limits.energy_of_holding_motors;
     settings.signed_energy = limits.energy_measure == EnergyMeasure::net;
     settings.fitness = config.fitness;
+    settings.gate = config.gated_speed;
+    settings.support = config.torso_support;
     settings.interval = control_interval_steps(config);
     settings.max_steps = steps_for(options.seconds.value_or(limits.duration_s), config);
     settings.speed_cap = limits.speed_cap;

@@ -10,6 +10,7 @@
 #include "sim/fitness.hpp"
 #include "sim/humanoid26.hpp"
 #include "sim/model.hpp"
+#include "sim/torso_support.hpp"
 #include "sim/world_config.hpp"
 
 #include <optional>
@@ -109,8 +110,15 @@ struct EpisodeConfig {
     SensorConfig sensors;
     ControlConfig control;
     TerminationConfig termination;
-    sim::FitnessFunction fitness = sim::FitnessFunction::eq5; // fitness.function: "eq5"|"eq8"
-    EvoDynConfig evodyn;                                      // evodyn.*
+    // fitness.function: "eq5" | "eq8" | "gated_speed"
+    sim::FitnessFunction fitness = sim::FitnessFunction::eq5;
+    // fitness.target_speed_mps, fitness.max_tilt_rad, fitness.min_head_share,
+    // fitness.slide_penalty
+    sim::GatedSpeed gated_speed;
+    // shaping.torso_stiffness, shaping.torso_damping, shaping.weight_share: a hand holding
+    // the torso upright and a body-weight support (not in the paper; none by default)
+    sim::TorsoSupport torso_support;
+    EvoDynConfig evodyn; // evodyn.*
 };
 
 } // namespace strider::control

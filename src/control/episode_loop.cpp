@@ -37,6 +37,21 @@ int foot_side(const sim::Robot& robot, std::size_t b, dBodyID left, dBodyID righ
     return -1;
 }
 
+// Whether the left and the right foot (or a toe of it) touch the ground in this step.
+std::array<bool, 2> feet_on_ground(const LoopState& s) {
+    std::array<bool, 2> down{};
+    for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
+        const std::size_t b = s.robot.body_of(contact.geom);
+        if (b < s.robot.bodies.size() && s.robot.bodies[b].touches_ground_allowed) {
+            const int side = foot_side(s.robot, b, s.left, s.right);
+            if (side >= 0) {
+                down[static_cast<std::size_t>(side)] = true;
+            }
+        }
+    }
+    return down;
+}
+
 sim::TrajectorySample sample(const LoopState& s) {
     const sim::Robot& robot = s.robot;
     sim::TrajectorySample out;
@@ -63,14 +78,9 @@ sim::TrajectorySample sample(const LoopState& s) {
         const dReal* q = dBodyGetQuaternion(body.id);
         out.body_orientations.push_back({q[0], q[1], q[2], q[3]});
     }
-    for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
-        const std::size_t b = robot.body_of(contact.geom);
-        if (b < robot.bodies.size() && robot.bodies[b].touches_ground_allowed) {
-            const int side = foot_side(robot, b, s.left, s.right);
-            if (side >= 0) {
-                out.foot_contact[static_cast<std::size_t>(side)] = 1;
-            }
-        }
+    const std::array<bool, 2> down = feet_on_ground(s);
+    for (std::size_t side = 0; side < down.size(); ++side) {
+        out.foot_contact[side] = down[side] ? 1 : 0;
     }
     return out;
 }
@@ -123,7 +133,7 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
       left(robot_.body(sim::Role::left_foot).id), right(robot_.body(sim::Role::right_foot).id),
       sensors(robot_, settings.sensors, world_.config().dt),
       energy(robot_, settings.energy_of_holding_motors, settings.torques, settings.signed_energy),
-      fitness(settings.fitness, position(left), position(right)),
+      fitness(settings.fitness, settings.gate, robot_, world_.config().dt),
       feet(position(left)[2], position(right)[2]), com_start(robot_.centre_of_mass()) {}
 
 bool blown_up(const sim::Robot& robot, double speed_cap) {
@@ -177,7 +187,7 @@ void start_recording(const EpisodeOptions& options, const LoopState& s) {
 void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     s.sensors.step(s.robot, s.world);
     s.energy.step(s.robot);
-    s.fitness.step(position(s.left), position(s.right));
+    s.fitness.step(s.robot, s.fitness.needs_contacts() ? feet_on_ground(s) : std::array<bool, 2>{});
     if (options.foot_lifts != nullptr) {
         s.feet.step(position(s.left)[2], position(s.right)[2]);
     }

@@ -13,6 +13,7 @@
 #include "sim/robot.hpp"
 #include "sim/sensors.hpp"
 #include "sim/termination.hpp"
+#include "sim/torso_support.hpp"
 #include "sim/world.hpp"
 
 #include <cstdint>
@@ -35,6 +36,8 @@ struct LoopSettings {
     bool signed_energy = false; // Eq. 4 as printed, Σ |M|·(φ_b − φ_a)
     sim::TorqueSource torques = sim::TorqueSource::motor_feedback;
     sim::FitnessFunction fitness = sim::FitnessFunction::eq5;
+    sim::GatedSpeed gate;       // the gated speed fitness's
+    sim::TorsoSupport support;  // shaping: none unless active()
     int interval = 1;           // K, steps between control updates
     std::int64_t max_steps = 1; // T / dt, or the replay's --seconds
     double speed_cap = 50.0;    // m/s and rad/s; faster is a blow-up
@@ -42,8 +45,8 @@ struct LoopSettings {
 
 // The episode's world, robot and meters, as the loop and the mode's checks see them.
 struct LoopState {
-    // Reads the start state: sensors' velocities, energy's angles, the feet for Eq. 8's
-    // y⁰, the centre of mass for the distance.
+    // Reads the start state: sensors' velocities, energy's angles, the fitness's start
+    // (sim::FitnessMeter), the centre of mass for the distance.
     LoopState(sim::World& world, sim::Robot& robot, const LoopSettings& settings);
 
     sim::World& world;
@@ -92,6 +95,9 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
                 result.blew_up = true;
                 break;
             }
+        }
+        if (settings.support.active()) {
+            sim::apply_torso_support(s.robot, settings.support, s.world.config().gravity);
         }
         if (options.before_step) {
             options.before_step(step, s.robot);

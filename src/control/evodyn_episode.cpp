@@ -57,6 +57,8 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     settings.torques = sim::TorqueSource::applied;
     settings.signed_energy = config.termination.energy_measure == EnergyMeasure::net;
     settings.fitness = config.fitness;
+    settings.gate = config.gated_speed;
+    settings.support = config.torso_support;
     settings.interval = interval;
     settings.max_steps = steps_for(options.seconds.value_or(config.termination.duration_s), config);
     settings.speed_cap = config.termination.speed_cap;

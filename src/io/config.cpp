@@ -386,6 +386,15 @@ void resolve(Config& config) {
             " with run.mode = \"evodyn\": the evodyn layout has no registers for it "
             "(r63–r70 hold the 8 touch sensors of §3.2.2); ODE mode has them");
     }
+    // Eq. 2's F_c and i_c are in the units of Eq. 5's sums (metres × steps); the gated
+    // speed fitness is metres, and a stander earns nothing by it, so Eq. 2 would stop
+    // every episode at step i_c.
+    if (!evodyn && config.episode.fitness == sim::FitnessFunction::gated_speed &&
+        config.episode.termination.early_stop) {
+        throw ConfigError("config: fitness.function = \"gated_speed\" with "
+                          "termination.early_stop = true: Eq. 2 is written for Eq. 5's sums; "
+                          "set termination.early_stop = false");
+    }
     const MigrationConfig& migration = config.migration;
     if (migration.migrants > config.evolution.population_size) {
         throw ConfigError("config: migration.migrants = " + std::to_string(migration.migrants) +

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <system_error>
 #include <type_traits>
@@ -386,9 +387,43 @@ std::vector<ConfigKey> make_keys() {
 
     // [fitness]
     keys.push_back(choice<FitnessFunction>(
-        "fitness.function", {{"eq5", FitnessFunction::eq5}, {"eq8", FitnessFunction::eq8}},
-        "fitness: \"eq5\" (Σ x_R + x_L) or \"eq8\" (Eq. 5 less the feet's sideways drift)",
+        "fitness.function",
+        {{"eq5", FitnessFunction::eq5},
+         {"eq8", FitnessFunction::eq8},
+         {"gated_speed", FitnessFunction::gated_speed}},
+        "fitness: \"eq5\" (Σ x_R + x_L), \"eq8\" (Eq. 5 less the feet's sideways drift) or "
+        "\"gated_speed\" (metres the centre of mass gains while upright, capped per step)",
         [](auto& c) -> auto& { return c.episode.fitness; }));
+    keys.push_back(number(
+        "fitness.target_speed_mps", left_open(0.0, 100.0),
+        "gated_speed: v, m/s; a step's gain of the centre of mass counts up to v·dt",
+        [](auto& c) -> auto& { return c.episode.gated_speed.target_speed_mps; }));
+    keys.push_back(number(
+        "fitness.max_tilt_rad", left_open(0.0, std::numbers::pi / 2.0),
+        "gated_speed: upright while the torso is tilted at most this from the vertical, rad",
+        [](auto& c) -> auto& { return c.episode.gated_speed.max_tilt_rad; }));
+    keys.push_back(number(
+        "fitness.min_head_share", closed(0.0, 1.0),
+        "gated_speed: upright while the head is at least this share of its start height",
+        [](auto& c) -> auto& { return c.episode.gated_speed.min_head_share; }));
+    keys.push_back(number(
+        "fitness.slide_penalty", closed(0.0, 100.0),
+        "gated_speed: w, each step less w times how far each foot on the ground slid, per m",
+        [](auto& c) -> auto& { return c.episode.gated_speed.slide_penalty; }));
+
+    // [shaping]: help that is not in the paper.
+    keys.push_back(number(
+        "shaping.torso_stiffness", closed(0.0, 1e5),
+        "a spring turning the torso back to upright, N·m per rad of tilt (0: none)",
+        [](auto& c) -> auto& { return c.episode.torso_support.stiffness; }));
+    keys.push_back(number(
+        "shaping.torso_damping", closed(0.0, 1e4),
+        "a damper on the torso's tilting, N·m per rad/s (0: none)",
+        [](auto& c) -> auto& { return c.episode.torso_support.damping; }));
+    keys.push_back(number(
+        "shaping.weight_share", closed(0.0, 1.0),
+        "body-weight support: an upward force on the torso, this share of the robot's weight",
+        [](auto& c) -> auto& { return c.episode.torso_support.weight_share; }));
 
     // [run]: how a run is driven.
     keys.push_back(integer(

@@ -9,9 +9,13 @@
 #include "lgp/register_layout.hpp"
 #include "lgp/variation.hpp"
 #include "sim/errors.hpp"
+#include "sim/humanoid26.hpp"
+#include "sim/trajectory.hpp"
+#include "sim/world.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <vector>
@@ -142,6 +146,67 @@ TEST(Episode, SidewaysPenaltyOfEquation8NeverRaisesFitness) {
         EXPECT_EQ(a.state_hash, b.state_hash); // fitness does not act on the robot
         EXPECT_LE(b.fitness, a.fitness);
     }
+}
+
+TEST(Episode, GatedSpeedIsTheUprightCappedGainOfTheRecordedCentreOfMass) {
+    EpisodeConfig config;
+    config.fitness = sim::FitnessFunction::gated_speed;
+    config.termination.early_stop = false;
+    const sim::GatedSpeed& gate = config.gated_speed;
+    // The start state, from the same model in a fresh world.
+    sim::World world(config.world);
+    const sim::Robot start = sim::build_humanoid26(world, config.humanoid);
+    const auto index_of = [&](sim::Role role) {
+        return static_cast<std::size_t>(
+            std::find_if(start.bodies.begin(), start.bodies.end(),
+                         [&](const sim::Body& b) { return b.role == role; }) -
+            start.bodies.begin());
+    };
+    const std::size_t torso = index_of(sim::Role::torso);
+    const std::size_t head = index_of(sim::Role::head);
+    const double head_z0 = dBodyGetPosition(start.bodies[head].id)[2];
+    int closed_steps = 0;
+    for (std::uint64_t seed : {1, 2, 3, 4}) {
+        sim::Trajectory trajectory;
+        EpisodeOptions options;
+        options.record = &trajectory;
+        const EpisodeResult r = evaluate(random_program(seed), config, options);
+        ASSERT_EQ(trajectory.samples.size(), static_cast<std::size_t>(r.steps));
+        double expected = 0.0;
+        double last_x = start.centre_of_mass()[0];
+        for (const sim::TrajectorySample& sample : trajectory.samples) {
+            // The torso's up axis's z component, from its quaternion as ODE computes it.
+            const std::array<double, 4>& q = sample.body_orientations[torso];
+            const double up_z = 1.0 - 2.0 * q[1] * q[1] - 2.0 * q[2] * q[2];
+            const bool upright = up_z >= std::cos(gate.max_tilt_rad) &&
+                                 sample.body_positions[head][2] >= gate.min_head_share * head_z0;
+            const double cap = gate.target_speed_mps * config.world.dt;
+            if (upright) {
+                expected += std::clamp(sample.centre_of_mass[0] - last_x, -cap, cap);
+            } else {
+                ++closed_steps;
+            }
+            last_x = sample.centre_of_mass[0];
+        }
+        EXPECT_NEAR(r.fitness, expected, 1e-9) << seed;
+        EXPECT_LT(std::fabs(r.fitness), gate.target_speed_mps * r.duration_s + 1e-9) << seed;
+    }
+    EXPECT_GT(closed_steps, 0); // the gate closed in some step, so it was tested
+}
+
+TEST(Episode, TorsoSupportKeepsALeaningRobotUp) {
+    // r41 = r55 + r55; r41 = r41 − r15: lean the waist forward to about 0.08 rad and hold.
+    const lgp::Program lean = {{55, 55, 1, 41}, {41, 15, 2, 41}};
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.termination.energy_limit = false;
+    const EpisodeResult alone = evaluate(lean, config);
+    EXPECT_TRUE(alone.fell); // the 45 kg robot topples within 2 s
+    EXPECT_LT(alone.duration_s, 2.0);
+    config.torso_support = {300.0, 10.0, 0.5}; // torso held, half the weight carried
+    const EpisodeResult held = evaluate(lean, config);
+    EXPECT_EQ(held.termination, sim::Termination::time_limit);
+    EXPECT_EQ(held.steps, 4000);
 }
 
 TEST(Episode, LiteralMotorSignalDrivesAnIdleControllersJoints) {

@@ -323,6 +323,24 @@ TEST_F(ConfigTest, SimValidationErrorBecomesConfigError) {
               "both (a spring with its damper) or neither (erp/cfm)");
 }
 
+TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
+    EXPECT_EQ(set_error({"fitness.function=gated_speed"}),
+              "config: fitness.function = \"gated_speed\" with termination.early_stop = true: "
+              "Eq. 2 is written for Eq. 5's sums; set termination.early_stop = false");
+    const Config c =
+        load_config(std::nullopt, {"fitness.function=gated_speed", "termination.early_stop=false",
+                                   "fitness.target_speed_mps=0.5", "fitness.max_tilt_rad=0.25",
+                                   "fitness.min_head_share=0.9"});
+    EXPECT_EQ(c.episode.fitness, sim::FitnessFunction::gated_speed);
+    EXPECT_EQ(c.episode.gated_speed.target_speed_mps, 0.5);
+    EXPECT_EQ(c.episode.gated_speed.max_tilt_rad, 0.25);
+    EXPECT_EQ(c.episode.gated_speed.min_head_share, 0.9);
+    // EvoDyn mode has no Eq. 2 to refuse.
+    EXPECT_EQ(set_error({"run.mode=evodyn", "fitness.function=gated_speed"}), "");
+    EXPECT_NE(set_error({"fitness.max_tilt_rad=1.6"}), ""); // past π/2
+    EXPECT_NE(set_error({"fitness.target_speed_mps=0"}), "");
+}
+
 TEST_F(ConfigTest, EveryKeysDefaultIsWithinItsRangeAndPassesSimValidation) {
     // Each default written out and read back through the key's checks and sim::validate.
     for (const ConfigKey& key : config_keys()) {
@@ -462,6 +480,13 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "termination.fall_on_body_contact=false",
                                                       "termination.speed_cap=100",
                                                       "fitness.function=eq8",
+                                                      "fitness.target_speed_mps=0.45",
+                                                      "fitness.max_tilt_rad=0.3",
+                                                      "fitness.min_head_share=0.8",
+                                                      "fitness.slide_penalty=1.5",
+                                                      "shaping.torso_stiffness=300",
+                                                      "shaping.torso_damping=12.5",
+                                                      "shaping.weight_share=0.5",
                                                       "run.generations=123",
                                                       "evolution.replacement_scheme=generational",
                                                       "evolution.elitism=3",

@@ -2,9 +2,11 @@ add_executable(sim_test
   biped14_test.cpp
   energy_test.cpp
   evodyn_termination_test.cpp
+  fitness_test.cpp
   foot_lifts_test.cpp
   humanoid26_test.cpp
   sensors_test.cpp
+  torso_support_test.cpp
   world_test.cpp
 )
 target_link_libraries(sim_test PRIVATE strider_sim GTest::gtest_main)

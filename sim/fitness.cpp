@@ -1,0 +1,75 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+
+#include "sim/fitness.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strider::sim {
+
+namespace {
+
+dBodyID head_or_torso(const Robot& robot) {
+    const auto head = std::find_if(robot.bodies.begin(), robot.bodies.end(),
+                                   [](const Body& b) { return b.role == Role::head; });
+    return head != robot.bodies.end() ? head->id : robot.body(Role::torso).id;
+}
+
+} // namespace
+
+FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, const Robot& robot,
+                           double dt)
+    : function_(function), left_(robot.body(Role::left_foot).id),
+      right_(robot.body(Role::right_foot).id), torso_(robot.body(Role::torso).id),
+      head_(head_or_torso(robot)), left_y0_(dBodyGetPosition(left_)[1]),
+      right_y0_(dBodyGetPosition(right_)[1]), max_gain_(gate.target_speed_mps * dt),
+      min_up_z_(std::cos(gate.max_tilt_rad)),
+      min_head_z_(gate.min_head_share * dBodyGetPosition(head_)[2]),
+      last_com_x_(robot.centre_of_mass()[0]),
+      slide_penalty_(function == FitnessFunction::gated_speed ? gate.slide_penalty : 0.0) {
+    for (std::size_t side = 0; side < 2; ++side) {
+        const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
+        last_feet_xy_[side] = {p[0], p[1]};
+    }
+}
+
+bool FitnessMeter::upright() const {
+    // The body's up axis in the world is the third column of its rotation; its z
+    // component is the cosine of the tilt from the vertical.
+    return dBodyGetRotation(torso_)[10] >= min_up_z_ && dBodyGetPosition(head_)[2] >= min_head_z_;
+}
+
+void FitnessMeter::step(const Robot& robot, const std::array<bool, 2>& on_ground) {
+    const dReal* left = dBodyGetPosition(left_);
+    const dReal* right = dBodyGetPosition(right_);
+    switch (function_) {
+    case FitnessFunction::eq5:
+        value_ += right[0] + left[0];
+        break;
+    case FitnessFunction::eq8:
+        value_ +=
+            right[0] + left[0] - (std::fabs(right[1] - right_y0_) + std::fabs(left[1] - left_y0_));
+        break;
+    case FitnessFunction::gated_speed: {
+        const double com_x = robot.centre_of_mass()[0];
+        if (upright()) {
+            value_ += std::clamp(com_x - last_com_x_, -max_gain_, max_gain_);
+        }
+        last_com_x_ = com_x;
+        if (slide_penalty_ > 0.0) {
+            for (std::size_t side = 0; side < 2; ++side) {
+                const dReal* p = side == 0 ? left : right;
+                if (on_ground[side]) {
+                    value_ -= slide_penalty_ * std::hypot(p[0] - last_feet_xy_[side][0],
+                                                          p[1] - last_feet_xy_[side][1]);
+                }
+                last_feet_xy_[side] = {p[0], p[1]};
+            }
+        }
+        break;
+    }
+    }
+}
+
+} // namespace strider::sim

@@ -1,0 +1,172 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// Fitness meters on robots moved by hand: Eq. 5 and Eq. 8 sum the feet, the gated
+// speed fitness pays the centre of mass's capped gain only while the robot is upright.
+
+#include "sim/biped14.hpp"
+#include "sim/fitness.hpp"
+#include "sim/humanoid26.hpp"
+#include "sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace strider::sim {
+namespace {
+
+constexpr double dt = 0.009; // Table 2
+
+// Moves every body of the robot by (dx, dy, dz): the robot keeps its pose.
+void shift(Robot& robot, double dx, double dy = 0.0, double dz = 0.0) {
+    for (const Body& b : robot.bodies) {
+        const dReal* p = dBodyGetPosition(b.id);
+        dBodySetPosition(b.id, p[0] + dx, p[1] + dy, p[2] + dz);
+    }
+}
+
+// Tilts the torso body alone forward by `angle` about the y axis (only its rotation
+// is read by the gate).
+void tilt_torso(Robot& robot, double angle) {
+    dMatrix3 r;
+    dRFromAxisAndAngle(r, 0.0, 1.0, 0.0, angle);
+    dBodySetRotation(robot.body(Role::torso).id, r);
+}
+
+double x_of(const Robot& robot, Role role) {
+    return dBodyGetPosition(robot.body(role).id)[0];
+}
+
+TEST(Fitness, Equation5SumsTheFeetsXOverTheSteps) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    FitnessMeter meter(FitnessFunction::eq5, GatedSpeed{}, robot, dt);
+    double expected = 0.0;
+    for (int step = 0; step < 5; ++step) {
+        shift(robot, 0.1, 0.03);
+        meter.step(robot, {});
+        expected += x_of(robot, Role::right_foot) + x_of(robot, Role::left_foot);
+    }
+    EXPECT_DOUBLE_EQ(meter.value(), expected);
+    EXPECT_GT(expected, 0.0);
+}
+
+TEST(Fitness, Equation8SubtractsEachFootsSidewaysDrift) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    FitnessMeter eq5(FitnessFunction::eq5, GatedSpeed{}, robot, dt);
+    FitnessMeter eq8(FitnessFunction::eq8, GatedSpeed{}, robot, dt);
+    shift(robot, 0.2, -0.05);
+    eq5.step(robot, {});
+    eq8.step(robot, {});
+    EXPECT_NEAR(eq5.value() - eq8.value(), 2 * 0.05, 1e-12);
+}
+
+TEST(Fitness, GatedSpeedPaysTheCentreOfMassGainCappedAtTheTargetSpeed) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    const GatedSpeed gate; // v = 0.3 m/s: a step counts up to 2.7 mm
+    FitnessMeter meter(FitnessFunction::gated_speed, gate, robot, dt);
+    const double cap = gate.target_speed_mps * dt;
+
+    shift(robot, 0.001); // below the cap: the gain itself
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.001, 1e-12);
+    shift(robot, 0.05); // a lunge: only v·dt of it
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.001 + cap, 1e-12);
+    shift(robot, -0.05); // backwards costs, capped alike
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.001, 1e-12);
+    shift(robot, 0.0, 0.3); // sideways is no gain
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.001, 1e-12);
+    meter.step(robot, {}); // standing still: nothing
+    EXPECT_NEAR(meter.value(), 0.001, 1e-12);
+}
+
+TEST(Fitness, GatedSpeedPaysNothingWhileTheTorsoIsTiltedPastTheGate) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    GatedSpeed gate;
+    gate.max_tilt_rad = 0.35;
+    FitnessMeter meter(FitnessFunction::gated_speed, gate, robot, dt);
+
+    tilt_torso(robot, 0.34);
+    shift(robot, 0.002);
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.002, 1e-12); // inside the gate
+    tilt_torso(robot, -0.36);
+    shift(robot, 0.002);
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.002, 1e-12); // leaning back past it
+    tilt_torso(robot, 0.36);
+    shift(robot, 0.002);
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.002, 1e-12); // forward past it
+    // Upright again: the gain counts from the last step, not from where the gate closed.
+    tilt_torso(robot, 0.0);
+    shift(robot, 0.001);
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.003, 1e-12);
+}
+
+// Lowers the whole robot by 9 %, then 11 %, of the height of `role`'s body with a gate
+// of 90 %: the first step's gain counts, the second's does not.
+void expect_height_gate(Robot& robot, Role role) {
+    GatedSpeed gate;
+    gate.min_head_share = 0.9;
+    const double z = dBodyGetPosition(robot.body(role).id)[2];
+    FitnessMeter meter(FitnessFunction::gated_speed, gate, robot, dt);
+    shift(robot, 0.002, 0.0, -0.09 * z); // a crouch of 9 %: still upright
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.002, 1e-12);
+    shift(robot, 0.002, 0.0, -0.02 * z); // 11 % down: not
+    meter.step(robot, {});
+    EXPECT_NEAR(meter.value(), 0.002, 1e-12);
+}
+
+TEST(Fitness, GatedSpeedPaysNothingWhileTheHeadIsBelowItsShareOfItsStartHeight) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    expect_height_gate(robot, Role::head);
+}
+
+TEST(Fitness, GatedSpeedReadsTheTorsosHeightOnAModelWithoutAHead) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_biped14(world);
+    expect_height_gate(robot, Role::torso);
+}
+
+TEST(Fitness, GatedSpeedTakesOffTheSlidingOfFeetOnTheGround) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    GatedSpeed gate;
+    gate.slide_penalty = 2.0;
+    FitnessMeter meter(FitnessFunction::gated_speed, gate, robot, dt);
+    EXPECT_TRUE(meter.needs_contacts());
+    shift(robot, 0.001, 0.0005); // both feet slide 1.118 mm: the shuffle loses
+    meter.step(robot, {true, true});
+    const double slid = std::hypot(0.001, 0.0005);
+    EXPECT_NEAR(meter.value(), 0.001 - 2.0 * 2.0 * slid, 1e-12);
+    shift(robot, 0.001); // only the left foot on the ground: it alone is charged
+    meter.step(robot, {true, false});
+    EXPECT_NEAR(meter.value(), 0.002 - 4.0 * slid - 2.0 * 0.001, 1e-12);
+    shift(robot, 0.001); // both feet in the air: the gain alone
+    meter.step(robot, {false, false});
+    EXPECT_NEAR(meter.value(), 0.003 - 4.0 * slid - 2.0 * 0.001, 1e-12);
+    // Eq. 5 and a gated speed without the penalty need no contacts.
+    EXPECT_FALSE(
+        FitnessMeter(FitnessFunction::gated_speed, GatedSpeed{}, robot, dt).needs_contacts());
+    EXPECT_FALSE(FitnessMeter(FitnessFunction::eq5, gate, robot, dt).needs_contacts());
+}
+
+} // namespace
+} // namespace strider::sim
