@@ -5,7 +5,9 @@ add_library(strider_migration
   codec.cpp
   drain.cpp
   epoch_exchange.cpp
+  mpi_check.cpp
   mpi_session.cpp
+  rank_agreement.cpp
   replacement_policy.cpp
   selection_policy.cpp
   topology.cpp

@@ -4,25 +4,13 @@
 
 #include "migration/byte_channel.hpp"
 
+#include "migration/mpi_check.hpp"
+
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace strider::migration {
-
-namespace {
-
-void check(int code, const char* what) {
-    if (code != MPI_SUCCESS) {
-        char text[MPI_MAX_ERROR_STRING];
-        int length = 0;
-        MPI_Error_string(code, text, &length);
-        throw std::runtime_error(std::string(what) +
-                                 " failed: " + std::string(text, static_cast<std::size_t>(length)));
-    }
-}
-
-} // namespace
 
 ByteChannel::~ByteChannel() {
     for (Pending& p : pending_) {
@@ -38,22 +26,22 @@ void ByteChannel::send(int destination, std::string bytes) {
     progress();
     Pending& p = pending_.emplace_back();
     p.bytes = std::move(bytes);
-    check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination, tag_,
-                    MPI_COMM_WORLD, &p.request),
-          "MPI_Isend");
+    check_mpi(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, destination,
+                        tag_, MPI_COMM_WORLD, &p.request),
+              "MPI_Isend");
     ++sent_;
     ++sent_to_[destination];
 }
 
 ReceivedBytes ByteChannel::take(const MPI_Status& probed) {
     int count = 0;
-    check(MPI_Get_count(&probed, MPI_BYTE, &count), "MPI_Get_count");
+    check_mpi(MPI_Get_count(&probed, MPI_BYTE, &count), "MPI_Get_count");
     ReceivedBytes r;
     r.source = probed.MPI_SOURCE;
     r.bytes.resize(static_cast<std::size_t>(count));
-    check(MPI_Recv(r.bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, tag_, MPI_COMM_WORLD,
-                   MPI_STATUS_IGNORE),
-          "MPI_Recv");
+    check_mpi(MPI_Recv(r.bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, tag_, MPI_COMM_WORLD,
+                       MPI_STATUS_IGNORE),
+              "MPI_Recv");
     ++received_;
     ++received_from_[r.source];
     return r;
@@ -62,7 +50,7 @@ ReceivedBytes ByteChannel::take(const MPI_Status& probed) {
 std::optional<ReceivedBytes> ByteChannel::poll() {
     int flag = 0;
     MPI_Status status;
-    check(MPI_Iprobe(MPI_ANY_SOURCE, tag_, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
+    check_mpi(MPI_Iprobe(MPI_ANY_SOURCE, tag_, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
     if (flag == 0) {
         return std::nullopt;
     }
@@ -71,14 +59,14 @@ std::optional<ReceivedBytes> ByteChannel::poll() {
 
 ReceivedBytes ByteChannel::receive(int source) {
     MPI_Status status;
-    check(MPI_Probe(source, tag_, MPI_COMM_WORLD, &status), "MPI_Probe");
+    check_mpi(MPI_Probe(source, tag_, MPI_COMM_WORLD, &status), "MPI_Probe");
     return take(status);
 }
 
 std::size_t ByteChannel::progress() {
     for (auto it = pending_.begin(); it != pending_.end();) {
         int done = 0;
-        check(MPI_Test(&it->request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+        check_mpi(MPI_Test(&it->request, &done, MPI_STATUS_IGNORE), "MPI_Test");
         it = done != 0 ? pending_.erase(it) : std::next(it);
     }
     return pending_.size();
@@ -96,7 +84,7 @@ std::uint64_t ByteChannel::received_from(int source) const {
 
 void ByteChannel::finish_sends() {
     for (Pending& p : pending_) {
-        check(MPI_Wait(&p.request, MPI_STATUS_IGNORE), "MPI_Wait");
+        check_mpi(MPI_Wait(&p.request, MPI_STATUS_IGNORE), "MPI_Wait");
     }
     pending_.clear();
 }

@@ -24,11 +24,4 @@ using DrainHandler = std::function<void(std::size_t channel, ReceivedBytes messa
 // Throws std::runtime_error on an MPI error.
 void drain(std::span<ByteChannel* const> channels, const DrainHandler& handle);
 
-// The lowest rank for which `failed` is true, or −1 when none: lets every rank
-// leave together when one of them cannot go on (collective over MPI_COMM_WORLD).
-int first_failed_rank(bool failed);
-
-// Whether `wanted` is true on any rank (collective over MPI_COMM_WORLD).
-bool any_rank(bool wanted);
-
 } // namespace strider::migration

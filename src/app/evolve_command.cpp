@@ -15,8 +15,8 @@
 #include "io/config.hpp"
 #include "io/run_file.hpp"
 #include "io/run_lock.hpp"
-#include "migration/drain.hpp"
 #include "migration/mpi_session.hpp"
+#include "migration/rank_agreement.hpp"
 
 #include <mpi.h>
 

@@ -13,6 +13,7 @@
 #include "lgp/register_layout.hpp"
 #include "migration/codec.hpp"
 #include "migration/drain.hpp"
+#include "migration/rank_agreement.hpp"
 
 #include <mpi.h>
 

@@ -5,6 +5,7 @@
 
 #include "migration/byte_channel.hpp"
 #include "migration/drain.hpp"
+#include "migration/rank_agreement.hpp"
 
 #include "world.hpp"
 
