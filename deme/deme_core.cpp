@@ -107,6 +107,9 @@ DemeCore::DemeCore(const EvolutionConfig& config, const lgp::RegisterLayout& lay
       cache_(config.cache ? config.cache_capacity : 0) {
     check(config, deme_id);
     state_.deme_id = deme_id;
+    if (config.support_schedule.active()) {
+        evaluator_.set_support_scale(config.support_schedule.scale_at_stage(0));
+    }
 }
 
 std::uint64_t DemeCore::make_id() {
@@ -142,6 +145,23 @@ bool DemeCore::consider_champion(const Individual& candidate) {
         return false;
     }
     state_.champion = candidate;
+    return true;
+}
+
+bool DemeCore::enter_support_stage() {
+    const SupportSchedule& schedule = config_.support_schedule;
+    const int stage = schedule.stage(state_.counters.tournaments);
+    if (stage == support_stage_) {
+        return false;
+    }
+    support_stage_ = stage;
+    evaluator_.set_support_scale(schedule.scale_at_stage(stage));
+    cache_.clear();
+    state_.champion = Individual{};
+    for (Individual& individual : state_.population) {
+        evaluate(individual);
+        consider_champion(individual);
+    }
     return true;
 }
 
@@ -277,6 +297,11 @@ void DemeCore::restore(const DemeState& state) {
     }
     state_ = state;
     rng_.set_state(state.rng);
+    if (config_.support_schedule.active()) {
+        support_stage_ = config_.support_schedule.stage(state.counters.tournaments);
+        evaluator_.set_support_scale(config_.support_schedule.scale_at_stage(support_stage_));
+        cache_.clear();
+    }
 }
 
 void DemeCore::replace(std::size_t index, const Individual& arrival) {
@@ -286,6 +311,9 @@ void DemeCore::replace(std::size_t index, const Individual& arrival) {
     resident = arrival;
     // Only arrivals into this deme count for its records: what it carried is dropped.
     resident.arrived_ancestors = {arrival.id};
+    if (config_.support_schedule.active()) {
+        evaluate(resident);
+    }
     consider_champion(resident);
     ++state_.counters.migrants_in;
 }

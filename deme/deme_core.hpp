@@ -79,8 +79,9 @@ public:
     StatsRecord stats(double wall_seconds) const;
 
     // The whole state, and a deme continued from one (same config and layout): it
-    // then draws and evolves exactly as the deme that saved it. The cache starts
-    // empty, which changes only the counters of simulated episodes and cache hits.
+    // then draws and evolves exactly as the deme that saved it, under the support
+    // stage of its tournaments done. The cache starts empty, which changes only the
+    // counters of simulated episodes and cache hits.
     // restore() throws std::invalid_argument when the state belongs to another deme
     // id, holds other than P individuals, one with a real chromosome of another
     // length than the config's, or has an all-zero generator state.
@@ -88,7 +89,9 @@ public:
     void restore(const DemeState& state);
 
     // Puts `arrival` (already evaluated) in place of population[index], for migration;
-    // it keeps its id and origin, and becomes the champion when strictly better. Its
+    // it keeps its id and origin, and becomes the champion when strictly better. With
+    // the support annealed it is evaluated again first (its deme may be at another
+    // stage), one evaluation in the counters. Its
     // arrived_ancestors become {arrival.id}: the arrivals it carried from other demes
     // are dropped, since only arrivals into this deme matter for this deme's records.
     // Counts it in migrants_in. Throws std::invalid_argument, changing nothing, when
@@ -128,6 +131,14 @@ protected:
     // Makes `candidate` the champion when it is strictly better (or there is none yet).
     bool consider_champion(const Individual& candidate);
 
+    // Shaping annealed over the run (EvolutionConfig::support_schedule), called by each
+    // EA's step() after its work: when the tournaments done have entered a new stage,
+    // the evaluator gets that stage's support, the cache is emptied, every individual
+    // is evaluated again (P evaluations in the counters) and the champion becomes the
+    // best of them, since fitness under more support does not compare. Returns whether
+    // it did (the champion is then new); no draw.
+    bool enter_support_stage();
+
     std::vector<Individual>& mutable_population() { return state_.population; }
     Counters& mutable_counters() { return state_.counters; }
 
@@ -143,6 +154,7 @@ private:
     lgp::Rng rng_;
     DemeState state_;
     EvaluationCache cache_;
+    int support_stage_ = 0; // the stage the population was evaluated at
 };
 
 } // namespace strider::deme

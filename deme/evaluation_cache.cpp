@@ -56,6 +56,12 @@ EvaluationCache::find(const lgp::Program& effective, const std::vector<double>& 
     return std::nullopt;
 }
 
+void EvaluationCache::clear() {
+    buckets_.clear();
+    order_.clear();
+    entries_ = 0;
+}
+
 void EvaluationCache::insert(const lgp::Program& effective, const std::vector<double>& reals,
                              const control::EpisodeResult& result) {
     if (capacity_ == 0) {

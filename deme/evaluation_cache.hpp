@@ -30,6 +30,9 @@ public:
     void insert(const lgp::Program& effective, const std::vector<double>& reals,
                 const control::EpisodeResult& result);
 
+    // Forgets every entry (results under another torso support no longer hold).
+    void clear();
+
     std::size_t size() const { return entries_; }
     std::size_t capacity() const { return capacity_; }
 

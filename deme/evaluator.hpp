@@ -17,29 +17,43 @@ public:
     // `effective` is the effective program (introns removed) for the mode's layout.
     virtual control::EpisodeResult evaluate(const lgp::Program& effective,
                                             const std::vector<double>& reals) = 0;
+    // Evaluates from now on with `factor` (in [0, 1]) of the configured torso support
+    // (shaping annealed over a run, deme/support_schedule.hpp). An evaluator without a
+    // support ignores it.
+    virtual void set_support_scale(double /*factor*/) {}
 };
 
 // ODE mode: one episode of control::evaluate per call.
 class OdeEvaluator final : public Evaluator {
 public:
-    explicit OdeEvaluator(const control::EpisodeConfig& config) : config_(config) {}
+    explicit OdeEvaluator(const control::EpisodeConfig& config)
+        : config_(config), support_(config.torso_support) {}
     control::EpisodeResult evaluate(const lgp::Program& effective,
                                     const std::vector<double>& reals) override;
+    void set_support_scale(double factor) override {
+        config_.torso_support = support_.scaled(factor);
+    }
 
 private:
     control::EpisodeConfig config_;
+    sim::TorsoSupport support_; // as configured
 };
 
 // EvoDyn mode (§3.2): one episode of control::evaluate_evodyn per call, the 84 reals
 // being the initial A_i, k_i, δ_i and their rates c (control/evodyn_genome.hpp).
 class EvoDynEvaluator final : public Evaluator {
 public:
-    explicit EvoDynEvaluator(const control::EpisodeConfig& config) : config_(config) {}
+    explicit EvoDynEvaluator(const control::EpisodeConfig& config)
+        : config_(config), support_(config.torso_support) {}
     control::EpisodeResult evaluate(const lgp::Program& effective,
                                     const std::vector<double>& reals) override;
+    void set_support_scale(double factor) override {
+        config_.torso_support = support_.scaled(factor);
+    }
 
 private:
     control::EpisodeConfig config_;
+    sim::TorsoSupport support_; // as configured
 };
 
 } // namespace strider::deme

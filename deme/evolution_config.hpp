@@ -4,6 +4,7 @@
 // The evolutionary algorithm's settings (Tables 3–4, §3.1.4, §3.2.4), with the paper's defaults.
 
 #include "control/real_range.hpp"
+#include "deme/support_schedule.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -37,6 +38,9 @@ struct EvolutionConfig {
     std::int64_t generations = 400;     // run.generations: generations of a generational run
     bool cache = true;                  // evolution.cache: reuse results of equal effective code
     std::size_t cache_capacity = 65536; // evolution.cache_capacity: entries kept
+    // shaping.anneal_tournaments, shaping.anneal_stages: the torso support lowered in
+    // stages over the run (none by default).
+    SupportSchedule support_schedule;
 
     // The real chromosome (EvoDyn mode, §3.2.3): one range per gene, so its length is
     // real_genes.size(); empty (ODE mode) means no real chromosome and no draws for it.

@@ -17,6 +17,11 @@ struct TorsoSupport {
     double weight_share = 0.0; // the upward force on the torso, a share of M·g
 
     bool active() const { return stiffness > 0.0 || damping > 0.0 || weight_share > 0.0; }
+
+    // Every part times `factor` (shaping annealed over a run: deme/support_schedule.hpp).
+    TorsoSupport scaled(double factor) const {
+        return {stiffness * factor, damping * factor, weight_share * factor};
+    }
 };
 
 // Adds the support's torque to the torso for the next world step (ODE clears added

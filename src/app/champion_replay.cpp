@@ -19,8 +19,12 @@ ReplaySubject champion_subject(const std::string& file, std::optional<int> deme,
                                const std::vector<std::string>& sets) {
     const io::RunContents run = io::read_run_file(file);
     const io::ChampionRecord& champion = chosen_champion(run, deme, file);
-    return {io::load_config_text(run.metadata.config_toml, file, sets), champion.individual.program,
-            champion.individual.reals, champion.individual.fitness()};
+    io::Config config = io::load_config_text(run.metadata.config_toml, file, sets);
+    // With the support annealed, the champion was evaluated under its stage's share.
+    sim::TorsoSupport& support = config.episode.torso_support;
+    support = support.scaled(config.evolution.support_schedule.scale(champion.tournament));
+    return {std::move(config), champion.individual.program, champion.individual.reals,
+            champion.individual.fitness()};
 }
 
 control::EpisodeResult replay_episode(const ReplaySubject& subject,

@@ -24,8 +24,10 @@ struct ReplaySubject {
 };
 
 // The champion of run file `file` (or with `deme` that deme's last) with the configuration
-// stored in the file, `sets` (KEY=VALUE) applied. Throws what reading the run, choosing the
-// champion (chosen_champion) and loading the configuration throw.
+// stored in the file, `sets` (KEY=VALUE) applied, and the torso support at the share its
+// stage had when the support is annealed (shaping.anneal_tournaments). Throws what
+// reading the run, choosing the champion (chosen_champion) and loading the configuration
+// throw.
 ReplaySubject champion_subject(const std::string& file, std::optional<int> deme,
                                const std::vector<std::string>& sets);
 

@@ -176,8 +176,9 @@ void start_run(IslandRun& island, const EvolveOptions& opt, const io::Config& co
     const std::vector<std::string> hosts = gather_hosts(rank, ranks);
     on_every_rank(rank, [&] {
         if (rank == 0) {
-            io::RunFile file = io::RunFile::create(
-                out, metadata(config, command_line, ranks, hosts), ranks, opt.overwrite);
+            io::RunFile file =
+                io::RunFile::create(out, metadata(config, command_line, ranks, hosts), ranks,
+                                    opt.overwrite, config.evolution.support_schedule);
             std::error_code ec;
             fs::remove_all(io::checkpoint_folder(out), ec);
             island.keep_run_file(std::move(file));
@@ -188,8 +189,9 @@ void start_run(IslandRun& island, const EvolveOptions& opt, const io::Config& co
 
 // A run continued: rank 0 finds the checkpoints every deme can resume from, each deme
 // restores its own, and only then is the run file rewritten for the resume.
-void resume_run(IslandRun& island, const EvolveOptions& opt, const fs::path& out, bool sync,
-                int rank, int ranks) {
+void resume_run(IslandRun& island, const EvolveOptions& opt, const io::Config& config,
+                const fs::path& out, int rank, int ranks) {
+    const bool sync = config.migration.mode == io::MigrationMode::sync;
     std::vector<std::int64_t> checkpoints(static_cast<std::size_t>(ranks));
     on_every_rank(rank, [&] {
         if (rank == 0) {
@@ -203,7 +205,7 @@ void resume_run(IslandRun& island, const EvolveOptions& opt, const fs::path& out
                   [&] { island.resume(checkpoints[static_cast<std::size_t>(rank)], opt.force); });
     on_every_rank(rank, [&] {
         if (rank == 0) {
-            island.keep_run_file(io::RunFile::resume(out));
+            island.keep_run_file(io::RunFile::resume(out, config.evolution.support_schedule));
             std::int64_t sum = 0;
             std::string at;
             for (const std::int64_t t : checkpoints) {
@@ -249,8 +251,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
         }
     });
     if (opt.resume) {
-        resume_run(*island, opt, out, config.migration.mode == io::MigrationMode::sync, rank,
-                   ranks);
+        resume_run(*island, opt, config, out, rank, ranks);
     } else {
         start_run(*island, opt, config, command_line, out, rank, ranks);
     }

@@ -429,6 +429,15 @@ std::vector<ConfigKey> make_keys() {
         "shaping.weight_share", closed(0.0, 1.0),
         "body-weight support: an upward force on the torso, this share of the robot's weight",
         [](auto& c) -> auto& { return c.episode.torso_support.weight_share; }));
+    keys.push_back(integer(
+        "shaping.anneal_tournaments", 0, 1000000000,
+        "the support lowered to zero over this many tournaments, in anneal_stages equal "
+        "stages, the population evaluated again at each (0: kept as set for the whole run)",
+        [](auto& c) -> auto& { return c.evolution.support_schedule.anneal_tournaments; }));
+    keys.push_back(integer(
+        "shaping.anneal_stages", 1, 1000,
+        "K: the annealed support drops by 1/K of its setting at each of K stages",
+        [](auto& c) -> auto& { return c.evolution.support_schedule.stages; }));
 
     // [run]: how a run is driven.
     keys.push_back(integer(

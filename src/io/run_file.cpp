@@ -560,11 +560,11 @@ RunMetadata read_metadata(const hdf5::Group& root) {
 
 // The best of all champion records by better_champion; false when there is none.
 bool best_champion(const std::vector<std::vector<ChampionRecord>>& champions,
-                   ChampionRecord& best) {
+                   const deme::SupportSchedule& schedule, ChampionRecord& best) {
     const ChampionRecord* found = nullptr;
     for (const auto& deme : champions) {
         for (const ChampionRecord& record : deme) {
-            if (found == nullptr || better_champion(record, *found)) {
+            if (found == nullptr || better_champion(record, *found, schedule)) {
                 found = &record;
             }
         }
@@ -589,7 +589,13 @@ std::string_view run_status_name(RunStatus status) {
     return "unknown";
 }
 
-bool better_champion(const ChampionRecord& a, const ChampionRecord& b) {
+bool better_champion(const ChampionRecord& a, const ChampionRecord& b,
+                     const deme::SupportSchedule& schedule) {
+    const int stage_a = schedule.stage(a.tournament);
+    const int stage_b = schedule.stage(b.tournament);
+    if (stage_a != stage_b) {
+        return stage_a > stage_b;
+    }
     if (a.individual.fitness() != b.individual.fitness()) {
         return a.individual.fitness() > b.individual.fitness();
     }
@@ -599,12 +605,12 @@ bool better_champion(const ChampionRecord& a, const ChampionRecord& b) {
     return a.deme < b.deme;
 }
 
-RunFile::RunFile(fs::path path, RunContents contents)
-    : path_(std::move(path)), contents_(std::move(contents)),
+RunFile::RunFile(fs::path path, RunContents contents, deme::SupportSchedule schedule)
+    : path_(std::move(path)), contents_(std::move(contents)), schedule_(schedule),
       last_arrival_(last_arrivals(contents_)) {}
 
 RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int demes,
-                        bool overwrite) {
+                        bool overwrite, const deme::SupportSchedule& schedule) {
     if (demes < 1 || demes > max_demes) {
         throw std::invalid_argument("RunFile::create: demes must be in 1…65536");
     }
@@ -624,12 +630,12 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
     contents.checkpoints.assign(n, -1);
     contents.late_migrants.assign(n, 0);
     contents.rejected_messages.assign(n, 0);
-    RunFile file(path, std::move(contents));
+    RunFile file(path, std::move(contents), schedule);
     file.flush();
     return file;
 }
 
-RunFile RunFile::resume(const fs::path& path) {
+RunFile RunFile::resume(const fs::path& path, const deme::SupportSchedule& schedule) {
     RunContents contents = read_run_file(path);
     const std::size_t demes = contents.stats.size();
     for (std::size_t k = 0; k < demes; ++k) {
@@ -655,7 +661,7 @@ RunFile RunFile::resume(const fs::path& path) {
     for (MigrationRecord& m : contents.migrations) {
         m.produced_best = false;
     }
-    contents.has_champion = best_champion(contents.champions, contents.champion);
+    contents.has_champion = best_champion(contents.champions, schedule, contents.champion);
     if (!contents.has_champion) {
         contents.champion = ChampionRecord{};
     }
@@ -664,7 +670,7 @@ RunFile RunFile::resume(const fs::path& path) {
     // with the defaults of the columns they lacked).
     contents.schema_version = run_file_schema_version;
     remove_stale_temporaries(path);
-    RunFile file(path, std::move(contents));
+    RunFile file(path, std::move(contents), schedule);
     file.flush();
     return file;
 }
@@ -700,7 +706,7 @@ void RunFile::add_champion(const ChampionRecord& record) {
                       " (a deme's champion tournaments must not decrease)");
     }
     champions.push_back(record);
-    if (!contents_.has_champion || better_champion(record, contents_.champion)) {
+    if (!contents_.has_champion || better_champion(record, contents_.champion, schedule_)) {
         contents_.champion = record;
         contents_.has_champion = true;
     }

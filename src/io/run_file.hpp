@@ -17,6 +17,7 @@
 
 #include "deme/individual.hpp"
 #include "deme/statistics.hpp"
+#include "deme/support_schedule.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -79,7 +80,10 @@ std::string_view run_status_name(RunStatus status);
 
 // The overall champion's order: higher fitness first; on equal fitness the earlier
 // (tournament, then deme) first, so that the choice does not depend on arrival order.
-bool better_champion(const ChampionRecord& a, const ChampionRecord& b);
+// With the support annealed (`schedule` active) a champion of a later support stage
+// comes first whatever its fitness: fitness under more support does not compare.
+bool better_champion(const ChampionRecord& a, const ChampionRecord& b,
+                     const deme::SupportSchedule& schedule = {});
 
 struct RunContents {
     int schema_version = run_file_schema_version;
@@ -106,8 +110,9 @@ public:
     // (IoError "cannot create run file FILE: it exists (pass --overwrite or --resume)")
     // unless `overwrite`, a path that cannot be written, and a mode that is not a
     // layout (ode, evodyn). Removes temporaries beside `path` left by killed writers.
+    // `schedule` is the run's annealed support, for the champions' order (better_champion).
     static RunFile create(const std::filesystem::path& path, const RunMetadata& metadata, int demes,
-                          bool overwrite);
+                          bool overwrite, const deme::SupportSchedule& schedule = {});
     // Continues an existing run file from the checkpoints it names: reads it
     // (read_run_file) and drops each deme's stats and champions from after its
     // committed checkpoint's tournament, and each migration that arrived after its
@@ -116,7 +121,8 @@ public:
     // the champions kept. The status becomes "running" and the file is written at
     // once. Throws IoError, also "cannot resume FILE: deme K has no checkpoint yet
     // (start again with --overwrite)" when a deme has none.
-    static RunFile resume(const std::filesystem::path& path);
+    static RunFile resume(const std::filesystem::path& path,
+                          const deme::SupportSchedule& schedule = {});
 
     // Each append checks the record and throws IoError, storing nothing, for a number
     // that is not finite (NaN, ±Inf), an invalid program for the run's layout, or
@@ -157,11 +163,12 @@ public:
     const std::filesystem::path& path() const { return path_; }
 
 private:
-    RunFile(std::filesystem::path path, RunContents contents);
+    RunFile(std::filesystem::path path, RunContents contents, deme::SupportSchedule schedule);
     std::size_t deme_index(int deme, std::string_view what) const;
 
     std::filesystem::path path_;
     RunContents contents_;
+    deme::SupportSchedule schedule_; // the champions' order (better_champion)
     // Per destination deme: the arrival_tournament of its last migration (the order check).
     std::vector<std::int64_t> last_arrival_;
 };

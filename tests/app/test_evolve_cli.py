@@ -85,6 +85,29 @@ class EvolveTest(RunsInAFolder):
             self.assertEqual(r.returncode, 2)
             self.assertEqual(r.stderr, f"strider: --deme {deme}: {a} has champions for demes 0…0\n")
 
+    def test_an_annealed_support_ends_with_a_champion_that_replays_without_it(self):
+        out = self.path("annealed.h5")
+        self.evolve(out, "--set", "shaping.torso_stiffness=300", "--set", "shaping.torso_damping=10",
+                    "--set", "shaping.weight_share=0.8", "--set", "shaping.anneal_tournaments=40",
+                    "--set", "shaping.anneal_stages=2")
+        with h5py.File(out, "r") as f:
+            stats = f["demes/0/stats"][:]
+            # P at the start, 2 per tournament, and P again at tournaments 20 and 40.
+            self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * 60 + 2 * 8)
+            champions = f["demes/0/champions"][:]
+            self.assertIn(20, list(champions["tournament"]))
+            self.assertIn(40, list(champions["tournament"]))
+            self.assertGreaterEqual(int(f["champion"].attrs["tournament"]), 40)
+        # The champion replays exactly with the support of its stage (none), and the same
+        # program with the whole support is another episode.
+        r = strider("replay", "--from", out, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        replay = json.loads(r.stdout)
+        self.assertTrue(replay["reproduced"], replay)
+        r = strider("replay", "--from", out, "--json", "--set", "shaping.anneal_tournaments=0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotEqual(json.loads(r.stdout)["state_hash"], replay["state_hash"])
+
     def test_an_existing_run_file_is_never_overwritten_silently(self):
         out = self.path("run.h5")
         self.evolve(out)

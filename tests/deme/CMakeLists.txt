@@ -1,5 +1,6 @@
 add_executable(deme_test
   steady_state_deme_test.cpp
+  support_annealing_test.cpp
   evaluation_cache_test.cpp
   generational_deme_test.cpp
   individual_test.cpp

@@ -106,6 +106,22 @@ TEST(EvaluationCache, ReinsertingAnEntryKeepsItsResultAndItsPlaceInTheOrder) {
     EXPECT_TRUE(cache.find(program(2), no_reals).has_value());
 }
 
+TEST(EvaluationCache, ClearForgetsEveryEntryAndTheOrder) {
+    EvaluationCache cache(2);
+    cache.insert(program(1), no_reals, result(1.0));
+    cache.insert(program(2), no_reals, result(2.0));
+    cache.clear();
+    EXPECT_EQ(cache.size(), 0u);
+    EXPECT_FALSE(cache.find(program(1), no_reals).has_value());
+    EXPECT_FALSE(cache.find(program(2), no_reals).has_value());
+    // Filled again to capacity, nothing from before is evicted in its place.
+    cache.insert(program(3), no_reals, result(3.0));
+    cache.insert(program(4), no_reals, result(4.0));
+    EXPECT_EQ(cache.size(), 2u);
+    EXPECT_TRUE(cache.find(program(3), no_reals).has_value());
+    EXPECT_TRUE(cache.find(program(4), no_reals).has_value());
+}
+
 TEST(EvaluationCache, CapacityZeroStoresNothing) {
     EvaluationCache cache(0);
     cache.insert(program(1), no_reals, result(1.0));

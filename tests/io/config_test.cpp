@@ -573,6 +573,22 @@ TEST_F(ConfigTest, EachModeDrivesItsOwnRobot) {
               "(§3.2) drives biped14");
 }
 
+TEST_F(ConfigTest, TheSupportIsAnnealedOnlyWhenAsked) {
+    const Config plain = load_config(std::nullopt);
+    EXPECT_FALSE(plain.evolution.support_schedule.active()); // kept as set, as before
+    EXPECT_EQ(plain.evolution.support_schedule.stages, 10);
+    EXPECT_EQ(set_error({"shaping.anneal_stages=0"}),
+              "--set: shaping.anneal_stages = 0: must be in [1, 1000]");
+    EXPECT_EQ(set_error({"shaping.anneal_tournaments=-5"}),
+              "--set: shaping.anneal_tournaments = -5: must be in [0, 1000000000]");
+    const Config changed =
+        load_config(std::nullopt, {"shaping.anneal_tournaments=4000", "shaping.anneal_stages=8"});
+    const Config again = load_config(file(format_config(changed)));
+    EXPECT_EQ(again.evolution.support_schedule.anneal_tournaments, 4000);
+    EXPECT_EQ(again.evolution.support_schedule.stages, 8);
+    EXPECT_TRUE(again.evolution.support_schedule.active());
+}
+
 TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
     EXPECT_EQ(set_error({"evodyn.max_torque=0"}),
               "--set: evodyn.max_torque = 0: must be in (0, 10000]");

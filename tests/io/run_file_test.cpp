@@ -916,6 +916,29 @@ TEST_F(RunFileTest, OverallChampionIsTheFittestAndTheEarliestOnTies) {
     EXPECT_EQ(text(resumed.contents().champion), text(champion_record(1, 5, 7.0)));
 }
 
+TEST_F(RunFileTest, WithTheSupportAnnealedTheOverallChampionIsOfTheLatestStage) {
+    // Two stages of 10 tournaments: 0–9 held, 10–19 at half, from 20 on no support.
+    const deme::SupportSchedule schedule{.anneal_tournaments = 20, .stages = 2};
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false, schedule);
+    file.add_champion(champion_record(0, 0, 9.0));
+    file.add_champion(champion_record(1, 10, 4.0)); // less fit, but under less support: wins
+    EXPECT_EQ(file.contents().champion.deme, 1);
+    file.add_champion(champion_record(0, 19, 5.0)); // same stage, fitter: wins
+    EXPECT_EQ(text(file.contents().champion), text(champion_record(0, 19, 5.0)));
+    file.add_champion(champion_record(1, 20, 0.5)); // no support: wins
+    EXPECT_EQ(text(file.contents().champion), text(champion_record(1, 20, 0.5)));
+    file.flush();
+    EXPECT_EQ(text(read_run_file(path_).champion), text(champion_record(1, 20, 0.5)));
+    // Resume recomputes it by the same rule from what is kept.
+    file.commit_checkpoint(0, 100);
+    file.commit_checkpoint(1, 15);
+    file.flush();
+    EXPECT_EQ(text(RunFile::resume(path_, schedule).contents().champion),
+              text(champion_record(0, 19, 5.0)));
+    // Without the schedule the fittest would be chosen: the rule above is the schedule's.
+    EXPECT_EQ(text(RunFile::resume(path_).contents().champion), text(champion_record(0, 0, 9.0)));
+}
+
 // A process that exits at once: its PID then belongs to no process (for a while).
 pid_t dead_pid() {
     pid_t pid = 0;
