@@ -13,6 +13,7 @@ add_executable(strider
   champion_replay.cpp
   config_command.cpp
   config_options.cpp
+  deme_setup.cpp
   episode_report.cpp
   episode_setup.cpp
   evolve_command.cpp
@@ -21,6 +22,7 @@ add_executable(strider
   island_run.cpp
   json.cpp
   main.cpp
+  prefix_reuse_bench.cpp
   progress.cpp
   program_command.cpp
   real_lines.cpp

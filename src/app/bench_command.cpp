@@ -10,6 +10,7 @@
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
+#include "app/prefix_reuse_bench.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_episode.hpp"
@@ -185,6 +186,7 @@ void add_bench_command(CLI::App& app) {
                       "print one JSON object: model, episodes, steps, episode_steps_per_s, "
                       "bare_steps_per_s, ratio, same_final_state");
     physics->callback([opt] { run_physics_bench(*opt); });
+    add_prefix_reuse_bench(*bench);
 }
 
 } // namespace strider::app

@@ -5,12 +5,10 @@
 #include "app/island_run.hpp"
 
 #include "app/build_info.hpp"
+#include "app/deme_setup.hpp"
 #include "app/episode_setup.hpp"
 #include "app/stop_signal.hpp"
 #include "app/usage_error.hpp"
-#include "control/evodyn_genome.hpp"
-#include "deme/generational_deme.hpp"
-#include "deme/steady_state_deme.hpp"
 #include "io/checkpoint.hpp"
 #include "lgp/register_layout.hpp"
 #include "migration/codec.hpp"
@@ -54,29 +52,6 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
                          strider_version() + " (" + git_hash() +
                          "); pass --force to resume anyway");
     }
-}
-
-// The mode's episodes; in EvoDyn mode the deme also learns its 84 real genes' ranges.
-std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
-    if (config.run.mode != io::RunMode::evodyn) {
-        return std::make_unique<deme::OdeEvaluator>(config.episode);
-    }
-    const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
-    config.evolution.real_genes.assign(ranges.begin(), ranges.end());
-    return std::make_unique<deme::EvoDynEvaluator>(config.episode);
-}
-
-// The deme of the config's replacement scheme: §3.1.4's steady state or §3.2.4's
-// generations.
-std::unique_ptr<deme::DemeCore> make_deme(const io::Config& config,
-                                          const lgp::RegisterLayout& layout, int rank,
-                                          deme::Evaluator& evaluator) {
-    if (config.evolution.replacement == deme::ReplacementScheme::steady_state) {
-        return std::make_unique<deme::SteadyStateDeme>(config.evolution, layout, rank,
-                                                       config.run.seed, evaluator);
-    }
-    return std::make_unique<deme::GenerationalDeme>(config.evolution, layout, rank, config.run.seed,
-                                                    evaluator);
 }
 
 } // namespace

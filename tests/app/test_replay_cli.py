@@ -323,6 +323,47 @@ class BenchTest(unittest.TestCase):
             self.assertAlmostEqual(r["ratio"], r["episode_steps_per_s"] / r["bare_steps_per_s"])
             self.assertEqual(r["same_final_state"], 2)
 
+    SMALL = ["--set", "population.size=8", "--set", "population.initial_length=32",
+             "--set", "termination.duration_s=2"]
+
+    def prefix_reuse(self, *args):
+        out = strider("bench", "prefix-reuse", "--json", *args, *self.SMALL)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        return json.loads(out.stdout)
+
+    def test_prefix_reuse_of_copies_is_their_whole_episode(self):
+        # No crossover and no mutation: every child is its parent, episode and all.
+        r = self.prefix_reuse("--tournaments", "10", "--set", "evolution.crossover=0",
+                              "--set", "evolution.mutation=0")
+        self.assertEqual(r["mode"], "ode")
+        self.assertEqual(r["all"]["children"], 20)
+        self.assertEqual(r["all"]["divergence_update"]["never"], 20)
+        for m in (1, 10, 50):
+            self.assertEqual(r["all"][f"saved_share_every_{m}"], 1.0)
+        self.assertEqual(r["changed"]["children"], 0)
+
+    def test_prefix_reuse_counts_every_child_once_in_both_modes(self):
+        for mode, args, children in [("ode", ["--tournaments", "20"], 40),
+                                     # Two generations of P − E = 7 children.
+                                     ("evodyn", ["--tournaments", "2", "--config",
+                                                 os.path.join(CONFIGS, "quick-evodyn.toml"),
+                                                 "--set", "termination.duration_s=1"], 14)]:
+            r = self.prefix_reuse(*args)
+            self.assertEqual(r["mode"], mode)
+            self.assertEqual(r["skipped"], 0)
+            a, c = r["all"], r["changed"]
+            self.assertEqual(a["children"], children, mode)
+            self.assertEqual(sum(a["divergence_update"].values()), children)
+            self.assertEqual(sum(a["reusable_share"].values()), children)
+            self.assertLessEqual(c["children"], a["children"])
+            self.assertLessEqual(c["steps"], a["steps"])
+            # A sparser snapshot never saves more; the better parent never less than parent 1.
+            self.assertLessEqual(a["saved_share_every_50"], a["saved_share_every_10"])
+            self.assertLessEqual(a["saved_share_every_10"], a["saved_share_every_1"])
+            self.assertLessEqual(a["saved_share_first_parent"], a["saved_share_every_1"])
+            self.assertLessEqual(a["saved_share_every_1"], 1.0)
+            self.assertGreaterEqual(a["saved_share_every_50"], 0.0)
+
 
 if __name__ == "__main__":
     unittest.main()

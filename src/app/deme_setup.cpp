@@ -1,0 +1,40 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// A configuration's deme and evaluator.
+
+#include "app/deme_setup.hpp"
+
+#include "control/evodyn_genome.hpp"
+#include "deme/generational_deme.hpp"
+#include "deme/steady_state_deme.hpp"
+
+namespace strider::app {
+
+void set_real_genes(io::Config& config) {
+    if (config.run.mode != io::RunMode::evodyn) {
+        return;
+    }
+    const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
+    config.evolution.real_genes.assign(ranges.begin(), ranges.end());
+}
+
+std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
+    set_real_genes(config);
+    if (config.run.mode != io::RunMode::evodyn) {
+        return std::make_unique<deme::OdeEvaluator>(config.episode);
+    }
+    return std::make_unique<deme::EvoDynEvaluator>(config.episode);
+}
+
+std::unique_ptr<deme::DemeCore> make_deme(const io::Config& config,
+                                          const lgp::RegisterLayout& layout, int deme_id,
+                                          deme::Evaluator& evaluator) {
+    if (config.evolution.replacement == deme::ReplacementScheme::steady_state) {
+        return std::make_unique<deme::SteadyStateDeme>(config.evolution, layout, deme_id,
+                                                       config.run.seed, evaluator);
+    }
+    return std::make_unique<deme::GenerationalDeme>(config.evolution, layout, deme_id,
+                                                    config.run.seed, evaluator);
+}
+
+} // namespace strider::app
