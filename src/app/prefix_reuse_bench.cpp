@@ -118,6 +118,7 @@ struct Tally {
     std::int64_t steps = 0;                             // the children's world steps
     std::array<std::int64_t, spacings.size()> reused{}; // at each spacing, best parent
     std::int64_t reused_first_parent = 0;               // M = 1, parent 1 only
+    std::int64_t reused_whole = 0; // by children whose whole episode is a parent's
     // Divergence update d: 0, 1, 2–9, 10–99, ≥ 100, never (the whole episode).
     std::array<std::int64_t, 6> by_update{};
     // Share of the child's steps reusable (M = 1): 0, (0, ¼], (¼, ½], (½, ¾], (¾, 1].
@@ -128,6 +129,7 @@ void count(Tally& t, std::int64_t child_steps, std::size_t d, std::size_t d_firs
            int interval) {
     ++t.children;
     t.steps += child_steps;
+    t.reused_whole += whole ? child_steps : 0;
     for (std::size_t m = 0; m < spacings.size(); ++m) {
         const auto updates = static_cast<std::int64_t>(d / spacings[m] * spacings[m]);
         t.reused[m] += whole ? child_steps : std::min(child_steps, updates * interval);
@@ -162,6 +164,7 @@ JsonObject tally_json(const Tally& t) {
         o.add(name, ratio(t.reused[m], t.steps));
     }
     o.add("saved_share_first_parent", ratio(t.reused_first_parent, t.steps));
+    o.add("saved_share_whole_episodes", ratio(t.reused_whole, t.steps));
     const char* updates[] = {"0", "1", "2-9", "10-99", "100+", "never"};
     JsonObject u;
     for (std::size_t i = 0; i < t.by_update.size(); ++i) {
@@ -182,6 +185,8 @@ void print_tally(const char* title, const Tally& t) {
                 " (parent 1 only, every update: %.1f %%)\n",
                 100.0 * ratio(t.reused[0], t.steps), 100.0 * ratio(t.reused[1], t.steps),
                 100.0 * ratio(t.reused[2], t.steps), 100.0 * ratio(t.reused_first_parent, t.steps));
+    std::printf("  of which by children whose whole episode is a parent's: %.1f %%\n",
+                100.0 * ratio(t.reused_whole, t.steps));
     std::printf("  first differing update: 0: %lld, 1: %lld, 2-9: %lld, 10-99: %lld, 100+: %lld,"
                 " never: %lld\n",
                 static_cast<long long>(t.by_update[0]), static_cast<long long>(t.by_update[1]),
@@ -302,8 +307,8 @@ void add_prefix_reuse_bench(CLI::App& bench) {
     sub->add_flag("--json", opt->json,
                   "print one JSON object: mode, tournaments, interval_steps, skipped, and for "
                   "all children and for those that differ from both parents: children, steps, "
-                  "saved_share_every_1/10/50, saved_share_first_parent, divergence_update and "
-                  "reusable_share counts");
+                  "saved_share_every_1/10/50, saved_share_first_parent, "
+                  "saved_share_whole_episodes, divergence_update and reusable_share counts");
     sub->callback([opt] { run_prefix_bench(*opt); });
 }
 

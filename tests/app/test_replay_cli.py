@@ -340,6 +340,7 @@ class BenchTest(unittest.TestCase):
         self.assertEqual(r["all"]["divergence_update"]["never"], 20)
         for m in (1, 10, 50):
             self.assertEqual(r["all"][f"saved_share_every_{m}"], 1.0)
+        self.assertEqual(r["all"]["saved_share_whole_episodes"], 1.0)
         self.assertEqual(r["changed"]["children"], 0)
 
     def test_prefix_reuse_counts_every_child_once_in_both_modes(self):
@@ -361,6 +362,7 @@ class BenchTest(unittest.TestCase):
             self.assertLessEqual(a["saved_share_every_50"], a["saved_share_every_10"])
             self.assertLessEqual(a["saved_share_every_10"], a["saved_share_every_1"])
             self.assertLessEqual(a["saved_share_first_parent"], a["saved_share_every_1"])
+            self.assertLessEqual(a["saved_share_whole_episodes"], a["saved_share_every_50"])
             self.assertLessEqual(a["saved_share_every_1"], 1.0)
             self.assertGreaterEqual(a["saved_share_every_50"], 0.0)
 
