@@ -104,7 +104,8 @@ DemeCore::DemeCore(const EvolutionConfig& config, const lgp::RegisterLayout& lay
                    std::uint64_t seed, Evaluator& evaluator)
     : config_(config), layout_(layout), evaluator_(evaluator),
       rng_(seed, static_cast<std::uint64_t>(deme_id)),
-      cache_(config.cache ? config.cache_capacity : 0) {
+      cache_(config.cache ? config.cache_capacity : 0),
+      reuse_(config.prefix_reuse && evaluator.records()) {
     check(config, deme_id);
     state_.deme_id = deme_id;
     if (config.support_schedule.active()) {
@@ -124,19 +125,62 @@ void DemeCore::evaluate(Individual& individual) {
         known = cache_.find(effective, individual.reals);
     }
     Counters& c = state_.counters;
+    const control::EpisodeResult* reused =
+        known || !reuse_ ? nullptr : reused_result(individual, effective);
     if (known) {
         individual.result = *known;
         ++c.cache_hits;
+    } else if (reused != nullptr) {
+        individual.result = *reused;
+        ++c.cache_hits;
+        ++reused_episodes_;
+        reused_steps_ += reused->steps;
     } else {
-        individual.result = evaluator_.evaluate(effective, individual.reals);
+        if (reuse_) {
+            auto recorded = std::make_shared<Recorded>();
+            recorded->result =
+                evaluator_.evaluate(effective, individual.reals, recorded->recording);
+            individual.result = recorded->result;
+            recordings_[individual.id] = std::move(recorded);
+        } else {
+            individual.result = evaluator_.evaluate(effective, individual.reals);
+        }
         ++c.simulated;
         c.simulated_steps += individual.result.steps;
-        if (config_.cache) {
-            cache_.insert(effective, individual.reals, individual.result);
-        }
+    }
+    if (config_.cache && !known) {
+        cache_.insert(effective, individual.reals, individual.result);
     }
     ++c.evaluations;
     ++c.terminations[static_cast<std::size_t>(individual.result.termination)];
+}
+
+const control::EpisodeResult* DemeCore::reused_result(const Individual& individual,
+                                                      const lgp::Program& effective) {
+    for (const std::uint64_t parent : individual.parents) {
+        const auto it = recordings_.find(parent);
+        if (parent == 0 || it == recordings_.end()) {
+            continue;
+        }
+        if (evaluator_.replays_alike(effective, individual.reals, it->second->recording)) {
+            recordings_[individual.id] = it->second; // its episode is the parent's
+            return &it->second->result;
+        }
+    }
+    return nullptr;
+}
+
+void DemeCore::forget_departed() {
+    if (recordings_.size() <= 2 * state_.population.size()) {
+        return; // cheaper to keep a few until there are many
+    }
+    std::unordered_map<std::uint64_t, std::shared_ptr<const Recorded>> kept;
+    for (const Individual& individual : state_.population) {
+        if (const auto it = recordings_.find(individual.id); it != recordings_.end()) {
+            kept.emplace(it->first, it->second);
+        }
+    }
+    recordings_ = std::move(kept);
 }
 
 bool DemeCore::consider_champion(const Individual& candidate) {
@@ -148,6 +192,11 @@ bool DemeCore::consider_champion(const Individual& candidate) {
     return true;
 }
 
+bool DemeCore::end_step() {
+    forget_departed();
+    return enter_support_stage();
+}
+
 bool DemeCore::enter_support_stage() {
     const SupportSchedule& schedule = config_.support_schedule;
     const int stage = schedule.stage(state_.counters.tournaments);
@@ -157,6 +206,7 @@ bool DemeCore::enter_support_stage() {
     support_stage_ = stage;
     evaluator_.set_support_scale(schedule.scale_at_stage(stage));
     cache_.clear();
+    recordings_.clear(); // episodes under another support
     state_.champion = Individual{};
     for (Individual& individual : state_.population) {
         evaluate(individual);
@@ -297,6 +347,7 @@ void DemeCore::restore(const DemeState& state) {
     }
     state_ = state;
     rng_.set_state(state.rng);
+    recordings_.clear();
     if (config_.support_schedule.active()) {
         support_stage_ = config_.support_schedule.stage(state.counters.tournaments);
         evaluator_.set_support_scale(config_.support_schedule.scale_at_stage(support_stage_));

@@ -15,7 +15,9 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace strider::deme {
@@ -108,6 +110,12 @@ public:
 
     const EvaluationCache& cache() const { return cache_; }
 
+    // Episodes answered from a parent's recorded episode (evolution.prefix_reuse), and
+    // their steps; they also count as cache hits. Not in checkpoints: a restored deme
+    // has no recordings and counts from 0.
+    std::int64_t reused_episodes() const { return reused_episodes_; }
+    std::int64_t reused_steps() const { return reused_steps_; }
+
 protected:
     // The deme's generator is Rng(seed, deme_id): one stream per deme. Throws
     // std::invalid_argument for a config it cannot run (P < 4, a tournament size
@@ -131,20 +139,29 @@ protected:
     // Makes `candidate` the champion when it is strictly better (or there is none yet).
     bool consider_champion(const Individual& candidate);
 
-    // Shaping annealed over the run (EvolutionConfig::support_schedule), called by each
-    // EA's step() after its work: when the tournaments done have entered a new stage,
-    // the evaluator gets that stage's support, the cache is emptied, every individual
-    // is evaluated again (P evaluations in the counters) and the champion becomes the
-    // best of them, since fitness under more support does not compare. Returns whether
-    // it did (the champion is then new); no draw.
+    // What each EA's step() does after its work: the recordings of departed
+    // individuals go (prefix_reuse), then enter_support_stage(); returns its result.
+    bool end_step();
+    // Shaping annealed over the run (EvolutionConfig::support_schedule): when the
+    // tournaments done have entered a new stage, the evaluator gets that stage's support, the cache
+    // is emptied, every individual is evaluated again (P evaluations in the counters) and the
+    // champion becomes the best of them, since fitness under more support does not compare. Returns
+    // whether it did (the champion is then new); no draw.
     bool enter_support_stage();
 
     std::vector<Individual>& mutable_population() { return state_.population; }
     Counters& mutable_counters() { return state_.counters; }
 
 private:
-    // Fills in the result, through the cache when it is on, and counts the evaluation.
+    // Fills in the result, through the cache when it is on, else from a parent's
+    // recorded episode when prefix_reuse is on and the individual replays alike, else by
+    // an episode (recorded with prefix_reuse); counts the evaluation.
     void evaluate(Individual& individual);
+    // The parent's episode, when `individual` replays it alike (prefix_reuse).
+    const control::EpisodeResult* reused_result(const Individual& individual,
+                                                const lgp::Program& effective);
+    // Drops the recordings of individuals no longer in the population.
+    void forget_departed();
     // Throws std::invalid_argument naming `what` when its reals are not one per gene.
     void check_reals(const Individual& individual, const std::string& what) const;
 
@@ -155,6 +172,17 @@ private:
     DemeState state_;
     EvaluationCache cache_;
     int support_stage_ = 0; // the stage the population was evaluated at
+
+    // prefix_reuse: each individual's recorded episode by id (shared by a child that
+    // replays its parent alike), for the population and the children being brought up.
+    struct Recorded {
+        control::EpisodeRecording recording;
+        control::EpisodeResult result;
+    };
+    bool reuse_ = false;
+    std::unordered_map<std::uint64_t, std::shared_ptr<const Recorded>> recordings_;
+    std::int64_t reused_episodes_ = 0;
+    std::int64_t reused_steps_ = 0;
 };
 
 } // namespace strider::deme

@@ -19,6 +19,22 @@ control::EpisodeResult OdeEvaluator::evaluate(const lgp::Program& effective,
                              config_);
 }
 
+control::EpisodeResult OdeEvaluator::evaluate(const lgp::Program& effective,
+                                              const std::vector<double>& /*reals*/,
+                                              control::EpisodeRecording& recording) {
+    control::EpisodeOptions options;
+    options.recording = &recording;
+    return control::evaluate(lgp::DecodedProgram(effective, control::ode_layout_for(config_)),
+                             config_, options);
+}
+
+bool OdeEvaluator::replays_alike(const lgp::Program& effective,
+                                 const std::vector<double>& /*reals*/,
+                                 const control::EpisodeRecording& recording) {
+    return control::replays_alike(lgp::DecodedProgram(effective, control::ode_layout_for(config_)),
+                                  config_, recording);
+}
+
 control::EpisodeResult EvoDynEvaluator::evaluate(const lgp::Program& effective,
                                                  const std::vector<double>& reals) {
     return control::evaluate_evodyn(lgp::DecodedProgram(effective, lgp::evodyn_layout()), reals,

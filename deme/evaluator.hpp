@@ -21,6 +21,22 @@ public:
     // (shaping annealed over a run, deme/support_schedule.hpp). An evaluator without a
     // support ignores it.
     virtual void set_support_scale(double /*factor*/) {}
+
+    // Episode reuse (evolution.prefix_reuse). Whether this evaluator can record its
+    // episodes; the episode with its recording (control/episode_recording.hpp); and
+    // whether a program's episode is a recorded one (its signals on the recorded
+    // inputs equal the recorded signals). An evaluator that cannot record says no.
+    virtual bool records() const { return false; }
+    virtual control::EpisodeResult evaluate(const lgp::Program& effective,
+                                            const std::vector<double>& reals,
+                                            control::EpisodeRecording& /*recording*/) {
+        return evaluate(effective, reals);
+    }
+    virtual bool replays_alike(const lgp::Program& /*effective*/,
+                               const std::vector<double>& /*reals*/,
+                               const control::EpisodeRecording& /*recording*/) {
+        return false;
+    }
 };
 
 // ODE mode: one episode of control::evaluate per call.
@@ -33,6 +49,11 @@ public:
     void set_support_scale(double factor) override {
         config_.torso_support = support_.scaled(factor);
     }
+    bool records() const override { return true; }
+    control::EpisodeResult evaluate(const lgp::Program& effective, const std::vector<double>& reals,
+                                    control::EpisodeRecording& recording) override;
+    bool replays_alike(const lgp::Program& effective, const std::vector<double>& reals,
+                       const control::EpisodeRecording& recording) override;
 
 private:
     control::EpisodeConfig config_;

@@ -38,6 +38,9 @@ struct EvolutionConfig {
     std::int64_t generations = 400;     // run.generations: generations of a generational run
     bool cache = true;                  // evolution.cache: reuse results of equal effective code
     std::size_t cache_capacity = 65536; // evolution.cache_capacity: entries kept
+    // evolution.prefix_reuse: a child whose motor signals on a parent's recorded inputs
+    // equal the parent's at every update gets the parent's result unsimulated (ODE mode).
+    bool prefix_reuse = false;
     // shaping.anneal_tournaments, shaping.anneal_stages: the torso support lowered in
     // stages over the run (none by default).
     SupportSchedule support_schedule;

@@ -49,10 +49,10 @@ public:
     // Tournaments of one generation: ⌈(P − E)/2⌉.
     std::int64_t tournaments_per_generation() const;
 
-    // A generation, then the next support stage when it is due (enter_support_stage).
+    // A generation, then end_step(): the next support stage when it is due.
     StepOutcome step() override {
         const bool new_champion = generation().new_champion;
-        return {enter_support_stage() || new_champion};
+        return {end_step() || new_champion};
     }
     bool budget_spent() const override { return counters().generations >= config().generations; }
     std::int64_t budget_tournaments() const override {

@@ -18,7 +18,7 @@ struct Counters {
     std::int64_t tournaments = 0;     // tournaments done (generational: ⌈(P − E)/2⌉ each)
     std::int64_t evaluations = 0;     // episodes asked for (cache hits included)
     std::int64_t simulated = 0;       // episodes actually simulated
-    std::int64_t cache_hits = 0;      // episodes answered by the cache
+    std::int64_t cache_hits = 0;      // answered unsimulated: the cache, or prefix_reuse
     std::int64_t simulated_steps = 0; // physics steps simulated
     std::array<std::int64_t, sim::termination_count> terminations{}; // by reason, all evaluations
     std::int64_t migrants_in = 0;

@@ -44,10 +44,10 @@ public:
     // its parent's; mutation does not change them.
     TournamentOutcome tournament();
 
-    // A tournament, then the next support stage when it is due (enter_support_stage).
+    // A tournament, then end_step(): the next support stage when it is due.
     StepOutcome step() override {
         const bool new_champion = tournament().new_champion;
-        return {enter_support_stage() || new_champion};
+        return {end_step() || new_champion};
     }
     bool budget_spent() const override { return counters().tournaments >= config().tournaments; }
     std::int64_t budget_tournaments() const override { return config().tournaments; }

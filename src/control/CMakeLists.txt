@@ -2,6 +2,7 @@
 add_library(strider_control
   episode.cpp
   episode_loop.cpp
+  episode_recording.cpp
   evodyn_controller.cpp
   evodyn_episode.cpp
   evodyn_genome.cpp

@@ -103,10 +103,20 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
     return detail::run_loop(
         state, settings, options,
         [&](detail::LoopState& s) {
-            controller.update(s.robot, s.sensors.filtered());
+            const std::span<const double> sensors = s.sensors.filtered();
+            controller.update(s.robot, sensors);
             if (options.signals != nullptr) {
                 options.signals->insert(options.signals->end(), controller.signals().begin(),
                                         controller.signals().end());
+            }
+            if (EpisodeRecording* r = options.recording; r != nullptr) {
+                r->angles = controller.angles().size();
+                r->sensors = sensors.size();
+                r->inputs.insert(r->inputs.end(), controller.angles().begin(),
+                                 controller.angles().end());
+                r->inputs.insert(r->inputs.end(), sensors.begin(), sensors.end());
+                r->signals.insert(r->signals.end(), controller.signals().begin(),
+                                  controller.signals().end());
             }
         },
         [&](const detail::LoopState& s, std::int64_t step) -> std::optional<sim::Termination> {

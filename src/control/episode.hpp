@@ -5,6 +5,7 @@
 // termination criterion (§3.1.3) ends it; the result is its fitness and metrics.
 
 #include "control/episode_config.hpp"
+#include "control/episode_recording.hpp"
 #include "lgp/program.hpp"
 #include "lgp/vrm.hpp"
 #include "sim/foot_lifts.hpp"
@@ -53,6 +54,8 @@ struct EpisodeOptions {
     sim::Trajectory* record = nullptr; // when set, filled with a sample every record_every steps
     std::int64_t record_every = 1;
     std::vector<std::int8_t>* signals = nullptr; // when set, every update's motor signals appended
+    // ODE mode: when set, filled with every update's inputs and signals (replays_alike).
+    EpisodeRecording* recording = nullptr;
     std::vector<double>* torques = nullptr; // EvoDyn mode: every update's held torques appended
     std::vector<double>* fitness_trace = nullptr; // when set, F(i) after every step i appended
     sim::FootLifts* foot_lifts = nullptr;         // when set, how often and how high the feet rose

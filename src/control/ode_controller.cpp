@@ -20,7 +20,8 @@ const lgp::RegisterLayout& ode_layout_for(const EpisodeConfig& config) {
 OdeController::OdeController(const lgp::DecodedProgram& program, const lgp::RegisterLayout& layout,
                              const ControlConfig& config, std::size_t dofs)
     : program_(program), layout_(layout), config_(config),
-      registers_(static_cast<std::size_t>(layout_.count), 0.0), signals_(dofs, 0) {
+      registers_(static_cast<std::size_t>(layout_.count), 0.0), signals_(dofs, 0),
+      angles_(dofs, 0.0) {
     if (dofs != static_cast<std::size_t>(layout_.io.size())) {
         throw sim::SettingError("model: the ode layout drives " +
                                 std::to_string(layout_.io.size()) +
@@ -29,10 +30,20 @@ OdeController::OdeController(const lgp::DecodedProgram& program, const lgp::Regi
 }
 
 void OdeController::update(sim::Robot& robot, std::span<const double> sensors) {
+    for (std::size_t d = 0; d < angles_.size(); ++d) {
+        angles_[d] = robot.angle(d);
+    }
+    compute(angles_, sensors);
+    // (4) to the motors.
+    drive_motors(robot, signals_, config_);
+}
+
+std::span<const std::int8_t> OdeController::compute(std::span<const double> angles,
+                                                    std::span<const double> sensors) {
     double* const r = registers_.data();
     // (1) inputs: joint angles in the I/O registers, filtered sensors after the constants.
     for (std::size_t d = 0; d < signals_.size(); ++d) {
-        r[layout_.io.first - 1 + static_cast<int>(d)] = robot.angle(d);
+        r[layout_.io.first - 1 + static_cast<int>(d)] = angles[d];
     }
     const std::size_t sensor_count =
         std::min(sensors.size(), static_cast<std::size_t>(layout_.sensors.size()));
@@ -46,8 +57,7 @@ void OdeController::update(sim::Robot& robot, std::span<const double> sensors) {
         signals_[d] = motor_signal(x, config_.kappa, config_.motor_signal);
         r[layout_.io.first - 1 + static_cast<int>(d)] = signals_[d];
     }
-    // (4) to the motors.
-    drive_motors(robot, signals_, config_);
+    return signals_;
 }
 
 void drive_motors(sim::Robot& robot, std::span<const std::int8_t> signals,

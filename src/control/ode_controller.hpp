@@ -33,8 +33,15 @@ public:
     // to r1…r26; (4) each motor is set to drive at signal × motor_speed with at most τ_max, until
     // the next update.
     void update(sim::Robot& robot, std::span<const double> sensors);
+    // Steps (1)–(3) of update() on given inputs, one angle per DOF: the motor signals
+    // the program sets, as update() would for a robot at these angles. update() is
+    // angles read, compute(), drive_motors(); replaying a recorded episode's inputs
+    // through compute() gives a program's signals without the physics.
+    std::span<const std::int8_t> compute(std::span<const double> angles,
+                                         std::span<const double> sensors);
 
     std::span<const std::int8_t> signals() const { return signals_; }
+    std::span<const double> angles() const { return angles_; } // update()'s last reading
     std::span<const double> registers() const { return registers_; }
 
 private:
@@ -43,6 +50,7 @@ private:
     ControlConfig config_;
     std::vector<double> registers_;
     std::vector<std::int8_t> signals_;
+    std::vector<double> angles_; // update()'s reading of the robot
 };
 
 // Sets every motor of the robot from a vector of directions (also used open loop).

@@ -518,6 +518,11 @@ std::vector<ConfigKey> make_keys() {
     keys.push_back(integer(
         "evolution.cache_capacity", 0, 100000000, "episode results the cache keeps",
         [](auto& c) -> auto& { return c.evolution.cache_capacity; }));
+    keys.push_back(boolean(
+        "evolution.prefix_reuse",
+        "ODE mode: a child whose motor signals on a parent's recorded inputs equal the "
+        "parent's at every update gets the parent's episode unsimulated (saves time only)",
+        [](auto& c) -> auto& { return c.evolution.prefix_reuse; }));
 
     // [migration]: the island model (§2.3).
     keys.push_back(choice<MigrationMode>(

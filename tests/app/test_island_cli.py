@@ -116,6 +116,34 @@ class IslandTest(unittest.TestCase):
             self.assertNotEqual(list(fa["demes/1/stats"]["mean"]),
                                 list(fc["demes/1/stats"]["mean"]), "another seed, another run")
 
+    def test_prefix_reuse_gives_the_same_run_files_on_one_and_two_ranks(self):
+        reuse = ["--set", "evolution.prefix_reuse=true"]
+        off, on = self.path("off.h5"), self.path("on.h5")
+        self.evolve(off, *BUSY, *SYNC)
+        self.evolve(on, *BUSY, *SYNC, *reuse)
+        self.assert_same_run(off, on)
+        with h5py.File(off, "r") as fa, h5py.File(on, "r") as fb:
+            for k in ("0", "1"):
+                a, b = fa[f"demes/{k}/stats"], fb[f"demes/{k}/stats"]
+                self.assertLess(int(b["simulated"][-1]), int(a["simulated"][-1]), f"deme {k}")
+                self.assertEqual(int(b["simulated"][-1]) + int(b["cache_hits"][-1]),
+                                 int(a["simulated"][-1]) + int(a["cache_hits"][-1]))
+        # One rank, one deme: the same with and without.
+        one_off, one_on = self.path("1off.h5"), self.path("1on.h5")
+        for out, extra in ((one_off, []), (one_on, reuse)):
+            r = subprocess.run([STRIDER, "evolve", "--out", out, *SMALL, *extra],
+                               capture_output=True, text=True, timeout=900, env=ENV)
+            self.assertEqual(r.returncode, 0, r.stderr)
+        with h5py.File(one_off, "r") as fa, h5py.File(one_on, "r") as fb:
+            for field in SEEDED:
+                self.assertEqual(list(fa["demes/0/stats"][field]),
+                                 list(fb["demes/0/stats"][field]), field)
+            for field in fa["demes/0/champions"].dtype.names:
+                self.assertEqual(list(fa["demes/0/champions"][field]),
+                                 list(fb["demes/0/champions"][field]), field)
+            self.assertLess(int(fb["demes/0/stats"]["simulated"][-1]),
+                            int(fa["demes/0/stats"]["simulated"][-1]))
+
     def test_sync_run_stopped_by_sigusr1_resumes_into_the_uninterrupted_run(self):
         whole, cut = self.path("whole.h5"), self.path("cut.h5")
         longer = [*BUSY, *SYNC, "--set", "run.tournaments=400"]

@@ -1,4 +1,5 @@
 add_executable(control_test
+  episode_recording_test.cpp
   episode_test.cpp
   evodyn_test.cpp
   motor_signal_test.cpp

@@ -589,6 +589,13 @@ TEST_F(ConfigTest, TheSupportIsAnnealedOnlyWhenAsked) {
     EXPECT_TRUE(again.evolution.support_schedule.active());
 }
 
+TEST_F(ConfigTest, PrefixReuseIsOffUnlessAsked) {
+    EXPECT_FALSE(load_config(std::nullopt).evolution.prefix_reuse);
+    const Config on = load_config(std::nullopt, {"evolution.prefix_reuse=true"});
+    EXPECT_TRUE(load_config(file(format_config(on))).evolution.prefix_reuse);
+    EXPECT_NE(set_error({"evolution.prefix_reuse=1"}), "");
+}
+
 TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
     EXPECT_EQ(set_error({"evodyn.max_torque=0"}),
               "--set: evodyn.max_torque = 0: must be in (0, 10000]");
