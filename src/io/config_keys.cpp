@@ -436,8 +436,14 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.evolution.support_schedule.anneal_tournaments; }));
     keys.push_back(integer(
         "shaping.anneal_stages", 1, 1000,
-        "K: the annealed support drops by 1/K of its setting at each of K stages",
+        "K: the stages of the annealed support, from its setting (stage 0) to none (stage K)",
         [](auto& c) -> auto& { return c.evolution.support_schedule.stages; }));
+    keys.push_back(choice<deme::AnnealShape>(
+        "shaping.anneal_schedule",
+        {{"linear", deme::AnnealShape::linear}, {"halving", deme::AnnealShape::halving}},
+        "how the annealed support falls: \"linear\" (stage s of K holds 1 − s/K) or "
+        "\"halving\" (stage s holds 2^−s, the last stage none)",
+        [](auto& c) -> auto& { return c.evolution.support_schedule.shape; }));
 
     // [run]: how a run is driven.
     keys.push_back(integer(

@@ -36,6 +36,18 @@ TEST(SupportSchedule, StagesAreEqualSharesOfTheAnnealTournamentsAndEndAtZero) {
     EXPECT_EQ(none.scale(1000000), 1.0);
 }
 
+TEST(SupportSchedule, HalvingHoldsTwoToTheMinusSThenNone) {
+    const SupportSchedule schedule{
+        .anneal_tournaments = 800, .stages = 8, .shape = AnnealShape::halving};
+    EXPECT_EQ(schedule.stage(100), 1);
+    EXPECT_EQ(schedule.scale(0), 1.0);
+    EXPECT_EQ(schedule.scale(100), 0.5);
+    EXPECT_EQ(schedule.scale(350), 0.125);
+    EXPECT_EQ(schedule.scale(799), 1.0 / 128.0);
+    EXPECT_EQ(schedule.scale(800), 0.0); // the last stage: none
+    EXPECT_EQ(schedule.scale(5000), 0.0);
+}
+
 // Screen 11's harness (docs/results.md) on short episodes.
 control::EpisodeConfig supported_episodes() {
     control::EpisodeConfig config = test_support::short_episodes();

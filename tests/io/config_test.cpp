@@ -581,9 +581,12 @@ TEST_F(ConfigTest, TheSupportIsAnnealedOnlyWhenAsked) {
               "--set: shaping.anneal_stages = 0: must be in [1, 1000]");
     EXPECT_EQ(set_error({"shaping.anneal_tournaments=-5"}),
               "--set: shaping.anneal_tournaments = -5: must be in [0, 1000000000]");
+    EXPECT_EQ(plain.evolution.support_schedule.shape, deme::AnnealShape::linear);
     const Config changed =
-        load_config(std::nullopt, {"shaping.anneal_tournaments=4000", "shaping.anneal_stages=8"});
+        load_config(std::nullopt, {"shaping.anneal_tournaments=4000", "shaping.anneal_stages=8",
+                                   "shaping.anneal_schedule=halving"});
     const Config again = load_config(file(format_config(changed)));
+    EXPECT_EQ(again.evolution.support_schedule.shape, deme::AnnealShape::halving);
     EXPECT_EQ(again.evolution.support_schedule.anneal_tournaments, 4000);
     EXPECT_EQ(again.evolution.support_schedule.stages, 8);
     EXPECT_TRUE(again.evolution.support_schedule.active());
