@@ -7,6 +7,7 @@ add_library(strider_control
   evodyn_episode.cpp
   evodyn_genome.cpp
   ode_controller.cpp
+  sagittal_mirror.cpp
 )
 target_include_directories(strider_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(strider_control PUBLIC strider_lgp strider_sim)

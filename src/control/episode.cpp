@@ -78,7 +78,7 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
     sim::validate(config.world);
     sim::World world(config.world);
     sim::Robot robot = detail::build_robot(world, config, "ODE mode", sim::Model::humanoid26);
-    OdeController controller(program, ode_layout_for(config), config.control, robot.dof_count());
+    OdeController controller(program, ode_layout_for(config), config, robot.dof_count());
 
     const TerminationConfig& limits = config.termination;
     detail::LoopSettings settings;

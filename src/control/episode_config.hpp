@@ -32,6 +32,15 @@ enum class MotorDirection {
                 // the joint back into the dead band |angle| ≤ κ
 };
 
+// Whether one program drives both sides of the body (not in the paper; docs/episode.md,
+// "Beyond the paper").
+enum class Symmetry {
+    none,     // the program's 26 outputs drive the 26 DOFs (the paper)
+    mirrored, // the program drives the left side; run again on the sagittally mirrored
+              // state (control/sagittal_mirror.hpp, the clock half a period on) it drives
+              // the right; the trunk takes both runs' vote
+};
+
 // How Eq. 4 sums the work of the motors.
 enum class EnergyMeasure {
     absolute, // Σ |M|·|Δφ| (default): every turn of a joint costs, forth and back alike
@@ -55,6 +64,7 @@ struct ControlConfig {
     double motor_speed = 1.0;                          // control.motor_speed: rad/s of a signal ±1
     MotorDirection motor_direction = MotorDirection::with_angle; // control.motor_direction
     double max_torque = 10.0;                                    // control.max_torque: τ_max, N·m
+    Symmetry symmetry = Symmetry::none;                          // control.symmetry
 };
 
 struct TerminationConfig {

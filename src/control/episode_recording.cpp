@@ -20,7 +20,7 @@ bool replays_alike(const lgp::DecodedProgram& program, const EpisodeConfig& conf
         recording.inputs.size() != updates * width) {
         return false; // not a whole recording of this layout: nothing can be said
     }
-    OdeController controller(program, layout, config.control, recording.angles);
+    OdeController controller(program, layout, config, recording.angles);
     for (std::size_t u = 0; u < updates; ++u) {
         const std::span<const double> in(recording.inputs.data() + u * width, width);
         const std::span<const std::int8_t> out =

@@ -386,6 +386,16 @@ void resolve(Config& config) {
             " with run.mode = \"evodyn\": the evodyn layout has no registers for it "
             "(r63–r70 hold the 8 touch sensors of §3.2.2); ODE mode has them");
     }
+    // The mirrored controller's half-period shift is the clock's: without a clock a
+    // standing robot's mirror image is itself, and both legs would do the same.
+    if (config.episode.control.symmetry == control::Symmetry::mirrored &&
+        (evodyn || !config.episode.sensors.clock_period_s)) {
+        throw ConfigError(std::string("config: control.symmetry = \"mirrored\" ") +
+                          (evodyn ? "with run.mode = \"evodyn\": it mirrors humanoid26's "
+                                    "program in ODE mode"
+                                  : "needs sensors.clock_period_s (the right side runs the "
+                                    "program half a clock period on)"));
+    }
     // Eq. 2's F_c and i_c are in the units of Eq. 5's sums (metres × steps); the gated
     // speed fitness is metres, and a stander earns nothing by it, so Eq. 2 would stop
     // every episode at step i_c.

@@ -152,6 +152,7 @@ std::vector<ConfigKey> make_keys() {
     using control::EnergyMeasure;
     using control::MotorDirection;
     using control::MotorSignal;
+    using control::Symmetry;
     using sim::FitnessFunction;
     using sim::Stepper;
     std::vector<ConfigKey> keys;
@@ -329,6 +330,13 @@ std::vector<ConfigKey> make_keys() {
         "control.max_torque", left_open(0.0, 10000.0),
         "τ_max, maximum torque of each joint motor, N·m (Table 2: 10)",
         [](auto& c) -> auto& { return c.episode.control.max_torque; }));
+    keys.push_back(choice<Symmetry>(
+        "control.symmetry", {{"none", Symmetry::none}, {"mirrored", Symmetry::mirrored}},
+        "ODE mode: \"none\" (the paper: 26 outputs, 26 DOFs) or \"mirrored\" (one program "
+        "drives both sides: its left side's outputs drive the left, the same program on the "
+        "mirrored state, the clock half a period on, drives the right; needs "
+        "sensors.clock_period_s)",
+        [](auto& c) -> auto& { return c.episode.control.symmetry; }));
 
     // [termination]: when an episode ends (§3.1.3).
     keys.push_back(number(

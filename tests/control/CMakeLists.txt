@@ -5,6 +5,7 @@ add_executable(control_test
   motor_signal_test.cpp
   readings_test.cpp
   sensor_extensions_test.cpp
+  symmetry_test.cpp
 )
 target_link_libraries(control_test PRIVATE strider_control GTest::gtest_main)
 target_include_directories(control_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

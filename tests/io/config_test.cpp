@@ -592,6 +592,21 @@ TEST_F(ConfigTest, TheSupportIsAnnealedOnlyWhenAsked) {
     EXPECT_TRUE(again.evolution.support_schedule.active());
 }
 
+TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockAndOdeMode) {
+    EXPECT_EQ(load_config(std::nullopt).episode.control.symmetry, control::Symmetry::none);
+    EXPECT_EQ(set_error({"control.symmetry=mirrored"}),
+              "config: control.symmetry = \"mirrored\" needs sensors.clock_period_s (the right "
+              "side runs the program half a clock period on)");
+    EXPECT_EQ(set_error({"run.mode=evodyn", "control.symmetry=mirrored"}),
+              "config: control.symmetry = \"mirrored\" with run.mode = \"evodyn\": it mirrors "
+              "humanoid26's program in ODE mode");
+    EXPECT_NE(set_error({"control.symmetry=left"}), "");
+    const Config on =
+        load_config(std::nullopt, {"control.symmetry=mirrored", "sensors.clock_period_s=1.2"});
+    EXPECT_EQ(load_config(file(format_config(on))).episode.control.symmetry,
+              control::Symmetry::mirrored);
+}
+
 TEST_F(ConfigTest, PrefixReuseIsOffUnlessAsked) {
     EXPECT_FALSE(load_config(std::nullopt).evolution.prefix_reuse);
     const Config on = load_config(std::nullopt, {"evolution.prefix_reuse=true"});
