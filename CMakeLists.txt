@@ -62,6 +62,7 @@ add_subdirectory(deme)
 add_subdirectory(src/serialization)
 add_subdirectory(migration)
 add_subdirectory(src/io)
+add_subdirectory(src/island)
 add_subdirectory(src/app)
 
 if(STRIDER_BUILD_BENCH)

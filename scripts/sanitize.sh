@@ -22,7 +22,7 @@ cmake -S "$root" -B "$build_dir" -G Ninja \
 
 # Only the GoogleTest executables (and the writer io_test starts), not strider itself.
 targets=(hash_test lgp_test sim_test control_test deme_test io_test run_file_writer migration_test
-         migration_mpi_test golden_test)
+         migration_mpi_test island_test island_mpi_test golden_test)
 cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}"
 
 # Every report is fatal and shows its stack; leaks count too, except those the
@@ -38,7 +38,7 @@ export LSAN_OPTIONS="suppressions=$suppressions:print_suppressions=0"
 timing="^RunFileTest.WriterKilledAtRandomMomentsLeavesEveryFlushedRecord$"
 
 cd "$build_dir"
-ctest -L unit -E "^migration_mpi|$timing" --output-on-failure -j "$jobs"
+ctest -L unit -E "^(migration_mpi|island_run)|$timing" --output-on-failure -j "$jobs"
 
 # The MPI ranks: Open MPI's libraries lack frame pointers and unload their plugins at
 # MPI_Finalize, so its leaks show as one-frame stacks in "<unknown module>" that no
@@ -46,4 +46,4 @@ ctest -L unit -E "^migration_mpi|$timing" --output-on-failure -j "$jobs"
 # malloc gives whole stacks, which the suppressions match.
 OMPI_MCA_mca_base_component_disable_dlclose=1 PMIX_MCA_mca_base_component_disable_dlclose=1 \
   ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
-  ctest -L unit -R "^migration_mpi" --output-on-failure
+  ctest -L unit -R "^(migration_mpi|island_run)" --output-on-failure

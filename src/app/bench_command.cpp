@@ -88,8 +88,8 @@ void run_physics_bench(const BenchOptions& opt) {
     }
     const io::Config config = bench_config(opt);
     const control::EpisodeConfig& episode = config.episode;
-    const bool evodyn = evodyn_mode(config);
-    const lgp::RegisterLayout& layout = mode_layout(config);
+    const bool evodyn = io::evodyn_mode(config);
+    const lgp::RegisterLayout& layout = io::mode_layout(config);
     lgp::Rng rng(opt.seed);
 
     std::int64_t steps = 0;

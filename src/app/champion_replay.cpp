@@ -30,7 +30,7 @@ ReplaySubject champion_subject(const std::string& file, std::optional<int> deme,
 control::EpisodeResult replay_episode(const ReplaySubject& subject,
                                       const control::EpisodeOptions& options) {
     const control::EpisodeConfig& episode = subject.config.episode;
-    return evodyn_mode(subject.config)
+    return io::evodyn_mode(subject.config)
                ? control::evaluate_evodyn(subject.program, subject.reals, episode, options)
                : control::evaluate(subject.program, episode, options);
 }
@@ -39,10 +39,10 @@ std::map<std::string, std::string> trajectory_attributes(const ReplaySubject& su
                                                          const control::EpisodeResult& result) {
     const io::Config& config = subject.config;
     std::map<std::string, std::string> meta = {
-        {"program", lgp::format_program_text(subject.program, mode_layout(config))},
+        {"program", lgp::format_program_text(subject.program, io::mode_layout(config))},
         {"config", io::format_config(config)},
         {"result", episode_json(result)}};
-    if (evodyn_mode(config)) {
+    if (io::evodyn_mode(config)) {
         std::string reals;
         for (const double x : subject.reals) {
             reals += json_number(x) + "\n";

@@ -20,10 +20,6 @@
 
 namespace strider::app {
 
-const lgp::RegisterLayout& mode_layout(const io::Config& config) {
-    return evodyn_mode(config) ? lgp::evodyn_layout() : control::ode_layout_for(config.episode);
-}
-
 lgp::Program load_mode_program(const std::string& file, const std::string& layout) {
     const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, layout);
     if (loaded.layout->name != layout) {

@@ -16,17 +16,7 @@
 
 namespace strider::app {
 
-// Whether the configuration is EvoDyn mode's (run.mode = "evodyn"): its programs come
-// with 84 reals and run on biped14.
-inline bool evodyn_mode(const io::Config& config) {
-    return config.run.mode == io::RunMode::evodyn;
-}
-
-// The register layout of the configuration's programs: evodyn's, or the ode layout with
-// the sensor registers the configuration asks for (control::ode_layout_for).
-const lgp::RegisterLayout& mode_layout(const io::Config& config);
-
-// A program for the layout named `layout` (mode_layout(config).name): the file's header
+// A program for the layout named `layout` (io::mode_layout(config).name): the file's header
 // must name it, or be absent.
 lgp::Program load_mode_program(const std::string& file, const std::string& layout);
 

@@ -1,20 +1,20 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 // `strider evolve` on N ranks (one, when started directly): the run's set-up, where
-// every rank agrees before going on, then the island model (island_run.hpp).
+// every rank agrees before going on, then the island model (island/island_run.hpp).
 
 #include "app/evolve_command.hpp"
 
-#include "app/build_info.hpp"
 #include "app/config_options.hpp"
 #include "app/episode_setup.hpp"
-#include "app/island_run.hpp"
-#include "app/stop_signal.hpp"
 #include "app/usage_error.hpp"
+#include "io/build_info.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
 #include "io/run_lock.hpp"
+#include "island/island_run.hpp"
+#include "island/stop_signal.hpp"
 #include "migration/mpi_session.hpp"
 #include "migration/rank_agreement.hpp"
 
@@ -70,7 +70,7 @@ void on_every_rank(int rank, Step&& step) {
 // Every rank's host name, on rank 0 (empty elsewhere).
 std::vector<std::string> gather_hosts(int rank, int ranks) {
     std::array<char, 256> mine{};
-    const std::string name = host_name();
+    const std::string name = io::host_name();
     std::copy_n(name.begin(), std::min(name.size(), mine.size() - 1), mine.begin());
     std::vector<char> all(rank == 0 ? mine.size() * static_cast<std::size_t>(ranks) : 0);
     if (MPI_Gather(mine.data(), static_cast<int>(mine.size()), MPI_CHAR, all.data(),
@@ -97,18 +97,18 @@ std::string mpi_library_version() {
 io::RunMetadata metadata(const io::Config& config, const std::string& command_line, int ranks,
                          std::vector<std::string> hosts) {
     io::RunMetadata m;
-    m.strider_version = strider_version();
-    m.git_hash = git_hash();
-    m.created = utc_now();
+    m.strider_version = io::strider_version();
+    m.git_hash = io::git_hash();
+    m.created = io::utc_now();
     m.command_line = command_line;
     m.config_toml = io::format_config(config);
     m.mode = io::run_mode_name(config.run.mode);
-    m.layout = mode_layout(config).name;
+    m.layout = io::mode_layout(config).name;
     m.seed = config.run.seed;
     m.ranks = ranks;
     m.hosts = std::move(hosts);
-    m.ode_version = ode_version();
-    m.hdf5_version = hdf5_version();
+    m.ode_version = io::ode_version();
+    m.hdf5_version = io::hdf5_version();
     m.mpi_version = mpi_library_version();
     return m;
 }
@@ -171,7 +171,7 @@ void or_abort(int rank, int ranks, Step&& step) {
 
 // A new run: rank 0 creates the run file and clears old checkpoints, then every deme
 // starts (initial population, first records, checkpoint 0).
-void start_run(IslandRun& island, const EvolveOptions& opt, const io::Config& config,
+void start_run(island::IslandRun& this_island, const EvolveOptions& opt, const io::Config& config,
                const std::string& command_line, const fs::path& out, int rank, int ranks) {
     const std::vector<std::string> hosts = gather_hosts(rank, ranks);
     on_every_rank(rank, [&] {
@@ -181,15 +181,15 @@ void start_run(IslandRun& island, const EvolveOptions& opt, const io::Config& co
                                     opt.overwrite, config.evolution.support_schedule);
             std::error_code ec;
             fs::remove_all(io::checkpoint_folder(out), ec);
-            island.keep_run_file(std::move(file));
+            this_island.keep_run_file(std::move(file));
         }
     });
-    or_abort(rank, ranks, [&] { island.start(); });
+    or_abort(rank, ranks, [&] { this_island.start(); });
 }
 
 // A run continued: rank 0 finds the checkpoints every deme can resume from, each deme
 // restores its own, and only then is the run file rewritten for the resume.
-void resume_run(IslandRun& island, const EvolveOptions& opt, const io::Config& config,
+void resume_run(island::IslandRun& this_island, const EvolveOptions& opt, const io::Config& config,
                 const fs::path& out, int rank, int ranks) {
     const bool sync = config.migration.mode == io::MigrationMode::sync;
     std::vector<std::int64_t> checkpoints(static_cast<std::size_t>(ranks));
@@ -201,21 +201,21 @@ void resume_run(IslandRun& island, const EvolveOptions& opt, const io::Config& c
     if (MPI_Bcast(checkpoints.data(), ranks, MPI_INT64_T, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
         throw std::runtime_error("MPI_Bcast of the resumable checkpoints failed");
     }
-    on_every_rank(rank,
-                  [&] { island.resume(checkpoints[static_cast<std::size_t>(rank)], opt.force); });
+    on_every_rank(
+        rank, [&] { this_island.resume(checkpoints[static_cast<std::size_t>(rank)], opt.force); });
     on_every_rank(rank, [&] {
         if (rank == 0) {
-            island.keep_run_file(io::RunFile::resume(out, config.evolution.support_schedule));
+            this_island.keep_run_file(io::RunFile::resume(out, config.evolution.support_schedule));
             std::int64_t sum = 0;
             std::string at;
             for (const std::int64_t t : checkpoints) {
                 sum += t;
                 at += (at.empty() ? "" : ", ") + std::to_string(t);
             }
-            island.set_resumed_tournaments_total(sum);
+            this_island.set_resumed_tournaments_total(sum);
             std::fprintf(stderr, "strider: resuming %s at tournament%s %s of %lld\n",
                          out.string().c_str(), ranks > 1 ? "s" : "", at.c_str(),
-                         static_cast<long long>(island.budget_tournaments()));
+                         static_cast<long long>(this_island.budget_tournaments()));
         }
     });
 }
@@ -226,7 +226,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
     migration::MpiSession mpi(argc, argv);
     const int rank = mpi.rank();
     const int ranks = mpi.size();
-    install_stop_handlers();
+    island::install_stop_handlers();
 
     io::Config config;
     on_every_rank(rank, [&] {
@@ -240,8 +240,9 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
         }
     });
     const fs::path out = config.run.output;
-    std::unique_ptr<IslandRun> island;
-    on_every_rank(rank, [&] { island = std::make_unique<IslandRun>(config, out, rank, ranks); });
+    std::unique_ptr<island::IslandRun> this_island;
+    on_every_rank(
+        rank, [&] { this_island = std::make_unique<island::IslandRun>(config, out, rank, ranks); });
 
     // Rank 0 writes the run file: it holds the run's lock until it exits.
     std::optional<io::RunLock> lock;
@@ -251,13 +252,13 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
         }
     });
     if (opt.resume) {
-        resume_run(*island, opt, config, out, rank, ranks);
+        resume_run(*this_island, opt, config, out, rank, ranks);
     } else {
-        start_run(*island, opt, config, command_line, out, rank, ranks);
+        start_run(*this_island, opt, config, command_line, out, rank, ranks);
     }
-    or_abort(rank, ranks, [&] { island->run(); });
+    or_abort(rank, ranks, [&] { this_island->run(); });
     if (rank == 0) {
-        island->print_summary(resume_command(opt, out.string(), ranks));
+        this_island->print_summary(resume_command(opt, out.string(), ranks));
     }
 }
 

@@ -16,6 +16,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/trajectory_file.hpp"
+#include "island/island_run.hpp"
 #include "lgp/errors.hpp"
 #include "sim/errors.hpp"
 
@@ -139,6 +140,8 @@ int main(int argc, char** argv) {
         return fail(e.what());
     } catch (const strider::app::PeerFailed&) {
         return error_exit_code; // the failing rank printed the line
+    } catch (const strider::island::ResumeRefused& e) {
+        return fail(e.what());
     } catch (const strider::app::UsageError& e) {
         return fail(e.what());
     } catch (const strider::sim::SettingError& e) {

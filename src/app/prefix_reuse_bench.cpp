@@ -10,12 +10,12 @@
 #include "app/prefix_reuse_bench.hpp"
 
 #include "app/config_options.hpp"
-#include "app/deme_setup.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_episode.hpp"
 #include "deme/evaluation_cache.hpp"
+#include "island/deme_setup.hpp"
 #include "lgp/effective.hpp"
 #include "lgp/vrm.hpp"
 #include "sim/biped14.hpp"
@@ -54,7 +54,7 @@ class RecordingEvaluator final : public deme::Evaluator {
 public:
     RecordingEvaluator(const io::Config& config, const lgp::RegisterLayout& layout)
         : episode_(config.episode), support_(config.episode.torso_support), layout_(layout),
-          evodyn_(evodyn_mode(config)) {}
+          evodyn_(io::evodyn_mode(config)) {}
 
     control::EpisodeResult evaluate(const lgp::Program& effective,
                                     const std::vector<double>& reals) override {
@@ -206,11 +206,11 @@ void run_prefix_bench(const PrefixOptions& opt) {
         config.evolution.tournaments = opt.tournaments;
         config.evolution.generations = opt.tournaments;
     }
-    set_real_genes(config);
-    const lgp::RegisterLayout& layout = mode_layout(config);
+    island::set_real_genes(config);
+    const lgp::RegisterLayout& layout = io::mode_layout(config);
     RecordingEvaluator evaluator(config, layout);
-    const std::unique_ptr<deme::DemeCore> deme = make_deme(config, layout, 0, evaluator);
-    const bool evodyn = evodyn_mode(config);
+    const std::unique_ptr<deme::DemeCore> deme = island::make_deme(config, layout, 0, evaluator);
+    const bool evodyn = io::evodyn_mode(config);
     const std::size_t width = evodyn ? sim::biped14_dofs : sim::humanoid26_dofs;
     const int interval = control::control_interval_steps(config.episode);
     const auto key_of = [&](const deme::Individual& i) {

@@ -65,12 +65,12 @@ ReplaySubject subject_of(const ReplayOptions& opt) {
         throw UsageError("--deme goes with --from");
     }
     io::Config config = opt.config.load();
-    if (!evodyn_mode(config) && !opt.reals.empty()) {
+    if (!io::evodyn_mode(config) && !opt.reals.empty()) {
         throw UsageError("--reals goes with run.mode = \"evodyn\"; ODE mode has no reals");
     }
-    lgp::Program program = load_mode_program(opt.program, mode_layout(config).name);
+    lgp::Program program = load_mode_program(opt.program, io::mode_layout(config).name);
     std::vector<double> reals;
-    if (evodyn_mode(config)) {
+    if (io::evodyn_mode(config)) {
         // --reals wins over the program file's own '# real' lines, which are then not read.
         std::optional<std::vector<double>> own;
         if (opt.reals.empty()) {

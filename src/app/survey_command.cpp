@@ -9,7 +9,6 @@
 #include "app/config_options.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
-#include "app/progress.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_episode.hpp"
@@ -18,6 +17,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
+#include "island/progress.hpp"
 #include "lgp/random.hpp"
 #include "lgp/register_layout.hpp"
 #include "lgp/variation.hpp"
@@ -76,9 +76,9 @@ Survey random_survey(const SurveyOptions& opt) {
     if (opt.seed && *opt.seed < 0) {
         throw UsageError("--seed " + std::to_string(*opt.seed) + ": must be at least 0");
     }
-    const lgp::RegisterLayout& layout = mode_layout(config);
+    const lgp::RegisterLayout& layout = io::mode_layout(config);
     std::vector<deme::RealGene> genes;
-    if (evodyn_mode(config)) {
+    if (io::evodyn_mode(config)) {
         const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
         genes.assign(ranges.begin(), ranges.end());
     }
@@ -117,7 +117,7 @@ Survey run_survey(const SurveyOptions& opt) {
         survey.what = std::to_string(survey.subjects.size()) + " champions of " + opt.from;
         return survey;
     }
-    const lgp::RegisterLayout& layout = mode_layout(survey.config);
+    const lgp::RegisterLayout& layout = io::mode_layout(survey.config);
     for (std::size_t deme = 0; deme < run.checkpoints.size(); ++deme) {
         const std::int64_t tournament = run.checkpoints[deme];
         if (tournament < 0) {
@@ -214,7 +214,7 @@ void run_survey_command(const SurveyOptions& opt) {
     }
     Survey survey = opt.from.empty() ? random_survey(opt) : run_survey(opt);
     const control::EpisodeConfig& episode = survey.config.episode;
-    const bool evodyn = evodyn_mode(survey.config);
+    const bool evodyn = io::evodyn_mode(survey.config);
     const std::int64_t ic = episode.termination.early_stop_ic;
     const double fc = episode.termination.early_stop_fc;
     const std::int64_t full_steps = control::steps_for(episode.termination.duration_s, episode);
@@ -222,7 +222,7 @@ void run_survey_command(const SurveyOptions& opt) {
     std::vector<Outcome> outcomes;
     outcomes.reserve(survey.subjects.size());
     const auto total = static_cast<std::int64_t>(survey.subjects.size());
-    Progress progress(0, total, "episode");
+    island::Progress progress(0, total, "episode");
     double best = -INFINITY;
     double sum = 0.0;
     std::vector<double> trace;

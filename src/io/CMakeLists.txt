@@ -1,5 +1,6 @@
 # strider_io: configuration (TOML), HDF5 files (trajectories, later run files and checkpoints).
 add_library(strider_io
+  build_info.cpp
   checkpoint.cpp
   config.cpp
   config_keys.cpp
@@ -12,4 +13,5 @@ target_include_directories(strider_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(strider_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(strider_io PUBLIC strider_serialization ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus PRIVATE strider_hash)
-target_compile_definitions(strider_io PRIVATE STRIDER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(strider_io PRIVATE STRIDER_VERSION="${PROJECT_VERSION}"
+  STRIDER_GIT_HASH="${STRIDER_GIT_HASH}" STRIDER_ODE_VERSION="${ODE_VERSION}")

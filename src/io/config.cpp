@@ -4,6 +4,8 @@
 
 #include "io/config.hpp"
 
+#include "control/ode_controller.hpp"
+
 #include "io/config_keys.hpp"
 #include "sim/errors.hpp"
 #include "sim/world_config.hpp"
@@ -508,6 +510,10 @@ std::string format_config(const Config& config) {
         }
     }
     return out;
+}
+
+const lgp::RegisterLayout& mode_layout(const Config& config) {
+    return evodyn_mode(config) ? lgp::evodyn_layout() : control::ode_layout_for(config.episode);
 }
 
 } // namespace strider::io

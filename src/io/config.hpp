@@ -6,6 +6,7 @@
 
 #include "control/episode_config.hpp"
 #include "deme/evolution_config.hpp"
+#include "lgp/register_layout.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -70,6 +71,16 @@ struct Config {
     RunConfig run;
     MigrationConfig migration;
 };
+
+// Whether the configuration is EvoDyn mode's (run.mode = "evodyn"): its programs come
+// with 84 reals and run on biped14.
+inline bool evodyn_mode(const Config& config) {
+    return config.run.mode == RunMode::evodyn;
+}
+
+// The register layout of the configuration's programs: evodyn's, or the ode layout with
+// the sensor registers the configuration asks for (control::ode_layout_for).
+const lgp::RegisterLayout& mode_layout(const Config& config);
 
 // Defaults, then the file (when given), then each override "key=value" in order
 // (the value is TOML; a bare word such as `world` is a string). The defaults are ODE

@@ -2,7 +2,8 @@
 add_executable(migration_mpi_test
   drain_test.cpp
   exchange_test.cpp
-  mpi_test_main.cpp
+  harness_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/mpi_gtest_main.cpp
 )
 target_link_libraries(migration_mpi_test PRIVATE strider_migration GTest::gtest)
 add_test(NAME migration_mpi_2_ranks

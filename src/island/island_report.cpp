@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 // Reports as Boost binary archives: the kind, the deme, then only what the kind uses.
 
-#include "app/island_report.hpp"
+#include "island/island_report.hpp"
 
 #include "serialization/deme_serialization.hpp"
 
@@ -16,7 +16,7 @@
 #include <utility>
 #include <variant>
 
-namespace strider::app {
+namespace strider::island {
 namespace {
 
 template <class Archive>
@@ -112,4 +112,4 @@ Report decode_report(std::string_view bytes) {
     return report;
 }
 
-} // namespace strider::app
+} // namespace strider::island

@@ -22,13 +22,13 @@
 //   seed and one number of ranks give one run, and a stop (agreed at a boundary)
 //   leaves one consistent global checkpoint.
 
-#include "app/island_report.hpp"
-#include "app/progress.hpp"
-#include "app/run_collector.hpp"
 #include "deme/deme_core.hpp"
 #include "deme/evaluator.hpp"
 #include "io/config.hpp"
 #include "io/run_file.hpp"
+#include "island/island_report.hpp"
+#include "island/progress.hpp"
+#include "island/run_collector.hpp"
 #include "migration/byte_channel.hpp"
 #include "migration/epoch_exchange.hpp"
 #include "migration/replacement_policy.hpp"
@@ -40,10 +40,18 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace strider::app {
+namespace strider::island {
+
+// A resume refused: the checkpoint was written with another configuration or by another
+// build, and no --force was given. The message says which, and what to do.
+class ResumeRefused : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 // What the summary needs of a deme beyond its stats rows (gathered at the end).
 struct DemeTotals {
@@ -63,7 +71,7 @@ public:
     // checkpoint at tournament 0.
     void start();
     // Continues from this deme's checkpoint at `tournament` (the one the run file
-    // names). Throws CheckpointError for an unreadable one, and UsageError for one of
+    // names). Throws CheckpointError for an unreadable one, and ResumeRefused for one of
     // another configuration or build, unless `force`.
     void resume(std::int64_t tournament, bool force);
 
@@ -138,4 +146,4 @@ private:
     bool complete_ = false;
 };
 
-} // namespace strider::app
+} // namespace strider::island

@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: MIT
 // The stop flag and its signal handlers.
 
-#include "app/stop_signal.hpp"
+#include "island/stop_signal.hpp"
 
 #include <csignal>
 #include <initializer_list>
 
-namespace strider::app {
+namespace strider::island {
 
 namespace {
 
@@ -37,4 +37,4 @@ int stop_signal() {
     return requested;
 }
 
-} // namespace strider::app
+} // namespace strider::island

@@ -5,7 +5,7 @@
 // write the run file and a checkpoint, exit 0. (Slurm sends SIGTERM, or SIGUSR1
 // with --signal, before it kills a job at its time limit.)
 
-namespace strider::app {
+namespace strider::island {
 
 // Installs the handlers (once); they only set a flag.
 void install_stop_handlers();
@@ -14,4 +14,4 @@ bool stop_requested();
 // The number of the signal that asked, or 0.
 int stop_signal();
 
-} // namespace strider::app
+} // namespace strider::island

@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: MIT
 // A configuration's deme and evaluator.
 
-#include "app/deme_setup.hpp"
+#include "island/deme_setup.hpp"
 
 #include "control/evodyn_genome.hpp"
 #include "deme/generational_deme.hpp"
 #include "deme/steady_state_deme.hpp"
 
-namespace strider::app {
+namespace strider::island {
 
 void set_real_genes(io::Config& config) {
     if (config.run.mode != io::RunMode::evodyn) {
@@ -37,4 +37,4 @@ std::unique_ptr<deme::DemeCore> make_deme(const io::Config& config,
                                                     config.run.seed, evaluator);
 }
 
-} // namespace strider::app
+} // namespace strider::island

@@ -12,15 +12,15 @@
 // every deme has written one at the same epoch boundary: one consistent global
 // checkpoint.
 
-#include "app/island_report.hpp"
 #include "io/run_file.hpp"
+#include "island/island_report.hpp"
 
 #include <cstdint>
 #include <map>
 #include <utility>
 #include <vector>
 
-namespace strider::app {
+namespace strider::island {
 
 // What rank 0 knows of a deme for the progress line and the summary.
 struct DemeView {
@@ -67,4 +67,4 @@ private:
     int stop_signal_ = 0;
 };
 
-} // namespace strider::app
+} // namespace strider::island

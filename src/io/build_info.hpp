@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace strider::app {
+namespace strider::io {
 
 std::string strider_version();
 std::string git_hash();     // of the source tree at configure time, or "unknown"
@@ -15,4 +15,4 @@ std::string hdf5_version(); // of the library loaded now
 std::string host_name();
 std::string utc_now(); // ISO 8601, e.g. "2026-12-12T11:15:38Z"
 
-} // namespace strider::app
+} // namespace strider::io

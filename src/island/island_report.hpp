@@ -15,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-namespace strider::app {
+namespace strider::island {
 
 // One kind of report each; the wire's kind byte is the variant's index + 1, in this order.
 struct StatsReport {
@@ -54,4 +54,4 @@ std::string encode_report(const Report& report);
 // bytes that do not decode are a fault of the run, not input: std::runtime_error.
 Report decode_report(std::string_view bytes);
 
-} // namespace strider::app
+} // namespace strider::island

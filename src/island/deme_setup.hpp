@@ -11,7 +11,7 @@
 
 #include <memory>
 
-namespace strider::app {
+namespace strider::island {
 
 // In EvoDyn mode the 84 real genes' ranges (§3.2.3, from evodyn.max_torque) into
 // config.evolution.real_genes; in ODE mode it leaves them as they are (none).
@@ -26,4 +26,4 @@ std::unique_ptr<deme::DemeCore> make_deme(const io::Config& config,
                                           const lgp::RegisterLayout& layout, int deme_id,
                                           deme::Evaluator& evaluator);
 
-} // namespace strider::app
+} // namespace strider::island

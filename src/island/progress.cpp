@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: MIT
 // Formatting and pacing of the progress line.
 
-#include "app/progress.hpp"
+#include "island/progress.hpp"
 
 #include <cstdio>
 #include <unistd.h>
 #include <utility>
 
-namespace strider::app {
+namespace strider::island {
 
 Progress::Progress(std::int64_t done, std::int64_t total, std::string unit)
     : terminal_(::isatty(STDERR_FILENO) == 1), unit_(std::move(unit)), start_done_(done),
@@ -58,4 +58,4 @@ void Progress::finish() {
     }
 }
 
-} // namespace strider::app
+} // namespace strider::island

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 // Reports into the run file; checkpoints committed deme by deme (async) or all at once (sync).
 
-#include "app/run_collector.hpp"
+#include "island/run_collector.hpp"
 
 #include "io/checkpoint.hpp"
 
@@ -10,7 +10,7 @@
 #include <type_traits>
 #include <variant>
 
-namespace strider::app {
+namespace strider::island {
 
 RunCollector::RunCollector(io::RunFile file, int demes, bool sync)
     : file_(std::move(file)), sync_(sync), demes_(static_cast<std::size_t>(demes)) {}
@@ -82,4 +82,4 @@ bool RunCollector::all_complete() const {
     return std::all_of(demes_.begin(), demes_.end(), [](const DemeView& d) { return d.complete; });
 }
 
-} // namespace strider::app
+} // namespace strider::island

@@ -2,14 +2,13 @@
 // SPDX-License-Identifier: MIT
 // The per-rank loop of the island model, its migration, and the end of a run.
 
-#include "app/island_run.hpp"
+#include "island/island_run.hpp"
 
-#include "app/build_info.hpp"
-#include "app/deme_setup.hpp"
 #include "app/episode_setup.hpp"
-#include "app/stop_signal.hpp"
-#include "app/usage_error.hpp"
+#include "io/build_info.hpp"
 #include "io/checkpoint.hpp"
+#include "island/deme_setup.hpp"
+#include "island/stop_signal.hpp"
 #include "lgp/register_layout.hpp"
 #include "migration/codec.hpp"
 #include "migration/drain.hpp"
@@ -24,7 +23,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace strider::app {
+namespace strider::island {
 namespace {
 
 namespace fs = std::filesystem;
@@ -42,15 +41,15 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
         return;
     }
     if (header.config_hash != config_hash) {
-        throw UsageError("checkpoint " + path.string() +
-                         " was written with another configuration; resume with the same "
-                         "--config and --set, or pass --force");
+        throw ResumeRefused("checkpoint " + path.string() +
+                            " was written with another configuration; resume with the same "
+                            "--config and --set, or pass --force");
     }
-    if (header.git_hash != git_hash() || header.strider_version != strider_version()) {
-        throw UsageError("checkpoint " + path.string() + " was written by strider " +
-                         header.strider_version + " (" + header.git_hash + "), this is " +
-                         strider_version() + " (" + git_hash() +
-                         "); pass --force to resume anyway");
+    if (header.git_hash != io::git_hash() || header.strider_version != io::strider_version()) {
+        throw ResumeRefused("checkpoint " + path.string() + " was written by strider " +
+                            header.strider_version + " (" + header.git_hash + "), this is " +
+                            io::strider_version() + " (" + io::git_hash() +
+                            "); pass --force to resume anyway");
     }
 }
 
@@ -59,7 +58,7 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
 IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks)
     : config_(config), out_(std::move(out)), rank_(rank), ranks_(ranks),
       sync_epochs_(config.migration.mode == io::MigrationMode::sync && ranks > 1),
-      config_text_(io::format_config(config_)), layout_(mode_layout(config_)),
+      config_text_(io::format_config(config_)), layout_(io::mode_layout(config_)),
       evaluator_(make_evaluator(config_)), deme_(make_deme(config_, layout_, rank, *evaluator_)),
       topology_(migration::make_topology(config_.migration.topology, ranks)),
       destinations_(topology_->destinations(rank)),
@@ -122,8 +121,8 @@ void IslandRun::report_champion(std::int64_t t) {
 // commit) only after every record before it, and only then removes the older ones.
 void IslandRun::checkpoint(std::int64_t t) {
     io::Checkpoint c;
-    c.header.strider_version = strider_version();
-    c.header.git_hash = git_hash();
+    c.header.strider_version = io::strider_version();
+    c.header.git_hash = io::git_hash();
     c.header.config_hash = io::config_hash(config_text_);
     c.header.ranks = ranks_;
     c.header.tournament = t;
@@ -452,4 +451,4 @@ void IslandRun::print_summary(const std::string& resume_command) const {
                 out_.string().c_str());
 }
 
-} // namespace strider::app
+} // namespace strider::island

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 // Build and host facts for run metadata.
 
-#include "app/build_info.hpp"
+#include "io/build_info.hpp"
 
 #include <hdf5.h>
 
@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #ifndef STRIDER_VERSION
-#error "STRIDER_VERSION must be defined by the build (src/app/CMakeLists.txt)"
+#error "STRIDER_VERSION must be defined by the build (src/io/CMakeLists.txt)"
 #endif
 #ifndef STRIDER_GIT_HASH
 #define STRIDER_GIT_HASH "unknown"
@@ -19,7 +19,7 @@
 #define STRIDER_ODE_VERSION "unknown"
 #endif
 
-namespace strider::app {
+namespace strider::io {
 
 std::string strider_version() {
     return STRIDER_VERSION;
@@ -54,4 +54,4 @@ std::string utc_now() {
     return text;
 }
 
-} // namespace strider::app
+} // namespace strider::io

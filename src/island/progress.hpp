@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace strider::app {
+namespace strider::island {
 
 class Progress {
 public:
@@ -37,4 +37,4 @@ private:
     bool shown_ = false;
 };
 
-} // namespace strider::app
+} // namespace strider::island
