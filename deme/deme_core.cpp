@@ -133,8 +133,8 @@ void DemeCore::evaluate(Individual& individual) {
     } else if (reused != nullptr) {
         individual.result = *reused;
         ++c.cache_hits;
-        ++reused_episodes_;
-        reused_steps_ += reused->steps;
+        ++c.reused_episodes;
+        c.reused_steps += reused->steps;
     } else {
         if (reuse_) {
             auto recorded = std::make_shared<Recorded>();

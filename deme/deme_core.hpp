@@ -113,8 +113,6 @@ public:
     // Episodes answered from a parent's recorded episode (evolution.prefix_reuse), and
     // their steps; they also count as cache hits. Not in checkpoints: a restored deme
     // has no recordings and counts from 0.
-    std::int64_t reused_episodes() const { return reused_episodes_; }
-    std::int64_t reused_steps() const { return reused_steps_; }
 
 protected:
     // The deme's generator is Rng(seed, deme_id): one stream per deme. Throws
@@ -181,8 +179,6 @@ private:
     };
     bool reuse_ = false;
     std::unordered_map<std::uint64_t, std::shared_ptr<const Recorded>> recordings_;
-    std::int64_t reused_episodes_ = 0;
-    std::int64_t reused_steps_ = 0;
 };
 
 } // namespace strider::deme

@@ -22,6 +22,8 @@ StatsRecord make_stats(std::span<const Individual> population,
     s.simulated = counters.simulated;
     s.cache_hits = counters.cache_hits;
     s.simulated_steps = counters.simulated_steps;
+    s.reused_episodes = counters.reused_episodes;
+    s.reused_steps = counters.reused_steps;
     s.wall_seconds = wall_seconds;
     s.terminations = counters.terminations;
     s.blow_ups = counters.terminations[static_cast<std::size_t>(sim::Termination::blow_up)];

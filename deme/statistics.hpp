@@ -24,6 +24,11 @@ struct Counters {
     std::int64_t migrants_in = 0;
     std::int64_t migrants_out = 0;
     std::int64_t generations = 0; // generations done (generational replacement, §3.2.4; else 0)
+    // Of cache_hits, those evolution.prefix_reuse answered with a parent's recorded
+    // episode, and the physics steps those episodes ran: simulated_steps + reused_steps
+    // is what the run would have simulated without reuse, less the cache's share.
+    std::int64_t reused_episodes = 0;
+    std::int64_t reused_steps = 0;
 };
 
 struct StatsRecord {
@@ -33,8 +38,10 @@ struct StatsRecord {
     std::int64_t simulated = 0;
     std::int64_t cache_hits = 0;
     std::int64_t simulated_steps = 0;
-    double wall_seconds = 0.0; // since the run started (resumed runs: summed over sessions)
-    double best = 0.0;         // fitness over the population
+    std::int64_t reused_episodes = 0; // of cache_hits: by prefix reuse (schema 3)
+    std::int64_t reused_steps = 0;    // the steps those episodes ran (schema 3)
+    double wall_seconds = 0.0;        // since the run started (resumed runs: summed over sessions)
+    double best = 0.0;                // fitness over the population
     double mean = 0.0;
     double median = 0.0;
     double std = 0.0; // population standard deviation

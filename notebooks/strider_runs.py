@@ -19,12 +19,14 @@ import numpy as np
 import pandas as pd
 
 FORMAT = "strider-run"
-SCHEMA_VERSION = 2  # the newest schema this module reads (docs/hdf5-layout.md)
+SCHEMA_VERSION = 3  # the newest schema this module reads (docs/hdf5-layout.md)
 
 # Stats columns that older run files lack, and the value the layout says they read as:
-# `generation` came with schema 2, the EvoDyn termination counters with codes 5-7.
+# `generation` came with schema 2, the EvoDyn termination counters with codes 5-7, the
+# prefix-reuse counts with schema 3.
 _STATS_ADDED_LATER = ("generation", "terminations_upper_body_below_waist",
-                      "terminations_lateral_deviation", "terminations_long_first_step")
+                      "terminations_lateral_deviation", "terminations_long_first_step",
+                      "reused_episodes", "reused_steps")
 
 MIGRATION_COLUMNS = ["tournament", "source", "destination", "id", "fitness",
                      "arrival_tournament", "produced_best"]

@@ -99,6 +99,7 @@ std::string run_json(const RunSummary& run) {
                 .add("generation", last.generation)
                 .add("evaluations", last.evaluations)
                 .add("simulated_steps", last.simulated_steps)
+                .add("reused_steps", last.reused_steps)
                 .add("wall_seconds", last.wall_seconds)
                 .add("best", last.best)
                 .add("mean", last.mean)

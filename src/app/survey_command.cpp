@@ -243,7 +243,7 @@ void run_survey_command(const SurveyOptions& opt) {
         outcomes.push_back(outcome);
         const auto done = static_cast<std::int64_t>(outcomes.size());
         if (progress.due(done)) {
-            progress.show(done, done, best, sum / static_cast<double>(done));
+            progress.show(done, done, best, sum / static_cast<double>(done), std::nullopt);
         }
     }
     progress.finish();

@@ -131,8 +131,9 @@ std::string state_problem(const Checkpoint& c, const lgp::RegisterLayout* layout
         return "the generator state is all zero";
     }
     const deme::Counters& n = s.counters;
-    const std::int64_t counts[] = {n.tournaments, n.generations,     n.evaluations, n.simulated,
-                                   n.cache_hits,  n.simulated_steps, n.migrants_in, n.migrants_out};
+    const std::int64_t counts[] = {
+        n.tournaments,     n.generations,     n.evaluations,  n.simulated,   n.cache_hits,
+        n.simulated_steps, n.reused_episodes, n.reused_steps, n.migrants_in, n.migrants_out};
     if (std::any_of(std::begin(counts), std::end(counts), [](std::int64_t v) { return v < 0; }) ||
         std::any_of(n.terminations.begin(), n.terminations.end(),
                     [](std::int64_t v) { return v < 0; })) {

@@ -31,7 +31,7 @@ constexpr std::string_view format_name = "strider-run";
 constexpr std::int64_t max_demes = 65536;
 
 // Every member of these is a column (or checkpoint field): a new member needs one.
-static_assert(sizeof(deme::StatsRecord) == (17 + sim::termination_count) * sizeof(std::int64_t),
+static_assert(sizeof(deme::StatsRecord) == (19 + sim::termination_count) * sizeof(std::int64_t),
               "a new StatsRecord member needs a column in /demes/<k>/stats");
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
 static_assert(sizeof(control::EpisodeResult) == 64,
@@ -146,7 +146,8 @@ constexpr int first_terminations = 5;
 
 // The stats row of schema `schema` with columns for the first `terminations`
 // termination reasons: version 1 had no generation column (its rows read with
-// generation 0: every run then was steady state).
+// generation 0: every run then was steady state), versions 1 and 2 no reuse counts
+// (read as 0: prefix reuse was then counted among the cache hits only).
 hdf5::CompoundType stats_type(int schema = run_file_schema_version,
                               int terminations = sim::termination_count) {
     using deme::StatsRecord;
@@ -158,8 +159,12 @@ hdf5::CompoundType stats_type(int schema = run_file_schema_version,
     t.field<std::int64_t>("evaluations", offsetof(StatsRecord, evaluations))
         .field<std::int64_t>("simulated", offsetof(StatsRecord, simulated))
         .field<std::int64_t>("cache_hits", offsetof(StatsRecord, cache_hits))
-        .field<std::int64_t>("simulated_steps", offsetof(StatsRecord, simulated_steps))
-        .field<double>("wall_seconds", offsetof(StatsRecord, wall_seconds))
+        .field<std::int64_t>("simulated_steps", offsetof(StatsRecord, simulated_steps));
+    if (schema >= 3) {
+        t.field<std::int64_t>("reused_episodes", offsetof(StatsRecord, reused_episodes))
+            .field<std::int64_t>("reused_steps", offsetof(StatsRecord, reused_steps));
+    }
+    t.field<double>("wall_seconds", offsetof(StatsRecord, wall_seconds))
         .field<double>("best", offsetof(StatsRecord, best))
         .field<double>("mean", offsetof(StatsRecord, mean))
         .field<double>("median", offsetof(StatsRecord, median))

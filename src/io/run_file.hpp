@@ -28,7 +28,7 @@
 
 namespace strider::io {
 
-inline constexpr int run_file_schema_version = 2;
+inline constexpr int run_file_schema_version = 3;
 
 struct RunMetadata {
     std::string strider_version;

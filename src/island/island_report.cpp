@@ -22,6 +22,7 @@ namespace {
 template <class Archive>
 void stats_fields(Archive& ar, deme::StatsRecord& s) {
     ar& s.tournament& s.generation& s.evaluations& s.simulated& s.cache_hits& s.simulated_steps;
+    ar& s.reused_episodes& s.reused_steps;
     ar& s.wall_seconds;
     ar& s.best& s.mean& s.median& s.std& s.worst& s.mean_length& s.mean_effective_length;
     ar& s.terminations& s.blow_ups& s.migrants_in& s.migrants_out;

@@ -242,6 +242,8 @@ void IslandRun::serve() {
 void IslandRun::show_progress() {
     std::int64_t done = 0;
     std::int64_t evaluations = 0;
+    std::int64_t simulated_steps = 0;
+    std::int64_t reused_steps = 0;
     double best = 0.0;
     double mean = 0.0;
     int reported = 0;
@@ -251,6 +253,8 @@ void IslandRun::show_progress() {
         }
         done += d.latest.tournament;
         evaluations += d.latest.evaluations;
+        simulated_steps += d.latest.simulated_steps;
+        reused_steps += d.latest.reused_steps;
         best = reported == 0 ? d.latest.best : std::max(best, d.latest.best);
         mean += d.latest.mean;
         ++reported;
@@ -259,7 +263,12 @@ void IslandRun::show_progress() {
         progress_.emplace(resumed_tournaments_total_, budget_tournaments() * ranks_);
     }
     if (reported > 0 && progress_->due(done)) {
-        progress_->show(done, evaluations, best, mean / reported);
+        std::optional<double> reused_share;
+        if (config_.evolution.prefix_reuse && simulated_steps + reused_steps > 0) {
+            reused_share = static_cast<double>(reused_steps) /
+                           static_cast<double>(simulated_steps + reused_steps);
+        }
+        progress_->show(done, evaluations, best, mean / reported, reused_share);
     }
 }
 
@@ -406,9 +415,17 @@ void IslandRun::print_summary(const std::string& resume_command) const {
     }
     std::int64_t evaluations = 0;
     std::int64_t hits = 0;
+    std::int64_t reused = 0;
     for (const DemeView& d : demes) {
         evaluations += d.latest.evaluations;
         hits += d.latest.cache_hits;
+        reused += d.latest.reused_episodes;
+    }
+    // "(781 from the cache)", and with prefix reuse "(781 from the cache, 2039 from a
+    // parent's episode)": the evaluations that were not simulated.
+    std::string unsimulated = std::to_string(hits - reused) + " from the cache";
+    if (config_.evolution.prefix_reuse) {
+        unsimulated += ", " + std::to_string(reused) + " from a parent's episode";
     }
     // "80 tournaments", or for a generational run "80 tournaments (20 generations)".
     const std::string budget =
@@ -417,15 +434,12 @@ void IslandRun::print_summary(const std::string& resume_command) const {
              ? " (" + std::to_string(config_.evolution.generations) + " generations)"
              : std::string());
     if (ranks_ == 1) {
-        std::printf("strider: run complete: %s, %lld evaluations (%lld from the "
-                    "cache), %.1f s\n",
-                    budget.c_str(), static_cast<long long>(evaluations),
-                    static_cast<long long>(hits), wall_seconds());
+        std::printf("strider: run complete: %s, %lld evaluations (%s), %.1f s\n", budget.c_str(),
+                    static_cast<long long>(evaluations), unsimulated.c_str(), wall_seconds());
     } else {
-        std::printf("strider: run complete: %d demes × %s, %lld evaluations (%lld "
-                    "from the cache), %.1f s\n",
-                    ranks_, budget.c_str(), static_cast<long long>(evaluations),
-                    static_cast<long long>(hits), wall_seconds());
+        std::printf("strider: run complete: %d demes × %s, %lld evaluations (%s), %.1f s\n", ranks_,
+                    budget.c_str(), static_cast<long long>(evaluations), unsimulated.c_str(),
+                    wall_seconds());
         for (int k = 0; k < ranks_; ++k) {
             const deme::StatsRecord& s = demes[static_cast<std::size_t>(k)].latest;
             const DemeTotals& n = totals_[static_cast<std::size_t>(k)];

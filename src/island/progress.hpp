@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace strider::island {
@@ -19,12 +20,16 @@ public:
     // Whether it is time to show the state: on a terminal every 0.25 s, else every
     // 10 s, and at the end. Asked first, so that the numbers are computed only then.
     bool due(std::int64_t done) const;
-    void show(std::int64_t done, std::int64_t evaluations, double best, double mean);
+    // `reused_share`: the share of the physics steps that evolution.prefix_reuse spared
+    // (shown as "reused 66 %"; nullopt: not shown).
+    void show(std::int64_t done, std::int64_t evaluations, double best, double mean,
+              std::optional<double> reused_share);
     // Ends the in-place line, if any.
     void finish();
 
 private:
-    std::string line(std::int64_t done, std::int64_t evaluations, double best, double mean) const;
+    std::string line(std::int64_t done, std::int64_t evaluations, double best, double mean,
+                     std::optional<double> reused_share) const;
 
     using Clock = std::chrono::steady_clock;
     bool terminal_;

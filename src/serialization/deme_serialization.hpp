@@ -110,7 +110,7 @@ BOOST_CLASS_VERSION(strider::control::EpisodeResult, 0)
 // 1: arrived_ancestors.
 BOOST_CLASS_VERSION(strider::deme::Individual, 1)
 // 1: generations.
-BOOST_CLASS_VERSION(strider::deme::Counters, 1)
+BOOST_CLASS_VERSION(strider::deme::Counters, 2)
 BOOST_CLASS_VERSION(strider::deme::DemeState, 0)
 
 namespace boost::serialization {
@@ -161,6 +161,10 @@ void serialize(Archive& ar, strider::deme::Counters& c, const unsigned int versi
     // Version 0 was written by steady-state demes only: no generation was done.
     if (version >= 1) {
         ar& c.generations;
+    }
+    // Versions 0 and 1 did not count prefix reuse apart: read with 0 reused.
+    if (version >= 2) {
+        ar& c.reused_episodes& c.reused_steps;
     }
 }
 

@@ -119,15 +119,26 @@ class IslandTest(unittest.TestCase):
     def test_prefix_reuse_gives_the_same_run_files_on_one_and_two_ranks(self):
         reuse = ["--set", "evolution.prefix_reuse=true"]
         off, on = self.path("off.h5"), self.path("on.h5")
-        self.evolve(off, *BUSY, *SYNC)
-        self.evolve(on, *BUSY, *SYNC, *reuse)
+        plain = self.evolve(off, *BUSY, *SYNC)
+        reusing = self.evolve(on, *BUSY, *SYNC, *reuse)
         self.assert_same_run(off, on)
+        # The progress line and the summary say how much reuse spared.
+        self.assertRegex(reusing.stderr, r"reused \d+ %")
+        self.assertNotIn("reused", plain.stderr)
+        self.assertRegex(reusing.stdout, r"\(\d+ from the cache, \d+ from a parent's episode\)")
+        self.assertRegex(plain.stdout, r"\(\d+ from the cache\)")
         with h5py.File(off, "r") as fa, h5py.File(on, "r") as fb:
             for k in ("0", "1"):
                 a, b = fa[f"demes/{k}/stats"], fb[f"demes/{k}/stats"]
                 self.assertLess(int(b["simulated"][-1]), int(a["simulated"][-1]), f"deme {k}")
                 self.assertEqual(int(b["simulated"][-1]) + int(b["cache_hits"][-1]),
                                  int(a["simulated"][-1]) + int(a["cache_hits"][-1]))
+                # The reuse counts: what was not simulated, in episodes and in steps.
+                self.assertEqual(int(a["reused_steps"][-1]), 0)
+                self.assertEqual(int(b["simulated"][-1]) + int(b["reused_episodes"][-1]),
+                                 int(a["simulated"][-1]), f"deme {k}")
+                self.assertEqual(int(b["simulated_steps"][-1]) + int(b["reused_steps"][-1]),
+                                 int(a["simulated_steps"][-1]), f"deme {k}")
         # One rank, one deme: the same with and without.
         one_off, one_on = self.path("1off.h5"), self.path("1on.h5")
         for out, extra in ((one_off, []), (one_on, reuse)):

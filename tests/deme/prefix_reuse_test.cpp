@@ -38,7 +38,8 @@ Outcome run(const EvolutionConfig& config, std::uint64_t seed) {
     while (!deme.budget_spent()) {
         deme.step();
     }
-    return {evolution_hash(deme), deme.counters(), deme.reused_episodes(), deme.reused_steps()};
+    return {evolution_hash(deme), deme.counters(), deme.counters().reused_episodes,
+            deme.counters().reused_steps};
 }
 
 TEST(PrefixReuse, GivesTheSameRunWithFewerEpisodesSimulated) {
@@ -54,6 +55,9 @@ TEST(PrefixReuse, GivesTheSameRunWithFewerEpisodesSimulated) {
         EXPECT_EQ(on.counters.cache_hits, on.reused);
         EXPECT_EQ(on.counters.simulated_steps + on.reused_steps, off.counters.simulated_steps);
         EXPECT_EQ(off.reused, 0);
+        EXPECT_EQ(off.reused_steps, 0);
+        // The steps of the reused episodes are those of the episodes they stand for.
+        EXPECT_GT(on.reused_steps, on.reused);
     }
 }
 
@@ -75,7 +79,7 @@ TEST(PrefixReuse, AnEvaluatorThatCannotRecordSimulatesAsBefore) {
     for (int t = 0; t < 10; ++t) {
         deme.step();
     }
-    EXPECT_EQ(deme.reused_episodes(), 0);
+    EXPECT_EQ(deme.counters().reused_episodes, 0);
     EXPECT_EQ(evaluator.calls, 8 + 2 * 10);
 }
 

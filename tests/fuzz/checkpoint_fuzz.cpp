@@ -51,6 +51,8 @@ void check_same(const io::Checkpoint& a, const io::Checkpoint& b) {
     FUZZ_CHECK(n.migrants_in == m.migrants_in);
     FUZZ_CHECK(n.migrants_out == m.migrants_out);
     FUZZ_CHECK(n.generations == m.generations);
+    FUZZ_CHECK(n.reused_episodes == m.reused_episodes);
+    FUZZ_CHECK(n.reused_steps == m.reused_steps);
     FUZZ_CHECK(s.next_serial == t.next_serial);
     fuzz::check_same(s.champion, t.champion);
 }

@@ -198,7 +198,7 @@ TEST_F(CheckpointTest, BytesInMemoryAreTheFileAndReadAsIt) {
     }
 }
 
-TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerations) {
+TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerationsAndNoReuse) {
     // Counters {7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3} as Strider wrote them before
     // generational replacement (class version 0, without `generations`).
     const std::string hex = "160000000000000073657269616c697a6174696f6e3a3a617263686976651200"
@@ -212,7 +212,7 @@ TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerations) {
         boost::archive::binary_iarchive archive(stream);
         archive >> c;
     }
-    deme::Counters expected{7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3, 0};
+    deme::Counters expected{7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3, 0, 0, 0};
     EXPECT_EQ(text(c), text(expected));
 }
 

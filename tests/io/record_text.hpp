@@ -62,9 +62,11 @@ inline std::string text(const deme::StatsRecord& r) {
                       " simulated=" + std::to_string(r.simulated) +
                       " cache_hits=" + std::to_string(r.cache_hits) +
                       " steps=" + std::to_string(r.simulated_steps) +
-                      " wall=" + hex(r.wall_seconds) + " best=" + hex(r.best) +
-                      " mean=" + hex(r.mean) + " median=" + hex(r.median) + " std=" + hex(r.std) +
-                      " worst=" + hex(r.worst) + " length=" + hex(r.mean_length) +
+                      " reused=" + std::to_string(r.reused_episodes) + "/" +
+                      std::to_string(r.reused_steps) + " wall=" + hex(r.wall_seconds) +
+                      " best=" + hex(r.best) + " mean=" + hex(r.mean) + " median=" + hex(r.median) +
+                      " std=" + hex(r.std) + " worst=" + hex(r.worst) +
+                      " length=" + hex(r.mean_length) +
                       " effective=" + hex(r.mean_effective_length) + " terminations=";
     for (const std::int64_t n : r.terminations) {
         out += std::to_string(n) + ",";
@@ -79,7 +81,9 @@ inline std::string text(const deme::Counters& c) {
                       " evaluations=" + std::to_string(c.evaluations) +
                       " simulated=" + std::to_string(c.simulated) +
                       " cache_hits=" + std::to_string(c.cache_hits) +
-                      " steps=" + std::to_string(c.simulated_steps) + " terminations=";
+                      " steps=" + std::to_string(c.simulated_steps) +
+                      " reused=" + std::to_string(c.reused_episodes) + "/" +
+                      std::to_string(c.reused_steps) + " terminations=";
     for (const std::int64_t n : c.terminations) {
         out += std::to_string(n) + ",";
     }

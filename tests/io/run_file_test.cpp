@@ -72,6 +72,8 @@ deme::StatsRecord stats_record(int k, std::int64_t t) {
     r.simulated = 100 + t;
     r.cache_hits = 28 + t;
     r.simulated_steps = 4000 * (100 + t);
+    r.reused_episodes = 20 + t;
+    r.reused_steps = 3000 * (20 + t);
     r.wall_seconds = 0.5 * static_cast<double>(t) + k;
     r.best = base;
     r.mean = base - 1;
@@ -170,7 +172,7 @@ import h5py
 import numpy as np
 
 STATS = ["tournament", "generation", "evaluations", "simulated", "cache_hits", "simulated_steps",
-         "wall_seconds", "best", "mean", "median", "std", "worst", "mean_length",
+         "reused_episodes", "reused_steps", "wall_seconds", "best", "mean", "median", "std", "worst", "mean_length",
          "mean_effective_length", "terminations_time_limit", "terminations_fall",
          "terminations_energy", "terminations_early_stop", "terminations_blow_up",
          "terminations_upper_body_below_waist", "terminations_lateral_deviation",
@@ -205,7 +207,7 @@ def table(ds, fields):
 with h5py.File(sys.argv[1], "r") as f:
     a = f.attrs
     assert a["format"] == "strider-run"
-    assert a["schema_version"] == 2 and a["schema_version"].dtype == np.int64
+    assert a["schema_version"] == 3 and a["schema_version"].dtype == np.int64
     assert a["strider_version"] == "0.1.0"
     assert a["git_hash"] == "0123456789abcdef0123456789abcdef01234567"
     assert a["created"] == "2026-03-01T12:34:56Z"
@@ -233,6 +235,8 @@ with h5py.File(sys.argv[1], "r") as f:
         assert np.array_equal(s["simulated"], 100 + t)
         assert np.array_equal(s["cache_hits"], 28 + t)
         assert np.array_equal(s["simulated_steps"], 4000 * (100 + t))
+        assert np.array_equal(s["reused_episodes"], 20 + t)
+        assert np.array_equal(s["reused_steps"], 3000 * (20 + t))
         assert np.array_equal(s["wall_seconds"], 0.5 * t + k)
         assert np.array_equal(s["best"], base) and np.array_equal(s["mean"], base - 1)
         assert np.array_equal(s["median"], base - 2) and np.all(s["std"] == 0.25)
@@ -770,30 +774,32 @@ TEST_F(RunFileTest, NewerSchemaVersionIsRefused) {
     expect_python(R"(
 import sys, h5py, numpy as np
 with h5py.File(sys.argv[1], "r+") as f:
-    f.attrs["schema_version"] = np.int64(3)
+    f.attrs["schema_version"] = np.int64(4)
 print("ok")
 )",
                   {path_.string()});
     EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
               "cannot read " + path_.string() +
-                  ": schema version 3 is newer than this Strider reads (2); use a newer Strider");
+                  ": schema version 4 is newer than this Strider reads (3); use a newer Strider");
 }
 
-TEST_F(RunFileTest, SchemaOneFileReadsWithGenerationZeroAndResumesAsSchemaTwo) {
+TEST_F(RunFileTest, SchemaOneFileReadsWithGenerationZeroAndResumesAsTheCurrentSchema) {
     {
         RunFile file = RunFile::create(path_, full_metadata(), 2, false);
         fill(file);
         file.set_status(RunStatus::interrupted);
         file.flush();
     }
-    // What Strider wrote before generational replacement: no generation column.
+    // What Strider wrote before generational replacement: no generation column (nor the
+    // reuse counts of schema 3).
     expect_python(R"(
 import sys, h5py, numpy as np
 import numpy.lib.recfunctions as rf
 with h5py.File(sys.argv[1], "r+") as f:
     f.attrs["schema_version"] = np.int64(1)
     for k in range(2):
-        rows = rf.drop_fields(f["demes/%d/stats" % k][()], "generation", usemask=False)
+        rows = rf.drop_fields(f["demes/%d/stats" % k][()],
+                              ["generation", "reused_episodes", "reused_steps"], usemask=False)
         del f["demes/%d/stats" % k]
         f.create_dataset("demes/%d/stats" % k, data=rows, maxshape=(None,), chunks=True)
 print("ok")
@@ -805,15 +811,17 @@ print("ok")
                                             stats_record(0, 20)};
     for (deme::StatsRecord& r : expected) {
         r.generation = 0;
+        r.reused_episodes = 0;
+        r.reused_steps = 0;
     }
     EXPECT_EQ(text(old.stats[0]), text(expected));
 
     RunFile resumed = RunFile::resume(path_);
-    EXPECT_EQ(resumed.contents().schema_version, 2);
+    EXPECT_EQ(resumed.contents().schema_version, run_file_schema_version);
     resumed.append_stats(1, stats_record(1, 10));
     resumed.flush();
     const RunContents again = read_run_file(path_);
-    EXPECT_EQ(again.schema_version, 2);
+    EXPECT_EQ(again.schema_version, run_file_schema_version);
     EXPECT_EQ(again.stats[1].back().generation, 2); // the new row's, 10 / 5
     EXPECT_EQ(again.stats[1].front().generation, 0);
 }

@@ -62,7 +62,7 @@ class RunFileTest(unittest.TestCase):
     def test_metadata_are_the_root_attributes_as_python_values(self):
         md = sr.metadata(self.two)
         self.assertEqual(md["format"], "strider-run")
-        self.assertEqual(md["schema_version"], 2)
+        self.assertEqual(md["schema_version"], 3)
         self.assertEqual((md["mode"], md["seed"], md["ranks"], md["demes"]), ("ode", 5, 2, 2))
         self.assertEqual(md["status"], "complete")
         self.assertIsInstance(md["hosts"], list)
@@ -94,24 +94,26 @@ class RunFileTest(unittest.TestCase):
         newer = self.path("newer.h5")
         shutil.copy(self.one, newer)
         with h5py.File(newer, "a") as f:
-            f.attrs["schema_version"] = np.int64(3)
+            f.attrs["schema_version"] = np.int64(4)
         for read in (sr.metadata, sr.stats, sr.champions, sr.migrations):
             with self.assertRaises(ValueError) as e:
                 read(newer)
             self.assertIn(newer, str(e.exception))
-            self.assertIn("schema_version 3", str(e.exception))
+            self.assertIn("schema_version 4", str(e.exception))
 
     def test_older_files_read_with_the_columns_added_later_at_zero(self):
         older = self.path("older.h5")
         shutil.copy(self.one, older)
         with h5py.File(older, "a") as f:
             rows = f["demes/0/stats"][()]
-            keep = [n for n in rows.dtype.names if n != "generation"]
+            later = ("generation", "reused_episodes", "reused_steps")
+            keep = [n for n in rows.dtype.names if n not in later]
             del f["demes/0/stats"]
             f["demes/0/stats"] = rows[keep]
             f.attrs["schema_version"] = np.int64(1)
         s = sr.stats(older)
         self.assertTrue((s["generation"] == 0).all())
+        self.assertTrue((s["reused_steps"] == 0).all())
         self.assertEqual(len(s), len(sr.stats(self.one)))
 
     # -- stats and champions
