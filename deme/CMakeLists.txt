@@ -2,6 +2,7 @@
 # replacement, real chromosome, cache, state).
 add_library(strider_deme
   steady_state_deme.cpp
+  contestant_order.cpp
   deme_core.cpp
   evaluation_cache.cpp
   evaluator.cpp

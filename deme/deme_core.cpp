@@ -24,6 +24,7 @@
 
 #include "deme/deme_core.hpp"
 
+#include "deme/contestant_order.hpp"
 #include "deme/real_variation.hpp"
 #include "lgp/effective.hpp"
 #include "lgp/variation.hpp"
@@ -254,10 +255,9 @@ Brood DemeCore::breed() {
         std::swap(index[k], index[j]);
         brood.contestants[k] = index[k];
     }
-    // Best first; a stable sort keeps the draw order among equal fitness.
-    std::ranges::stable_sort(brood.contestants, [&](std::size_t a, std::size_t b) {
-        return population[a].fitness() > population[b].fitness();
-    });
+    // Best first (by evolution.objectives); a stable sort keeps the draw order among
+    // equals.
+    order_contestants(config_.objectives, population, brood.contestants);
     const Individual& mother = population[brood.contestants[0]];
     const Individual& father = population[brood.contestants[1]];
 

@@ -23,14 +23,21 @@ enum class ReplacementScheme {
     generational, // §3.2.4: P − E children replace all but the E best (GenerationalDeme)
 };
 
+// What a tournament ranks its contestants by (deme/contestant_order.hpp).
+enum class Objectives {
+    fitness,          // higher F first (the paper, §3.1.4)
+    fitness_and_time, // Pareto ranking on (F, time upright), then F (not in the paper)
+};
+
 struct EvolutionConfig {
-    int population_size = 128;        // population.size: P (per deme)
-    int initial_length = 128;         // population.initial_length: ⟨L_i⟩
-    int max_length = 512;             // population.max_length: bound of two-point crossover
-    double crossover = 0.8;           // evolution.crossover: p_c
-    double mutation = 0.2;            // evolution.mutation: r_mut, per offspring
-    int tournament_size = 4;          // evolution.tournament_size (the paper: 4)
-    std::int64_t tournaments = 25000; // run.tournaments: selection steps of the run
+    int population_size = 128; // population.size: P (per deme)
+    int initial_length = 128;  // population.initial_length: ⟨L_i⟩
+    int max_length = 512;      // population.max_length: bound of two-point crossover
+    double crossover = 0.8;    // evolution.crossover: p_c
+    double mutation = 0.2;     // evolution.mutation: r_mut, per offspring
+    int tournament_size = 4;   // evolution.tournament_size (the paper: 4)
+    Objectives objectives = Objectives::fitness; // evolution.objectives
+    std::int64_t tournaments = 25000;            // run.tournaments: selection steps of the run
     ReplacementScheme replacement = ReplacementScheme::steady_state; // evolution.replacement_scheme
     // evolution.elitism: E, the best individuals a generation copies unchanged into the
     // next (generational only; the paper does not say whether it kept any).

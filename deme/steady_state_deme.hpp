@@ -33,15 +33,16 @@ public:
     SteadyStateDeme(const EvolutionConfig& config, const lgp::RegisterLayout& layout, int deme_id,
                     std::uint64_t seed, Evaluator& evaluator);
 
-    // One tournament: 4 distinct individuals drawn uniformly; the best two are the
-    // parents; with probability p_c crossover (two-point on the programs, one-point on
-    // the real chromosomes), else copies; each child's program mutated with
-    // probability r_mut, its reals gene by gene; both evaluated; they replace the two
-    // worst of the four: the better child the second worst, the other the worst (on
-    // equal fitness child 0 counts as the better). Ties in fitness keep draw order.
-    // The generator's draws, in their fixed order, are listed in deme_core.cpp. A
-    // child of crossover holds the union of both parents' arrived_ancestors, a copy
-    // its parent's; mutation does not change them.
+    // One tournament: 4 distinct individuals drawn uniformly; the best two (by
+    // evolution.objectives, deme/contestant_order.hpp) are the parents; with
+    // probability p_c crossover (two-point on the programs, one-point on the real
+    // chromosomes), else copies; each child's program mutated with probability r_mut,
+    // its reals gene by gene; both evaluated; they replace the two worst of the four:
+    // the better child the second worst, the other the worst (on equal fitness child 0
+    // counts as the better). Ties keep draw order. The generator's draws, in their
+    // fixed order, are listed in deme_core.cpp. A child of crossover holds the union of
+    // both parents' arrived_ancestors, a copy its parent's; mutation does not change
+    // them.
     TournamentOutcome tournament();
 
     // A tournament, then end_step(): the next support stage when it is due.

@@ -501,6 +501,14 @@ std::vector<ConfigKey> make_keys() {
         "\"steady_state\" (§3.1.4: a tournament's two children replace its two worst) or "
         "\"generational\" (§3.2.4: each generation's P − E children replace all but the elite)",
         [](auto& c) -> auto& { return c.evolution.replacement; }));
+    keys.push_back(choice<deme::Objectives>(
+        "evolution.objectives",
+        {{"fitness", deme::Objectives::fitness},
+         {"fitness_and_time", deme::Objectives::fitness_and_time}},
+        "what a tournament ranks its contestants by: \"fitness\" (§3.1.4) or "
+        "\"fitness_and_time\" (Pareto dominance on F and the time the episode lasted, "
+        "0 for a blow-up, then F; the champion is still the fittest)",
+        [](auto& c) -> auto& { return c.evolution.objectives; }));
     keys.push_back(number(
         "evolution.crossover", closed(0.0, 1.0),
         "p_c, crossover probability (Table 4: 0.0, 0.2, 0.8, 1.0)",

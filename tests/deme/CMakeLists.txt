@@ -1,4 +1,5 @@
 add_executable(deme_test
+  contestant_order_test.cpp
   prefix_reuse_test.cpp
   steady_state_deme_test.cpp
   support_annealing_test.cpp

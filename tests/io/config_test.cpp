@@ -592,6 +592,14 @@ TEST_F(ConfigTest, TheSupportIsAnnealedOnlyWhenAsked) {
     EXPECT_TRUE(again.evolution.support_schedule.active());
 }
 
+TEST_F(ConfigTest, ObjectivesAreFitnessUnlessAsked) {
+    EXPECT_EQ(load_config(std::nullopt).evolution.objectives, deme::Objectives::fitness);
+    const Config both = load_config(std::nullopt, {"evolution.objectives=fitness_and_time"});
+    EXPECT_EQ(load_config(file(format_config(both))).evolution.objectives,
+              deme::Objectives::fitness_and_time);
+    EXPECT_NE(set_error({"evolution.objectives=time"}), "");
+}
+
 TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockAndOdeMode) {
     EXPECT_EQ(load_config(std::nullopt).episode.control.symmetry, control::Symmetry::none);
     EXPECT_EQ(set_error({"control.symmetry=mirrored"}),

@@ -1,0 +1,83 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// evolution.objectives: a tournament ranks by fitness (§3.1.4), or by Pareto dominance on
+// fitness and time upright; a run under either is one run per seed.
+
+#include "deme/contestant_order.hpp"
+#include "deme/steady_state_deme.hpp"
+#include "deme_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+namespace strider::deme {
+namespace {
+
+Individual with(double fitness, double seconds, bool blew_up = false) {
+    Individual i;
+    i.result.fitness = fitness;
+    i.result.duration_s = seconds;
+    i.result.blew_up = blew_up;
+    return i;
+}
+
+// A lunge, a stander, a shorter lunge, a blow-up that "lasted" 36 s, and a copy of the
+// lunge: the shapes of the populations in docs/results.md's screens.
+const std::vector<Individual> population = {with(0.4, 2.0), with(0.0, 36.0), with(0.3, 1.5),
+                                            with(-1e6, 36.0, true), with(0.4, 2.0)};
+
+TEST(ContestantOrder, ByFitnessAsThePaperRanks) {
+    std::array<std::size_t, 4> c{3, 1, 2, 0};
+    order_contestants(Objectives::fitness, population, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 4>{0, 2, 1, 3}));
+}
+
+TEST(ContestantOrder, ByParetoRankOnFitnessAndTimeThenFitness) {
+    // Neither the lunge nor the stander is dominated: both are parents. The short lunge
+    // is dominated by the lunge, the blow-up (time 0) by all three.
+    std::array<std::size_t, 4> c{3, 2, 1, 0};
+    order_contestants(Objectives::fitness_and_time, population, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 4>{0, 1, 2, 3}));
+    EXPECT_EQ(time_upright(population[3]), 0.0);
+    // Equals keep their draw order: the two lunges, 4 drawn before 0.
+    std::array<std::size_t, 4> twins{4, 2, 0, 1};
+    order_contestants(Objectives::fitness_and_time, population, twins);
+    EXPECT_EQ(twins, (std::array<std::size_t, 4>{4, 0, 1, 2}));
+}
+
+TEST(ContestantOrder, TwoChildrenRankByDominanceThenFitness) {
+    EXPECT_TRUE(ranks_before(Objectives::fitness_and_time, population[0], population[2]));
+    EXPECT_FALSE(ranks_before(Objectives::fitness_and_time, population[2], population[0]));
+    // Neither dominates: the fitter first, as under fitness alone.
+    EXPECT_TRUE(ranks_before(Objectives::fitness_and_time, population[0], population[1]));
+    EXPECT_TRUE(ranks_before(Objectives::fitness, population[0], population[1]));
+    // A stander and a blow-up of higher "duration": the stander dominates on time alone.
+    EXPECT_TRUE(ranks_before(Objectives::fitness_and_time, with(0.0, 36.0), with(0.0, 36.0, true)));
+    EXPECT_FALSE(ranks_before(Objectives::fitness, with(0.0, 36.0), with(0.0, 36.0, true)));
+}
+
+std::uint64_t run_hash(Objectives objectives, std::uint64_t seed) {
+    EvolutionConfig config;
+    config.population_size = 8;
+    config.initial_length = 32;
+    config.tournaments = 30;
+    config.objectives = objectives;
+    OdeEvaluator evaluator(test_support::short_episodes());
+    SteadyStateDeme deme(config, lgp::ode_layout(), 0, seed, evaluator);
+    deme.initialise();
+    while (!deme.budget_spent()) {
+        deme.step();
+    }
+    return test_support::evolution_hash(deme);
+}
+
+TEST(ContestantOrder, ARunUnderEitherIsOneRunPerSeed) {
+    const std::uint64_t pareto = run_hash(Objectives::fitness_and_time, 3);
+    EXPECT_EQ(run_hash(Objectives::fitness_and_time, 3), pareto);
+    EXPECT_NE(run_hash(Objectives::fitness, 3), pareto); // the ranking changed the run
+}
+
+} // namespace
+} // namespace strider::deme
