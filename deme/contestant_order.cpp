@@ -5,6 +5,8 @@
 #include "deme/contestant_order.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <numeric>
 
 namespace strider::deme {
 namespace {
@@ -29,18 +31,69 @@ void order_contestants(Objectives objectives, std::span<const Individual> popula
         });
         return;
     }
-    std::vector<int> dominated_by(population.size(), 0);
-    for (const std::size_t a : contestants) {
-        for (const std::size_t b : contestants) {
-            dominated_by[a] += dominates(population[b], population[a]) ? 1 : 0;
+    // Each contestant's number of dominators among the others (its front), and its
+    // crowding distance within its front (NSGA-II's, over these few): a front's
+    // extremes on either objective are infinitely crowded-free, so a stander among
+    // lunges (or a lunge among standers) is kept.
+    const std::size_t n = contestants.size();
+    std::vector<int> dominated_by(n, 0);
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = 0; b < n; ++b) {
+            dominated_by[a] += dominates(population[contestants[b]], population[contestants[a]]);
         }
     }
-    std::ranges::stable_sort(contestants, [&](std::size_t a, std::size_t b) {
+    std::vector<double> crowding(n, 0.0);
+    const auto objective = [&](std::size_t k, int which) {
+        const Individual& i = population[contestants[k]];
+        return which == 0 ? i.fitness() : time_upright(i);
+    };
+    for (int which = 0; which < 2; ++which) {
+        std::vector<std::size_t> front;
+        for (std::size_t k = 0; k < n; ++k) {
+            front.clear();
+            for (std::size_t j = 0; j < n; ++j) {
+                if (dominated_by[j] == dominated_by[k]) {
+                    front.push_back(j);
+                }
+            }
+            std::ranges::stable_sort(front, [&](std::size_t x, std::size_t y) {
+                return objective(x, which) < objective(y, which);
+            });
+            // The extremes: the first drawn of the lowest and of the highest, so that
+            // copies of one behaviour do not all count as extremes.
+            const double highest = objective(front.back(), which);
+            const std::size_t top = *std::ranges::find_if(
+                front, [&](std::size_t j) { return objective(j, which) == highest; });
+            if (k == front.front() || k == top) {
+                crowding[k] = std::numeric_limits<double>::infinity();
+                continue;
+            }
+            // A copy of the highest after its first is interior: it has no next.
+            const auto at = static_cast<std::size_t>(std::ranges::find(front, k) - front.begin());
+            const std::size_t next = std::min(at + 1, front.size() - 1);
+            const double range = highest - objective(front.front(), which);
+            if (range > 0) {
+                crowding[k] +=
+                    (objective(front[next], which) - objective(front[at - 1], which)) / range;
+            }
+        }
+    }
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
         if (dominated_by[a] != dominated_by[b]) {
             return dominated_by[a] < dominated_by[b];
         }
-        return population[a].fitness() > population[b].fitness();
+        if (crowding[a] != crowding[b]) {
+            return crowding[a] > crowding[b];
+        }
+        return objective(a, 0) > objective(b, 0);
     });
+    std::vector<std::size_t> ranked(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        ranked[k] = contestants[order[k]];
+    }
+    std::ranges::copy(ranked, contestants.begin());
 }
 
 bool ranks_before(Objectives objectives, const Individual& a, const Individual& b) {

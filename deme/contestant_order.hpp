@@ -20,7 +20,9 @@ double time_upright(const Individual& individual);
 // Orders `contestants` (indices into `population`) best first. With Objectives::fitness
 // by fitness; with fitness_and_time by the number of other contestants that dominate
 // each one on (F, time upright) — at least as good on both, better on one — fewest
-// first, then by fitness. Both are stable: equal contestants keep their order.
+// first, then, within a front, by crowding distance (NSGA-II's, over the contestants:
+// a front's extremes on either objective first, the first drawn of equal extremes
+// only), then by fitness. Both are stable: equal contestants keep their order.
 void order_contestants(Objectives objectives, std::span<const Individual> population,
                        std::span<std::size_t> contestants);
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -23,10 +24,11 @@ Individual with(double fitness, double seconds, bool blew_up = false) {
     return i;
 }
 
-// A lunge, a stander, a shorter lunge, a blow-up that "lasted" 36 s, and a copy of the
-// lunge: the shapes of the populations in docs/results.md's screens.
-const std::vector<Individual> population = {with(0.4, 2.0), with(0.0, 36.0), with(0.3, 1.5),
-                                            with(-1e6, 36.0, true), with(0.4, 2.0)};
+// A lunge, a stander, a shorter lunge, a blow-up that "lasted" 36 s, and two copies of
+// the lunge: the shapes of the populations in docs/results.md's screens.
+const std::vector<Individual> population = {with(0.4, 2.0), with(0.0, 36.0),
+                                            with(0.3, 1.5), with(-1e6, 36.0, true),
+                                            with(0.4, 2.0), with(0.4, 2.0)};
 
 TEST(ContestantOrder, ByFitnessAsThePaperRanks) {
     std::array<std::size_t, 4> c{3, 1, 2, 0};
@@ -44,7 +46,21 @@ TEST(ContestantOrder, ByParetoRankOnFitnessAndTimeThenFitness) {
     // Equals keep their draw order: the two lunges, 4 drawn before 0.
     std::array<std::size_t, 4> twins{4, 2, 0, 1};
     order_contestants(Objectives::fitness_and_time, population, twins);
-    EXPECT_EQ(twins, (std::array<std::size_t, 4>{4, 0, 1, 2}));
+    EXPECT_EQ(twins, (std::array<std::size_t, 4>{4, 1, 0, 2}));
+}
+
+TEST(ContestantOrder, AStanderAmongLungesIsAParent) {
+    // Three copies of a lunge and a stander, none dominated: the stander and the first
+    // drawn lunge are the front's extremes and breed; two copies of the lunge make way.
+    std::array<std::size_t, 4> c{0, 4, 5, 1};
+    order_contestants(Objectives::fitness_and_time, population, c);
+    EXPECT_EQ(c[0], 0u);
+    EXPECT_EQ(c[1], 1u);
+    EXPECT_EQ(std::min(c[2], c[3]), 4u);
+    EXPECT_EQ(std::max(c[2], c[3]), 5u);
+    // By fitness alone the stander would be replaced.
+    order_contestants(Objectives::fitness, population, c);
+    EXPECT_EQ(c[3], 1u);
 }
 
 TEST(ContestantOrder, TwoChildrenRankByDominanceThenFitness) {
