@@ -17,6 +17,7 @@ add_executable(strider
   evolve_command.cpp
   export_command.cpp
   json.cpp
+  perturbations.cpp
   main.cpp
   prefix_reuse_bench.cpp
   program_command.cpp

@@ -10,6 +10,7 @@
 #include "app/episode_report.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
+#include "app/perturbations.hpp"
 #include "app/real_lines.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
@@ -42,6 +43,9 @@ struct ReplayOptions {
     bool no_budget = false;
     std::string stepper;
     std::optional<double> dt;
+    std::optional<double> mass_scale;
+    std::optional<double> friction_scale;
+    std::vector<std::string> pushes;
     std::string record;
     std::int64_t record_every = 1;
     bool json = false;
@@ -97,6 +101,16 @@ void run_replay(const ReplayOptions& opt) {
     if (opt.dt) {
         change_step_length(episode, *opt.dt);
     }
+    if (opt.mass_scale) {
+        scale_mass(episode, *opt.mass_scale);
+    }
+    if (opt.friction_scale) {
+        scale_friction(episode, *opt.friction_scale);
+    }
+    std::vector<Push> pushes;
+    for (const std::string& text : opt.pushes) {
+        pushes.push_back(parse_push(text));
+    }
     if (opt.seconds && !(*opt.seconds > 0.0 && *opt.seconds <= max_seconds)) {
         throw UsageError("--seconds " + std::to_string(*opt.seconds) + ": must be in (0, " +
                          std::to_string(static_cast<int>(max_seconds)) + "] s");
@@ -112,6 +126,7 @@ void run_replay(const ReplayOptions& opt) {
     control::EpisodeOptions options;
     options.seconds = opt.seconds;
     options.no_budget = opt.no_budget;
+    options.before_step = push_hook(std::move(pushes), episode.world.dt);
     sim::FootLifts feet;
     options.foot_lifts = &feet;
     sim::Trajectory trajectory;
@@ -191,6 +206,18 @@ void add_replay_command(CLI::App& app) {
                     "step length in s; the control interval (K·dt) and the contact spring and "
                     "damper stay as they are, so the physics and the control rate do not change")
         ->type_name("X");
+    sub->add_option("--mass-scale", opt->mass_scale,
+                    "the robot's mass (model.mass, every segment with it) times X, in [0.1, "
+                    "10]: does a gait survive ±5 % (0.95, 1.05)?")
+        ->type_name("X");
+    sub->add_option("--friction-scale", opt->friction_scale,
+                    "the ground's Coulomb friction μ (world.contact.friction) times X, in [0, "
+                    "100]: does it survive 0.7–1.3?")
+        ->type_name("X");
+    sub->add_option("--push", opt->pushes,
+                    "push the torso with a horizontal force of FX, FY newtons (world x forward, "
+                    "y left) for 0.1 s from T s, e.g. --push 5:200,0; repeat for more")
+        ->type_name("T:FX,FY");
     sub->add_option("--record", opt->record,
                     "write the trajectory (centre of mass, pelvis, feet, joint angles, foot "
                     "contacts, and every body's position and joint's anchor for stick figures) "

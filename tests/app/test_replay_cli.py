@@ -172,6 +172,42 @@ class ReplayTest(unittest.TestCase):
         self.assertEqual(runs["half"]["termination"], "time_limit")
         self.assertNotEqual(runs["world"]["state_hash"], runs["half"]["state_hash"])
 
+    def test_perturbations_push_scale_the_mass_and_the_friction(self):
+        idle = os.path.join(self.dir.name, "idle.txt")
+        with open(idle, "w") as f:
+            f.write("# layout: ode\n")
+
+        def run(*args):
+            out = strider("replay", "--program", idle, "--json", "--seconds", "6", "--no-budget",
+                          *args)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            return json.loads(out.stdout)
+
+        plain = run()
+        self.assertEqual(plain["termination"], "time_limit")
+        # Scales of 1 and a push after the end change nothing, bit for bit.
+        for args in (["--mass-scale", "1"], ["--friction-scale", "1"], ["--push", "7:400,0"]):
+            self.assertEqual(run(*args)["state_hash"], plain["state_hash"], args)
+        # 400 N for 0.1 s on the torso topples the statue, forward or sideways.
+        forward = run("--push", "2:400,0")
+        self.assertTrue(forward["fell"])
+        self.assertGreater(forward["distance_m"], 0.2)
+        self.assertTrue(run("--push", "2:0,400")["fell"])
+        self.assertLess(forward["steps"], plain["steps"])
+        # The same push the other way: it falls backwards.
+        self.assertLess(run("--push", "2:-400,0")["distance_m"], -0.1)
+        # A heavier robot and a slipperier floor are other episodes.
+        self.assertNotEqual(run("--mass-scale", "1.05")["state_hash"], plain["state_hash"])
+        self.assertNotEqual(run("--friction-scale", "0.7")["state_hash"], plain["state_hash"])
+
+    def test_refuses_bad_perturbations(self):
+        self.assertIn("T:FX,FY", self.refused("--push", "5:200"))
+        self.assertIn("T:FX,FY", self.refused("--push", "soon:1,0"))
+        self.assertIn("[0, 86400]", self.refused("--push", "-1:1,0"))
+        self.assertIn("100000 N", self.refused("--push", "1:1e6,0"))
+        self.assertIn("[0.1, 10]", self.refused("--mass-scale", "0"))
+        self.assertIn("[0, 100]", self.refused("--friction-scale", "-1"))
+
     def test_record_writes_an_h5md_trajectory(self):
         path = os.path.join(self.dir.name, "traj.h5")
         r = self.replay("--record", path, "--record-every", "2")
