@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// `strider export RUN.h5 --format text|c|json`: the champion program of a run file, with its
-// reals in EvoDyn mode, in a form to replay, to compile or to read from a script.
+// `strider export RUN.h5 --format text|c|json`: the champion program of a run file (or a
+// member of a deme's last population), with its reals in EvoDyn mode, in a form to replay,
+// to compile or to read from a script.
 
 #include "app/export_command.hpp"
 
@@ -30,6 +31,7 @@ constexpr const char* default_function_name = "strider_champion";
 struct ExportOptions {
     std::string file;
     std::optional<int> deme;
+    std::optional<std::int64_t> individual;
     std::string format = "text";
     std::optional<std::string> name;
 };
@@ -48,14 +50,17 @@ std::string comment_safe(std::string text) {
     return text;
 }
 
-// "exported from RUN.h5, deme 1, champion id 5 (origin deme 0), fitness 1.25 at tournament 40"
-std::string provenance(const std::string& file, const io::ChampionRecord& champion) {
+// "exported from RUN.h5, deme 1, champion id 5 (origin deme 0), fitness 1.25 at tournament
+// 40", or for a member of a population "…, deme 1, individual 3 of the population, id 5 …".
+std::string provenance(const std::string& file, const io::ChampionRecord& champion,
+                       std::optional<std::int64_t> individual) {
     const deme::Individual& in = champion.individual;
     std::string text = "exported from ";
     text += comment_safe(file);
     text += ", deme ";
     text += std::to_string(champion.deme);
-    text += ", champion id ";
+    text += individual ? ", individual " + std::to_string(*individual) + " of the population, id "
+                       : std::string(", champion id ");
     text += std::to_string(in.id);
     text += " (origin deme ";
     text += std::to_string(in.origin_deme);
@@ -68,9 +73,9 @@ std::string provenance(const std::string& file, const io::ChampionRecord& champi
 
 // A program file that `strider replay --program FILE` runs as it is, reals included.
 std::string text_export(const std::string& file, const io::ChampionRecord& champion,
-                        const lgp::RegisterLayout& layout) {
+                        const lgp::RegisterLayout& layout, std::optional<std::int64_t> individual) {
     std::string text = "# ";
-    text += provenance(file, champion);
+    text += provenance(file, champion, individual);
     text += '\n';
     text += lgp::format_program_text(champion.individual.program, layout);
     if (!champion.individual.reals.empty()) {
@@ -81,9 +86,10 @@ std::string text_export(const std::string& file, const io::ChampionRecord& champ
 
 // The function, and in EvoDyn mode the reals beside it as an array NAME_reals.
 std::string c_export(const std::string& file, const io::ChampionRecord& champion,
-                     const lgp::RegisterLayout& layout, const std::string& name) {
+                     const lgp::RegisterLayout& layout, const std::string& name,
+                     std::optional<std::int64_t> individual) {
     std::string text = "/* ";
-    text += provenance(file, champion);
+    text += provenance(file, champion, individual);
     text += " */\n";
     text += lgp::export_c(champion.individual.program, layout, name);
     const std::vector<double>& reals = champion.individual.reals;
@@ -162,14 +168,31 @@ void run_export(const ExportOptions& opt) {
         throw UsageError("--name goes with --format c");
     }
     const io::RunContents run = io::read_run_file(opt.file);
-    const io::ChampionRecord& champion = chosen_champion(run, opt.deme, opt.file);
     const lgp::RegisterLayout& layout = lgp::layout_by_name(io::layout_name(run.metadata));
+    // A member of a deme's last population is exported as a champion record would be: its
+    // deme, the checkpoint's tournament, the individual.
+    io::ChampionRecord member;
+    if (opt.individual) {
+        const int deme = opt.deme.value_or(0);
+        Population population = last_population(run, deme, opt.file, layout);
+        const auto count = static_cast<std::int64_t>(population.individuals.size());
+        if (*opt.individual < 0 || *opt.individual >= count) {
+            throw UsageError("--individual " + std::to_string(*opt.individual) + ": deme " +
+                             std::to_string(deme) + " of " + opt.file + " holds individuals 0…" +
+                             std::to_string(count - 1));
+        }
+        member = {deme, population.tournament,
+                  std::move(population.individuals[static_cast<std::size_t>(*opt.individual)])};
+    }
+    const io::ChampionRecord& champion =
+        opt.individual ? member : chosen_champion(run, opt.deme, opt.file);
     if (opt.format == "c") {
-        std::cout << c_export(opt.file, champion, layout, opt.name.value_or(default_function_name));
+        std::cout << c_export(opt.file, champion, layout, opt.name.value_or(default_function_name),
+                              opt.individual);
     } else if (opt.format == "json") {
         std::cout << json_export(opt.file, run.metadata.mode, champion, layout) << '\n';
     } else {
-        std::cout << text_export(opt.file, champion, layout);
+        std::cout << text_export(opt.file, champion, layout, opt.individual);
     }
 }
 
@@ -180,13 +203,19 @@ void add_export_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand(
         "export",
         "Print the champion program of a run file (strider evolve --out RUN.h5): the run's "
-        "overall champion, or with --deme k deme k's last (best) champion, with its 84 reals in "
-        "EvoDyn mode.");
+        "overall champion, or with --deme k deme k's last (best) champion, or with "
+        "--individual I a member of a deme's last population, with its 84 reals in EvoDyn "
+        "mode.");
     sub->add_option("RUN.h5", opt->file, "run file written by strider evolve")
         ->type_name("")
         ->required();
     sub->add_option("--deme", opt->deme, "the last champion of deme k instead of the run's")
         ->type_name("k");
+    sub->add_option("--individual", opt->individual,
+                    "individual I (from 0, in the order strider survey --from lists them) of "
+                    "the last population of deme k (--deme, default 0), from its committed "
+                    "checkpoint, instead of a champion")
+        ->type_name("I");
     sub->add_option("--format", opt->format,
                     "text: a program file in the program text format (docs/program-format.md) "
                     "after a comment naming the run, deme, id, fitness and tournament, in EvoDyn "

@@ -5,6 +5,7 @@
 #include "app/run_champion.hpp"
 
 #include "app/usage_error.hpp"
+#include "io/checkpoint.hpp"
 
 namespace strider::app {
 
@@ -29,6 +30,23 @@ const io::ChampionRecord& chosen_champion(const io::RunContents& run, std::optio
         throw UsageError(file + " holds no champion yet");
     }
     return run.champion;
+}
+
+Population last_population(const io::RunContents& run, int deme, const std::string& file,
+                           const lgp::RegisterLayout& layout) {
+    if (deme < 0 || static_cast<std::size_t>(deme) >= run.checkpoints.size()) {
+        throw UsageError("--deme " + std::to_string(deme) + ": " + file + " has demes 0…" +
+                         std::to_string(static_cast<int>(run.checkpoints.size()) - 1));
+    }
+    const std::int64_t tournament = run.checkpoints[static_cast<std::size_t>(deme)];
+    if (tournament < 0) {
+        throw UsageError(file + ": deme " + std::to_string(deme) +
+                         " has no committed checkpoint yet, so no population (its champions "
+                         "are in the run file)");
+    }
+    io::Checkpoint checkpoint =
+        io::read_checkpoint(io::checkpoint_path(file, deme, tournament), layout);
+    return {tournament, std::move(checkpoint.state.population)};
 }
 
 } // namespace strider::app

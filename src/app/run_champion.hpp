@@ -1,12 +1,17 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// Which champion of a run file a command means: the run's, or a deme's last.
+// Which individual of a run file a command means: the run's champion, a deme's last, or
+// a member of a deme's last population (its committed checkpoint).
 
+#include "deme/individual.hpp"
 #include "io/run_file.hpp"
+#include "lgp/register_layout.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace strider::app {
 
@@ -16,5 +21,16 @@ namespace strider::app {
 // champion yet" when the run has none.
 const io::ChampionRecord& chosen_champion(const io::RunContents& run, std::optional<int> deme,
                                           const std::string& file);
+
+// Deme `deme`'s last population, from its committed checkpoint (read for `layout`), and
+// that checkpoint's tournament. Throws UsageError naming `file` for a deme out of range or
+// one without a committed checkpoint yet, io::CheckpointError for a checkpoint that
+// cannot be read.
+struct Population {
+    std::int64_t tournament = 0;
+    std::vector<deme::Individual> individuals;
+};
+Population last_population(const io::RunContents& run, int deme, const std::string& file,
+                           const lgp::RegisterLayout& layout);
 
 } // namespace strider::app

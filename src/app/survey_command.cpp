@@ -9,6 +9,7 @@
 #include "app/config_options.hpp"
 #include "app/episode_setup.hpp"
 #include "app/json.hpp"
+#include "app/run_champion.hpp"
 #include "app/usage_error.hpp"
 #include "control/episode.hpp"
 #include "control/evodyn_episode.hpp"
@@ -119,15 +120,9 @@ Survey run_survey(const SurveyOptions& opt) {
     }
     const lgp::RegisterLayout& layout = io::mode_layout(survey.config);
     for (std::size_t deme = 0; deme < run.checkpoints.size(); ++deme) {
-        const std::int64_t tournament = run.checkpoints[deme];
-        if (tournament < 0) {
-            throw UsageError(opt.from + ": deme " + std::to_string(deme) +
-                             " has no committed checkpoint yet, so no population to survey "
-                             "(--champions surveys its champions)");
-        }
-        const io::Checkpoint checkpoint = io::read_checkpoint(
-            io::checkpoint_path(opt.from, static_cast<int>(deme), tournament), layout);
-        for (const deme::Individual& individual : checkpoint.state.population) {
+        const Population population =
+            last_population(run, static_cast<int>(deme), opt.from, layout);
+        for (const deme::Individual& individual : population.individuals) {
             survey.subjects.push_back({individual.program, individual.reals});
         }
     }

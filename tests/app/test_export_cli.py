@@ -266,6 +266,31 @@ class ExportTest(unittest.TestCase):
 
     # bad input
 
+    def test_individual_is_a_member_of_the_last_population_as_survey_lists_it(self):
+        for mode in ("ode", "evodyn"):
+            run = self.runs[mode]
+            out = strider("survey", "--from", run, "--json")
+            self.assertEqual(out.returncode, 0, out.stderr)
+            episodes = json.loads(out.stdout)["episodes"]
+            self.assertEqual(len(episodes), 8)
+            for i in (0, 7):
+                text = self.export(run, "--individual", str(i))
+                self.assertIn(f", deme 0, individual {i} of the population, id ", text)
+                program = self.write(f"{mode}-{i}.txt", text)
+                config = self.write(f"{mode}.toml", self.champion(mode)["config"])
+                r = strider("replay", "--program", program, "--config", config, "--json")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                # The member replays to the episode survey ran for it, bit for bit.
+                self.assertEqual(json.loads(r.stdout)["fitness"], episodes[i]["fitness"],
+                                 (mode, i))
+                j = json.loads(self.export(run, "--individual", str(i), "--format", "json"))
+                self.assertEqual(j["fitness"], episodes[i]["fitness"])
+                self.assertEqual(j["deme"], 0)
+        self.assertIn("holds individuals 0…7", self.refused(self.runs["ode"], "--individual", "8"))
+        self.assertIn("holds individuals 0…7", self.refused(self.runs["ode"], "--individual", "-1"))
+        self.assertIn("has demes 0…0",
+                      self.refused(self.runs["ode"], "--individual", "0", "--deme", "1"))
+
     def test_each_bad_input_is_one_line_and_exit_2(self):
         run = self.runs["ode"]
         self.assertIn("nope.h5", self.refused(self.path("nope.h5")))
