@@ -27,7 +27,10 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
       min_up_z_(std::cos(gate.max_tilt_rad)),
       min_head_z_(gate.min_head_share * dBodyGetPosition(head_)[2]),
       last_com_x_(robot.centre_of_mass()[0]),
-      slide_penalty_(function == FitnessFunction::gated_speed ? gate.slide_penalty : 0.0) {
+      slide_penalty_(function == FitnessFunction::gated_speed ? gate.slide_penalty : 0.0),
+      bank_steps_(function == FitnessFunction::gated_speed
+                      ? static_cast<std::int64_t>(std::llround(gate.bank_after_s / dt))
+                      : 0) {
     for (std::size_t side = 0; side < 2; ++side) {
         const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
         last_feet_xy_[side] = {p[0], p[1]};
@@ -53,10 +56,21 @@ void FitnessMeter::step(const Robot& robot, const std::array<bool, 2>& on_ground
         break;
     case FitnessFunction::gated_speed: {
         const double com_x = robot.centre_of_mass()[0];
-        if (upright()) {
-            value_ += std::clamp(com_x - last_com_x_, -max_gain_, max_gain_);
-        }
+        const bool up = upright();
+        const double gain = up ? std::clamp(com_x - last_com_x_, -max_gain_, max_gain_) : 0.0;
         last_com_x_ = com_x;
+        ++steps_;
+        if (bank_steps_ == 0) {
+            value_ += gain;
+        } else if (!up) {
+            pending_.clear(); // the gains of the last L seconds led out of the gate
+        } else {
+            pending_.emplace_back(steps_, gain);
+            while (pending_.front().first <= steps_ - bank_steps_) {
+                value_ += pending_.front().second;
+                pending_.pop_front();
+            }
+        }
         if (slide_penalty_ > 0.0) {
             for (std::size_t side = 0; side < 2; ++side) {
                 const dReal* p = side == 0 ? left : right;

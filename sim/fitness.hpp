@@ -11,6 +11,9 @@
 #include <ode/ode.h>
 
 #include <array>
+#include <cstdint>
+#include <deque>
+#include <utility>
 
 namespace strider::sim {
 
@@ -33,6 +36,11 @@ struct GatedSpeed {
     // w: each step, w times the horizontal distance each foot on the ground moved is
     // taken off, upright or not (shuffling and sliding feet, which a harness makes easy)
     double slide_penalty = 0.0;
+    // L: a step's gain is banked only once the robot has stayed upright for L seconds
+    // after it, and dropped if it leaves the gate before; gains not yet banked when the
+    // episode ends never count (0: every gain at once). A lunge, and one begun just
+    // before T, then earns nothing of its forward fall.
+    double bank_after_s = 0.0;
 };
 
 // Accumulates F from the robot's state after each step (world frame; the robot starts
@@ -61,11 +69,14 @@ private:
     dBodyID head_; // the torso when the model has no head
     double left_y0_;
     double right_y0_;
-    double max_gain_;      // v·dt, m
-    double min_up_z_;      // cos(max_tilt_rad): the torso's up axis's least z component
-    double min_head_z_;    // m
-    double last_com_x_;    // m
-    double slide_penalty_; // 0 unless the gated speed's w is
+    double max_gain_;         // v·dt, m
+    double min_up_z_;         // cos(max_tilt_rad): the torso's up axis's least z component
+    double min_head_z_;       // m
+    double last_com_x_;       // m
+    double slide_penalty_;    // 0 unless the gated speed's w is
+    std::int64_t bank_steps_; // L / dt, rounded (0: no banking)
+    std::int64_t steps_ = 0;
+    std::deque<std::pair<std::int64_t, double>> pending_; // (step, gain) not yet banked
     std::array<std::array<double, 2>, 2> last_feet_xy_{}; // left, right; m
     double value_ = 0.0;
 };

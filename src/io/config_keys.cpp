@@ -423,6 +423,12 @@ std::vector<ConfigKey> make_keys() {
         "fitness.slide_penalty", closed(0.0, 100.0),
         "gated_speed: w, each step less w times how far each foot on the ground slid, per m",
         [](auto& c) -> auto& { return c.episode.gated_speed.slide_penalty; }));
+    keys.push_back(number(
+        "fitness.bank_after_s", closed(0.0, 3600.0),
+        "gated speed: L, s; a step's gain counts only once the robot has stayed upright L s "
+        "after it (leaving the gate drops the gains not yet counted, and so does the end of "
+        "the episode); 0: every gain at once",
+        [](auto& c) -> auto& { return c.episode.gated_speed.bank_after_s; }));
 
     // [shaping]: help that is not in the paper.
     keys.push_back(number(

@@ -335,6 +335,11 @@ TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
     EXPECT_EQ(c.episode.gated_speed.target_speed_mps, 0.5);
     EXPECT_EQ(c.episode.gated_speed.max_tilt_rad, 0.25);
     EXPECT_EQ(c.episode.gated_speed.min_head_share, 0.9);
+    EXPECT_EQ(c.episode.gated_speed.bank_after_s, 0.0); // every gain at once unless asked
+    EXPECT_EQ(
+        load_config(std::nullopt, {"fitness.bank_after_s=2"}).episode.gated_speed.bank_after_s,
+        2.0);
+    EXPECT_NE(set_error({"fitness.bank_after_s=-1"}), "");
     // EvoDyn mode has no Eq. 2 to refuse.
     EXPECT_EQ(set_error({"run.mode=evodyn", "fitness.function=gated_speed"}), "");
     EXPECT_NE(set_error({"fitness.max_tilt_rad=1.6"}), ""); // past π/2

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace strider::sim {
@@ -113,6 +114,35 @@ TEST(Fitness, GatedSpeedPaysNothingWhileTheTorsoIsTiltedPastTheGate) {
     shift(robot, 0.001);
     meter.step(robot, {});
     EXPECT_NEAR(meter.value(), 0.003, 1e-12);
+}
+
+TEST(Fitness, BankedGatedSpeedCountsAGainOnlyAfterLSecondsUpright) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_humanoid26(world);
+    GatedSpeed gate;
+    gate.bank_after_s = 5 * dt; // L: five steps
+    FitnessMeter banked(FitnessFunction::gated_speed, gate, robot, dt);
+    FitnessMeter at_once(FitnessFunction::gated_speed, GatedSpeed{}, robot, dt);
+    for (int step = 1; step <= 8; ++step) {
+        shift(robot, 0.001);
+        banked.step(robot, {});
+        at_once.step(robot, {});
+        // Step s's gain is banked at step s + 5, upright all along.
+        EXPECT_NEAR(banked.value(), 0.001 * std::max(0, step - 5), 1e-12) << step;
+    }
+    EXPECT_NEAR(at_once.value(), 0.008, 1e-12);
+    // Out of the gate: the five gains not yet banked (steps 4–8) are dropped; the three
+    // banked stay.
+    tilt_torso(robot, 0.5);
+    shift(robot, 0.001);
+    banked.step(robot, {});
+    EXPECT_NEAR(banked.value(), 0.003, 1e-12);
+    tilt_torso(robot, 0.0);
+    for (int step = 0; step < 20; ++step) {
+        banked.step(robot, {}); // standing still: nothing left to bank
+    }
+    EXPECT_NEAR(banked.value(), 0.003, 1e-12);
 }
 
 // Lowers the whole robot by 9 %, then 11 %, of the height of `role`'s body with a gate
