@@ -55,6 +55,10 @@ struct SurveyOptions {
 struct Subject {
     lgp::Program program;
     std::vector<double> reals;
+    // The share of the torso support it is surveyed under: with the support annealed,
+    // that of the stage it was evaluated in (its deme's checkpoint, or the tournament it
+    // became a champion), as replay --from does; else 1.
+    double support_scale = 1.0;
 };
 
 // What is surveyed, under which configuration, in words for the report's first line.
@@ -106,10 +110,12 @@ Survey run_survey(const SurveyOptions& opt) {
     const io::RunContents run = io::read_run_file(opt.from);
     Survey survey{
         io::load_config_text(run.metadata.config_toml, opt.from, opt.config.sets), {}, {}};
+    const deme::SupportSchedule& schedule = survey.config.evolution.support_schedule;
     if (opt.champions) {
         for (const auto& deme : run.champions) {
             for (const io::ChampionRecord& record : deme) {
-                survey.subjects.push_back({record.individual.program, record.individual.reals});
+                survey.subjects.push_back({record.individual.program, record.individual.reals,
+                                           schedule.scale(record.tournament)});
             }
         }
         if (survey.subjects.empty()) {
@@ -123,7 +129,8 @@ Survey run_survey(const SurveyOptions& opt) {
         const Population population =
             last_population(run, static_cast<int>(deme), opt.from, layout);
         for (const deme::Individual& individual : population.individuals) {
-            survey.subjects.push_back({individual.program, individual.reals});
+            survey.subjects.push_back(
+                {individual.program, individual.reals, schedule.scale(population.tournament)});
         }
     }
     survey.what = "the population of " + std::to_string(run.checkpoints.size()) + " deme" +
@@ -221,15 +228,17 @@ void run_survey_command(const SurveyOptions& opt) {
     double best = -INFINITY;
     double sum = 0.0;
     std::vector<double> trace;
+    control::EpisodeConfig staged = episode; // the support of a subject's stage
     for (const Subject& subject : survey.subjects) {
+        staged.torso_support = episode.torso_support.scaled(subject.support_scale);
         trace.clear();
         control::EpisodeOptions options;
         options.fitness_trace = &trace;
         Outcome outcome;
         options.foot_lifts = &outcome.feet;
         outcome.result =
-            evodyn ? control::evaluate_evodyn(subject.program, subject.reals, episode, options)
-                   : control::evaluate(subject.program, episode, options);
+            evodyn ? control::evaluate_evodyn(subject.program, subject.reals, staged, options)
+                   : control::evaluate(subject.program, staged, options);
         if (static_cast<std::int64_t>(trace.size()) >= ic) {
             outcome.fitness_at_ic = trace[static_cast<std::size_t>(ic - 1)];
         }
@@ -378,7 +387,9 @@ void add_survey_command(CLI::App& app) {
         ->type_name("S");
     sub->add_option("--from", opt->from,
                     "survey this run's last population (every deme's committed checkpoint) "
-                    "under its stored configuration, --set applied on top")
+                    "under its stored configuration, --set applied on top; with the support "
+                    "annealed (shaping.anneal_tournaments), each under the share of its "
+                    "stage, as replay --from replays a champion")
         ->type_name("RUN.h5");
     sub->add_flag("--champions", opt->champions,
                   "with --from: every champion the run recorded instead of its population");

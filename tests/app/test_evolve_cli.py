@@ -107,6 +107,18 @@ class EvolveTest(RunsInAFolder):
         r = strider("replay", "--from", out, "--json", "--set", "shaping.anneal_tournaments=0")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotEqual(json.loads(r.stdout)["state_hash"], replay["state_hash"])
+        # survey --from takes each subject's stage too: the champions come out as recorded
+        # (the first under the whole support, the last under none), and the population
+        # (checkpoint 60: no support) as the last stats row says.
+        r = strider("survey", "--from", out, "--champions", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual([e["fitness"] for e in json.loads(r.stdout)["episodes"]],
+                         [float(x) for x in champions["fitness"]])
+        r = strider("survey", "--from", out, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        fitness = [e["fitness"] for e in json.loads(r.stdout)["episodes"]]
+        self.assertEqual(max(fitness), float(stats["best"][-1]))
+        self.assertAlmostEqual(sum(fitness) / len(fitness), float(stats["mean"][-1]), places=9)
 
     def test_an_existing_run_file_is_never_overwritten_silently(self):
         out = self.path("run.h5")
