@@ -13,5 +13,7 @@ target_include_directories(strider_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(strider_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(strider_io PUBLIC strider_serialization ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus PRIVATE strider_hash)
-target_compile_definitions(strider_io PRIVATE STRIDER_VERSION="${PROJECT_VERSION}"
-  STRIDER_GIT_HASH="${STRIDER_GIT_HASH}" STRIDER_ODE_VERSION="${ODE_VERSION}")
+target_compile_definitions(strider_io PRIVATE STRIDER_VERSION="${PROJECT_VERSION}")
+# The commit changes with every commit: only the file that reports it is built again.
+set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "STRIDER_GIT_HASH=\"${STRIDER_GIT_HASH}\";STRIDER_ODE_VERSION=\"${ODE_VERSION}\"")
