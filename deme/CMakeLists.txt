@@ -8,6 +8,7 @@ add_library(strider_deme
   evaluator.cpp
   generational_deme.cpp
   individual.cpp
+  novelty.cpp
   real_variation.cpp
   statistics.cpp
 )

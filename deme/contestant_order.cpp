@@ -1,20 +1,80 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// Tournament ranking by fitness, or by Pareto dominance on fitness and time upright.
+// Tournament ranking by fitness, by novelty, or by Pareto dominance on fitness and a
+// second objective.
 
 #include "deme/contestant_order.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <limits>
 #include <numeric>
 
 namespace strider::deme {
 namespace {
 
-bool dominates(const Individual& a, const Individual& b) {
-    const double fa = a.fitness(), fb = b.fitness();
-    const double ta = time_upright(a), tb = time_upright(b);
-    return fa >= fb && ta >= tb && (fa > fb || ta > tb);
+bool dominates(const Standing& a, const Standing& b) {
+    return a.fitness >= b.fitness && a.second >= b.second &&
+           (a.fitness > b.fitness || a.second > b.second);
+}
+
+bool pareto(Objectives objectives) {
+    return objectives == Objectives::fitness_and_time ||
+           objectives == Objectives::fitness_and_novelty;
+}
+
+// Contestant k's value of objective `which` (0: fitness, 1: the second).
+double objective(const Standing& s, int which) {
+    return which == 0 ? s.fitness : s.second;
+}
+
+// Each contestant's crowding distance within its front (NSGA-II's, over these few): a
+// front's extremes on either objective are infinitely crowded-free, so a stander among
+// lunges (or a lunge among standers) is kept.
+std::vector<double> crowding(std::span<const Standing> standings,
+                             const std::vector<int>& dominated_by) {
+    const std::size_t n = standings.size();
+    std::vector<double> crowding(n, 0.0);
+    std::vector<bool> done(n, false);
+    std::vector<std::size_t> front;
+    for (std::size_t first = 0; first < n; ++first) {
+        if (done[first]) {
+            continue;
+        }
+        front.clear();
+        for (std::size_t j = 0; j < n; ++j) {
+            if (dominated_by[j] == dominated_by[first]) {
+                front.push_back(j);
+                done[j] = true;
+            }
+        }
+        for (int which = 0; which < 2; ++which) {
+            std::vector<std::size_t> sorted = front;
+            std::ranges::stable_sort(sorted, [&](std::size_t x, std::size_t y) {
+                return objective(standings[x], which) < objective(standings[y], which);
+            });
+            // The extremes: the first drawn of the lowest and of the highest, so that
+            // copies of one behaviour do not all count as extremes.
+            const double lowest = objective(standings[sorted.front()], which);
+            const double highest = objective(standings[sorted.back()], which);
+            const std::size_t top = *std::ranges::find_if(
+                sorted, [&](std::size_t j) { return objective(standings[j], which) == highest; });
+            const double range = highest - lowest;
+            for (std::size_t at = 0; at < sorted.size(); ++at) {
+                const std::size_t k = sorted[at];
+                if (at == 0 || k == top) {
+                    crowding[k] = std::numeric_limits<double>::infinity();
+                } else if (range > 0) {
+                    // A copy of the highest after its first is interior: it has no next.
+                    const std::size_t next = std::min(at + 1, sorted.size() - 1);
+                    crowding[k] += (objective(standings[sorted[next]], which) -
+                                    objective(standings[sorted[at - 1]], which)) /
+                                   range;
+                }
+            }
+        }
+    }
+    return crowding;
 }
 
 } // namespace
@@ -23,72 +83,51 @@ double time_upright(const Individual& individual) {
     return individual.result.blew_up ? 0.0 : individual.result.duration_s;
 }
 
-void order_contestants(Objectives objectives, std::span<const Individual> population,
+Standing standing(Objectives objectives, const Individual& individual, double novelty) {
+    switch (objectives) {
+    case Objectives::fitness:
+        return {individual.fitness(), 0.0};
+    case Objectives::fitness_and_time:
+        return {individual.fitness(), time_upright(individual)};
+    case Objectives::novelty:
+    case Objectives::fitness_and_novelty:
+        return {individual.fitness(), novelty};
+    }
+    return {individual.fitness(), 0.0};
+}
+
+void order_contestants(Objectives objectives, std::span<const Standing> standings,
                        std::span<std::size_t> contestants) {
-    if (objectives == Objectives::fitness) {
-        std::ranges::stable_sort(contestants, [&](std::size_t a, std::size_t b) {
-            return population[a].fitness() > population[b].fitness();
-        });
-        return;
-    }
-    // Each contestant's number of dominators among the others (its front), and its
-    // crowding distance within its front (NSGA-II's, over these few): a front's
-    // extremes on either objective are infinitely crowded-free, so a stander among
-    // lunges (or a lunge among standers) is kept.
+    assert(standings.size() == contestants.size());
     const std::size_t n = contestants.size();
-    std::vector<int> dominated_by(n, 0);
-    for (std::size_t a = 0; a < n; ++a) {
-        for (std::size_t b = 0; b < n; ++b) {
-            dominated_by[a] += dominates(population[contestants[b]], population[contestants[a]]);
-        }
-    }
-    std::vector<double> crowding(n, 0.0);
-    const auto objective = [&](std::size_t k, int which) {
-        const Individual& i = population[contestants[k]];
-        return which == 0 ? i.fitness() : time_upright(i);
-    };
-    for (int which = 0; which < 2; ++which) {
-        std::vector<std::size_t> front;
-        for (std::size_t k = 0; k < n; ++k) {
-            front.clear();
-            for (std::size_t j = 0; j < n; ++j) {
-                if (dominated_by[j] == dominated_by[k]) {
-                    front.push_back(j);
-                }
-            }
-            std::ranges::stable_sort(front, [&](std::size_t x, std::size_t y) {
-                return objective(x, which) < objective(y, which);
-            });
-            // The extremes: the first drawn of the lowest and of the highest, so that
-            // copies of one behaviour do not all count as extremes.
-            const double highest = objective(front.back(), which);
-            const std::size_t top = *std::ranges::find_if(
-                front, [&](std::size_t j) { return objective(j, which) == highest; });
-            if (k == front.front() || k == top) {
-                crowding[k] = std::numeric_limits<double>::infinity();
-                continue;
-            }
-            // A copy of the highest after its first is interior: it has no next.
-            const auto at = static_cast<std::size_t>(std::ranges::find(front, k) - front.begin());
-            const std::size_t next = std::min(at + 1, front.size() - 1);
-            const double range = highest - objective(front.front(), which);
-            if (range > 0) {
-                crowding[k] +=
-                    (objective(front[next], which) - objective(front[at - 1], which)) / range;
-            }
-        }
-    }
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
-        if (dominated_by[a] != dominated_by[b]) {
-            return dominated_by[a] < dominated_by[b];
+    if (objectives == Objectives::fitness) {
+        std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
+            return standings[a].fitness > standings[b].fitness;
+        });
+    } else if (objectives == Objectives::novelty) {
+        std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
+            return ranks_before(objectives, standings[a], standings[b]);
+        });
+    } else {
+        std::vector<int> dominated_by(n, 0);
+        for (std::size_t a = 0; a < n; ++a) {
+            for (std::size_t b = 0; b < n; ++b) {
+                dominated_by[a] += dominates(standings[b], standings[a]);
+            }
         }
-        if (crowding[a] != crowding[b]) {
-            return crowding[a] > crowding[b];
-        }
-        return objective(a, 0) > objective(b, 0);
-    });
+        const std::vector<double> crowded = crowding(standings, dominated_by);
+        std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
+            if (dominated_by[a] != dominated_by[b]) {
+                return dominated_by[a] < dominated_by[b];
+            }
+            if (crowded[a] != crowded[b]) {
+                return crowded[a] > crowded[b];
+            }
+            return standings[a].fitness > standings[b].fitness;
+        });
+    }
     std::vector<std::size_t> ranked(n);
     for (std::size_t k = 0; k < n; ++k) {
         ranked[k] = contestants[order[k]];
@@ -96,11 +135,30 @@ void order_contestants(Objectives objectives, std::span<const Individual> popula
     std::ranges::copy(ranked, contestants.begin());
 }
 
-bool ranks_before(Objectives objectives, const Individual& a, const Individual& b) {
-    if (objectives == Objectives::fitness_and_time && (dominates(a, b) || dominates(b, a))) {
+void order_contestants(Objectives objectives, std::span<const Individual> population,
+                       std::span<std::size_t> contestants) {
+    assert(!uses_novelty(objectives));
+    std::vector<Standing> standings;
+    standings.reserve(contestants.size());
+    for (const std::size_t c : contestants) {
+        standings.push_back(standing(objectives, population[c]));
+    }
+    order_contestants(objectives, standings, contestants);
+}
+
+bool ranks_before(Objectives objectives, const Standing& a, const Standing& b) {
+    if (objectives == Objectives::novelty && a.second != b.second) {
+        return a.second > b.second;
+    }
+    if (pareto(objectives) && (dominates(a, b) || dominates(b, a))) {
         return dominates(a, b);
     }
-    return a.fitness() > b.fitness();
+    return a.fitness > b.fitness;
+}
+
+bool ranks_before(Objectives objectives, const Individual& a, const Individual& b) {
+    assert(!uses_novelty(objectives));
+    return ranks_before(objectives, standing(objectives, a), standing(objectives, b));
 }
 
 } // namespace strider::deme

@@ -1,8 +1,9 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// How a tournament ranks its contestants: by fitness (the paper, §3.1.4), or by two
-// objectives at once, fitness and the time the episode lasted (evolution.objectives).
+// How a tournament ranks its contestants: by fitness (the paper, §3.1.4), by novelty,
+// or by two objectives at once, fitness and either the time the episode lasted or
+// novelty (evolution.objectives).
 
 #include "deme/evolution_config.hpp"
 #include "deme/individual.hpp"
@@ -17,16 +18,34 @@ namespace strider::deme {
 // for a blow-up (whose duration says nothing about standing).
 double time_upright(const Individual& individual);
 
-// Orders `contestants` (indices into `population`) best first. With Objectives::fitness
-// by fitness; with fitness_and_time by the number of other contestants that dominate
-// each one on (F, time upright) — at least as good on both, better on one — fewest
-// first, then, within a front, by crowding distance (NSGA-II's, over the contestants:
-// a front's extremes on either objective first, the first drawn of equal extremes
-// only), then by fitness. Both are stable: equal contestants keep their order.
+// What a contestant is ranked on: its fitness, and the other objective's value (time
+// upright, or novelty; 0 under fitness alone).
+struct Standing {
+    double fitness = 0.0;
+    double second = 0.0;
+};
+
+// An individual's standing under `objectives`. Novelty needs the deme's population and
+// archive (deme/novelty.hpp): the caller's, given as `novelty`.
+Standing standing(Objectives objectives, const Individual& individual, double novelty = 0.0);
+
+// Orders `contestants` (indices into a population) best first; standings[k] is
+// contestants[k]'s. With Objectives::fitness by fitness; with novelty by novelty, then
+// fitness; with fitness_and_time and fitness_and_novelty by the number of other
+// contestants that dominate each one on (F, second) — at least as good on both, better
+// on one — fewest first, then, within a front, by crowding distance (NSGA-II's, over
+// the contestants: a front's extremes on either objective first, the first drawn of
+// equal extremes only), then by fitness. All are stable: equal contestants keep their
+// order.
+void order_contestants(Objectives objectives, std::span<const Standing> standings,
+                       std::span<std::size_t> contestants);
+// The same, the standings taken from `population`: for objectives without novelty.
 void order_contestants(Objectives objectives, std::span<const Individual> population,
                        std::span<std::size_t> contestants);
 
 // Whether `a` ranks before `b` when they are the only two (a tournament's children).
+bool ranks_before(Objectives objectives, const Standing& a, const Standing& b);
+// The same for objectives without novelty.
 bool ranks_before(Objectives objectives, const Individual& a, const Individual& b);
 
 } // namespace strider::deme

@@ -21,6 +21,9 @@
 // Without a real chromosome (ODE mode) steps 3 and 5 draw exactly what the programs
 // alone draw. Sorting, ids and evaluation draw nothing; the cache changes no draw and
 // no result.
+// bring_up() draws, only when evolution.objectives ranks by novelty, one
+// bernoulli(novelty.archive_probability) per child after its evaluation: whether its
+// behaviour enters the archive (a blow-up's never does, but the draw is made).
 
 #include "deme/deme_core.hpp"
 
@@ -89,6 +92,14 @@ void check(const EvolutionConfig& config, int deme_id) {
              ": r_mut must lie in [0, 1]");
     }
     check_real_genes(config);
+    const NoveltyConfig& novelty = config.novelty;
+    if (novelty.neighbours < 1 || novelty.archive_capacity < 0 ||
+        !(novelty.archive_probability >= 0.0 && novelty.archive_probability <= 1.0)) {
+        fail("novelty.neighbours = " + std::to_string(novelty.neighbours) +
+             ", novelty.archive_capacity = " + std::to_string(novelty.archive_capacity) +
+             ", novelty.archive_probability = " + std::to_string(novelty.archive_probability) +
+             ": k must be at least 1, the capacity not negative, the probability in [0, 1]");
+    }
     if (deme_id < 0 || deme_id > max_deme_id) {
         fail("deme id " + std::to_string(deme_id) + " outside 0 … 65535");
     }
@@ -240,6 +251,12 @@ void DemeCore::initialise() {
         consider_champion(individual);
         state_.population.push_back(std::move(individual));
     }
+    // Without behaviours every novelty is 0 and the tournaments would be draws.
+    if (uses_novelty(config_.objectives) && state_.population.front().result.behaviour.empty()) {
+        throw std::invalid_argument(
+            "evolution.objectives ranks by novelty, but the episodes record no behaviour "
+            "(control::EpisodeConfig::behaviour_sample_s is unset)");
+    }
 }
 
 Brood DemeCore::breed() {
@@ -256,8 +273,19 @@ Brood DemeCore::breed() {
         brood.contestants[k] = index[k];
     }
     // Best first (by evolution.objectives); a stable sort keeps the draw order among
-    // equals.
-    order_contestants(config_.objectives, population, brood.contestants);
+    // equals. Novelty is each contestant's among the others and the archive.
+    if (uses_novelty(config_.objectives)) {
+        std::array<Standing, 4> standings;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const std::size_t c = brood.contestants[k];
+            standings[k] = standing(
+                config_.objectives, population[c],
+                novelty(population[c], population, c, state_.novelty, config_.novelty.neighbours));
+        }
+        order_contestants(config_.objectives, standings, brood.contestants);
+    } else {
+        order_contestants(config_.objectives, population, brood.contestants);
+    }
     const Individual& mother = population[brood.contestants[0]];
     const Individual& father = population[brood.contestants[1]];
 
@@ -309,6 +337,20 @@ void DemeCore::bring_up(Individual& child) {
     child.birth_tournament = state_.counters.tournaments + 1;
     child.origin_deme = state_.deme_id;
     evaluate(child);
+    if (uses_novelty(config_.objectives) && rng_.bernoulli(config_.novelty.archive_probability) &&
+        !child.result.blew_up) {
+        state_.novelty.add(child.result.behaviour,
+                           static_cast<std::size_t>(config_.novelty.archive_capacity));
+    }
+}
+
+Standing DemeCore::standing_of(const Individual& child) const {
+    if (!uses_novelty(config_.objectives)) {
+        return standing(config_.objectives, child);
+    }
+    return standing(config_.objectives, child,
+                    novelty(child, state_.population, state_.population.size(), state_.novelty,
+                            config_.novelty.neighbours));
 }
 
 StatsRecord DemeCore::stats(double wall_seconds) const {

@@ -5,10 +5,12 @@
 // the cache, its champion, counters and checkpoint state, migration, and the breeding
 // of two children from a tournament of 4.
 
+#include "deme/contestant_order.hpp"
 #include "deme/evaluation_cache.hpp"
 #include "deme/evaluator.hpp"
 #include "deme/evolution_config.hpp"
 #include "deme/individual.hpp"
+#include "deme/novelty.hpp"
 #include "deme/statistics.hpp"
 #include "lgp/random.hpp"
 #include "lgp/register_layout.hpp"
@@ -31,6 +33,7 @@ struct DemeState {
     Counters counters;
     std::uint64_t next_serial = 1; // the next individual's serial (see DemeCore::make_id)
     Individual champion;           // the best individual this deme has seen
+    NoveltyArchive novelty;        // behaviours set aside (novelty objectives only)
 };
 
 // Two children bred in one tournament, before they have ids or results.
@@ -133,6 +136,10 @@ protected:
     // Makes `child` of breed() a member of the deme: a fresh id, the deme as origin,
     // birth_tournament = tournaments done + 1, and its result; no draw.
     void bring_up(Individual& child);
+
+    // A child's standing against the population now and the archive (its novelty
+    // computed only when the objectives need it), for ranking two children.
+    Standing standing_of(const Individual& child) const;
 
     // Makes `candidate` the champion when it is strictly better (or there is none yet).
     bool consider_champion(const Individual& candidate);

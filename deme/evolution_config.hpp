@@ -25,8 +25,24 @@ enum class ReplacementScheme {
 
 // What a tournament ranks its contestants by (deme/contestant_order.hpp).
 enum class Objectives {
-    fitness,          // higher F first (the paper, §3.1.4)
-    fitness_and_time, // Pareto ranking on (F, time upright), then F (not in the paper)
+    fitness,             // higher F first (the paper, §3.1.4)
+    fitness_and_time,    // Pareto ranking on (F, time upright), then F (not in the paper)
+    novelty,             // the more novel behaviour first (deme/novelty.hpp; not in the paper)
+    fitness_and_novelty, // Pareto ranking on (F, novelty), then F (not in the paper)
+};
+
+// Whether a tournament needs its contestants' novelty (and episodes their behaviour).
+constexpr bool uses_novelty(Objectives objectives) {
+    return objectives == Objectives::novelty || objectives == Objectives::fitness_and_novelty;
+}
+
+// Novelty search's settings (deme/novelty.hpp), used only when evolution.objectives
+// ranks by novelty.
+struct NoveltyConfig {
+    int neighbours = 15;               // novelty.neighbours: k (Lehman & Stanley's 15)
+    double archive_probability = 0.02; // novelty.archive_probability: per child
+    int archive_capacity = 2000;       // novelty.archive_capacity: the oldest leaves
+    double sample_s = 1.0;             // novelty.sample_s (Lehman & Stanley: every second)
 };
 
 struct EvolutionConfig {
@@ -37,6 +53,7 @@ struct EvolutionConfig {
     double mutation = 0.2;     // evolution.mutation: r_mut, per offspring
     int tournament_size = 4;   // evolution.tournament_size (the paper: 4)
     Objectives objectives = Objectives::fitness; // evolution.objectives
+    NoveltyConfig novelty;                       // novelty.*
     std::int64_t tournaments = 25000;            // run.tournaments: selection steps of the run
     ReplacementScheme replacement = ReplacementScheme::steady_state; // evolution.replacement_scheme
     // evolution.elitism: E, the best individuals a generation copies unchanged into the

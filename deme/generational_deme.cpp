@@ -4,7 +4,8 @@
 //
 // generation() draws from the deme's generator in this order, and nowhere else: for
 // each of its ⌈(P − E)/2⌉ tournaments in turn, breed()'s draws (deme_core.cpp), all
-// against the previous population, which stays as it is until the generation ends.
+// against the previous population, which stays as it is until the generation ends,
+// then bring_up()'s of its children (under novelty objectives, the archive's draw).
 // When P − E is odd, the last tournament's child 1 is dropped after its draws, before
 // it has an id or is evaluated, so that every tournament draws alike. The choice of
 // the elite (a stable sort by fitness: on equal fitness the lower index first), ids

@@ -28,6 +28,12 @@ std::optional<NonFinite> first_non_finite(const Individual& individual) {
             return NonFinite{"real " + std::to_string(i + 1), individual.reals[i]};
         }
     }
+    const std::vector<double>& behaviour = individual.result.behaviour;
+    for (std::size_t i = 0; i < behaviour.size(); ++i) {
+        if (!std::isfinite(behaviour[i])) {
+            return NonFinite{"behaviour value " + std::to_string(i + 1), behaviour[i]};
+        }
+    }
     return std::nullopt;
 }
 

@@ -45,7 +45,8 @@ struct NonFinite {
     double value = 0.0;
 };
 
-// The first of the episode's real metrics, then of the reals, that is not finite.
+// The first of the episode's real metrics, then of the reals, then of the behaviour's
+// values, that is not finite.
 std::optional<NonFinite> first_non_finite(const Individual& individual);
 
 // The sorted union of two individuals' arrived ancestors: what a child of both holds.

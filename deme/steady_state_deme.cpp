@@ -40,7 +40,8 @@ TournamentOutcome SteadyStateDeme::tournament() {
 
     // The better child takes the second worst's place, the other the worst's.
     std::vector<Individual>& population = mutable_population();
-    const std::size_t better = ranks_before(config().objectives, child[1], child[0]) ? 1 : 0;
+    const std::size_t better =
+        ranks_before(config().objectives, standing_of(child[1]), standing_of(child[0])) ? 1 : 0;
     population[outcome.contestants[2]] = child[better];
     population[outcome.contestants[3]] = child[1 - better];
     outcome.offspring = std::move(child);

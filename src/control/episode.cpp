@@ -92,6 +92,7 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
     settings.interval = control_interval_steps(config);
     settings.max_steps = steps_for(options.seconds.value_or(limits.duration_s), config);
     settings.speed_cap = limits.speed_cap;
+    settings.behaviour_every = detail::behaviour_interval(config);
     detail::LoopState state(world, robot, settings);
     const dBodyID head = robot.body(sim::Role::head).id;
     const FallHeights heights = fall_heights(limits, state.pelvis, head);

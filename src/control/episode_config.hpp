@@ -134,6 +134,11 @@ struct EpisodeConfig {
     // the torso upright and a body-weight support (not in the paper; none by default)
     sim::TorsoSupport torso_support;
     EvoDynConfig evodyn; // evodyn.*
+    // What an episode records as its behaviour, for novelty search: the centre of mass's
+    // x and y, from where it started, every this many seconds (EpisodeResult::behaviour);
+    // nothing when unset. Not a key: novelty.sample_s, when evolution.objectives ranks
+    // by novelty.
+    std::optional<double> behaviour_sample_s;
 };
 
 } // namespace strider::control

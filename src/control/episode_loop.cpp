@@ -134,7 +134,15 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
       sensors(robot_, settings.sensors, world_.config().dt),
       energy(robot_, settings.energy_of_holding_motors, settings.torques, settings.signed_energy),
       fitness(settings.fitness, settings.gate, robot_, world_.config().dt),
-      feet(position(left)[2], position(right)[2]), com_start(robot_.centre_of_mass()) {}
+      feet(position(left)[2], position(right)[2]), com_start(robot_.centre_of_mass()),
+      behaviour_every(settings.behaviour_every),
+      behaviour_samples(behaviour_every > 0 ? settings.max_steps / behaviour_every : 0) {
+    behaviour.reserve(static_cast<std::size_t>(2 * behaviour_samples));
+}
+
+std::int64_t behaviour_interval(const EpisodeConfig& config) {
+    return config.behaviour_sample_s ? steps_for(*config.behaviour_sample_s, config) : 0;
+}
 
 bool blown_up(const sim::Robot& robot, double speed_cap) {
     const double cap2 = speed_cap * speed_cap;
@@ -194,6 +202,11 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     if (options.fitness_trace != nullptr) {
         options.fitness_trace->push_back(s.fitness.value());
     }
+    if (s.behaviour_every > 0 && step % s.behaviour_every == 0) {
+        const sim::Vec3 com = s.robot.centre_of_mass();
+        s.behaviour.push_back(com[0] - s.com_start[0]);
+        s.behaviour.push_back(com[1] - s.com_start[1]);
+    }
     if (options.record != nullptr && step % options.record_every == 0) {
         options.record->samples.push_back(sample(s));
     }
@@ -208,6 +221,14 @@ EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t step
     result.duration_s = static_cast<double>(steps) * s.world.config().dt;
     result.state_hash = sim::state_hash(s.robot);
     result.energy_j = s.energy.total();
+    // An episode that ended early stays where it ended for the rest of T (a robot that
+    // never got to its first sample, where it started).
+    result.behaviour = s.behaviour;
+    const std::size_t samples = static_cast<std::size_t>(2 * s.behaviour_samples);
+    while (result.behaviour.size() < samples) {
+        const std::size_t n = result.behaviour.size();
+        result.behaviour.push_back(n >= 2 ? result.behaviour[n - 2] : 0.0);
+    }
     if (result.blew_up) {
         result.fitness = blow_up_fitness;
         return result;

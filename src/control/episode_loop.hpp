@@ -41,7 +41,13 @@ struct LoopSettings {
     int interval = 1;           // K, steps between control updates
     std::int64_t max_steps = 1; // T / dt, or the replay's --seconds
     double speed_cap = 50.0;    // m/s and rad/s; faster is a blow-up
+    // Steps between two behaviour samples (EpisodeResult::behaviour); 0 for none.
+    std::int64_t behaviour_every = 0;
 };
+
+// LoopSettings::behaviour_every for a config: behaviour_sample_s in steps (at least 1),
+// or 0 when it is unset.
+std::int64_t behaviour_interval(const EpisodeConfig& config);
 
 // The episode's world, robot and meters, as the loop and the mode's checks see them.
 struct LoopState {
@@ -59,6 +65,9 @@ struct LoopState {
     sim::FitnessMeter fitness;
     sim::FootLiftMeter feet; // stepped only when EpisodeOptions::foot_lifts asks
     sim::Vec3 com_start;
+    std::int64_t behaviour_every;   // LoopSettings::behaviour_every
+    std::int64_t behaviour_samples; // samples in the whole episode: max_steps / every
+    std::vector<double> behaviour;  // the samples so far
 };
 
 // A numerical blow-up: a body whose position is not finite or that moves faster
@@ -74,7 +83,8 @@ void start_recording(const EpisodeOptions& options, const LoopState& s);
 void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step);
 // sim::state_hash, for the header's templates.
 std::uint64_t final_hash(const sim::Robot& robot);
-// Steps, duration, final hash, energy, and fitness, distance, speed (or the blow-up's).
+// Steps, duration, final hash, energy, behaviour, and fitness, distance, speed (or the
+// blow-up's).
 EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t steps);
 
 // `update(LoopState&)` runs when (step − 1) is a multiple of K, before that step;

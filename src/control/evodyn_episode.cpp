@@ -73,6 +73,7 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     settings.interval = interval;
     settings.max_steps = steps_for(options.seconds.value_or(config.termination.duration_s), config);
     settings.speed_cap = config.termination.speed_cap;
+    settings.behaviour_every = detail::behaviour_interval(config);
     detail::LoopState state(world, robot, settings);
     sim::EvoDynTermination termination(robot, config.evodyn.limits);
 

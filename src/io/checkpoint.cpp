@@ -126,6 +126,12 @@ std::string state_problem(const Checkpoint& c, const lgp::RegisterLayout* layout
     if (std::string p = individual_problem(s.champion, layout); !p.empty()) {
         return "champion (id " + std::to_string(s.champion.id) + "): " + p;
     }
+    for (std::size_t i = 0; i < s.novelty.behaviours.size(); ++i) {
+        const std::vector<double>& values = s.novelty.behaviours[i].values;
+        if (!std::ranges::all_of(values, [](double v) { return std::isfinite(v); })) {
+            return "novelty archive[" + std::to_string(i) + "]: a value is not finite";
+        }
+    }
     // xoshiro256** never leaves the all-zero state: it cannot be a generator's.
     if (std::all_of(s.rng.begin(), s.rng.end(), [](std::uint64_t w) { return w == 0; })) {
         return "the generator state is all zero";

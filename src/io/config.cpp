@@ -407,6 +407,19 @@ void resolve(Config& config) {
                           "termination.early_stop = true: Eq. 2 is written for Eq. 5's sums; "
                           "set termination.early_stop = false");
     }
+    // Novelty search compares the episodes' behaviours: they are recorded only then.
+    if (deme::uses_novelty(evolution.objectives)) {
+        const double sample_s = evolution.novelty.sample_s;
+        if (sample_s > config.episode.termination.duration_s) {
+            throw ConfigError("config: novelty.sample_s = " + format_value(ConfigValue{sample_s}) +
+                              ": must be at most termination.duration_s = " +
+                              format_value(ConfigValue{config.episode.termination.duration_s}) +
+                              " (a behaviour needs at least one sample)");
+        }
+        config.episode.behaviour_sample_s = sample_s;
+    } else {
+        config.episode.behaviour_sample_s.reset();
+    }
     const MigrationConfig& migration = config.migration;
     if (migration.migrants > config.evolution.population_size) {
         throw ConfigError("config: migration.migrants = " + std::to_string(migration.migrants) +

@@ -510,11 +510,35 @@ std::vector<ConfigKey> make_keys() {
     keys.push_back(choice<deme::Objectives>(
         "evolution.objectives",
         {{"fitness", deme::Objectives::fitness},
-         {"fitness_and_time", deme::Objectives::fitness_and_time}},
-        "what a tournament ranks its contestants by: \"fitness\" (§3.1.4) or "
+         {"fitness_and_time", deme::Objectives::fitness_and_time},
+         {"novelty", deme::Objectives::novelty},
+         {"fitness_and_novelty", deme::Objectives::fitness_and_novelty}},
+        "what a tournament ranks its contestants by: \"fitness\" (§3.1.4), "
         "\"fitness_and_time\" (Pareto dominance on F and the time the episode lasted, "
-        "0 for a blow-up, then F; the champion is still the fittest)",
+        "0 for a blow-up, then F), \"novelty\" (how far the centre of mass's path lies "
+        "from the population's and the archive's, [novelty]) or \"fitness_and_novelty\" "
+        "(Pareto dominance on F and novelty, then F); the champion is always the fittest",
         [](auto& c) -> auto& { return c.evolution.objectives; }));
+
+    // [novelty]: novelty search (Lehman & Stanley 2011), when evolution.objectives asks.
+    keys.push_back(integer(
+        "novelty.neighbours", 1, 100000,
+        "k, the nearest behaviours (population and archive) whose mean distance is the "
+        "novelty ρ",
+        [](auto& c) -> auto& { return c.evolution.novelty.neighbours; }));
+    keys.push_back(number(
+        "novelty.archive_probability", closed(0.0, 1.0),
+        "probability that a child's behaviour enters the archive",
+        [](auto& c) -> auto& { return c.evolution.novelty.archive_probability; }));
+    keys.push_back(integer(
+        "novelty.archive_capacity", 0, 100000,
+        "behaviours the archive keeps; when full, the newest replaces the oldest",
+        [](auto& c) -> auto& { return c.evolution.novelty.archive_capacity; }));
+    keys.push_back(number(
+        "novelty.sample_s", left_open(0.0, 3600.0),
+        "s between two samples of the behaviour, the centre of mass's x and y from where "
+        "it started, over the whole of T (an episode that ends early stays where it ended)",
+        [](auto& c) -> auto& { return c.evolution.novelty.sample_s; }));
     keys.push_back(number(
         "evolution.crossover", closed(0.0, 1.0),
         "p_c, crossover probability (Table 4: 0.0, 0.2, 0.8, 1.0)",

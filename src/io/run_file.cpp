@@ -34,7 +34,8 @@ constexpr std::int64_t max_demes = 65536;
 static_assert(sizeof(deme::StatsRecord) == (19 + sim::termination_count) * sizeof(std::int64_t),
               "a new StatsRecord member needs a column in /demes/<k>/stats");
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
-static_assert(sizeof(control::EpisodeResult) == 64,
+// behaviour (novelty search's) is not a column: checkpoints keep it, and a replay makes it.
+static_assert(sizeof(control::EpisodeResult) == 64 + sizeof(std::vector<double>),
               "a new EpisodeResult member needs a column in /demes/<k>/champions");
 static_assert(sizeof(MigrationRecord) == 48,
               "a new MigrationRecord member needs a column in /migrations");

@@ -106,12 +106,15 @@ void flag(Archive& ar, bool& value, const char* name) {
 BOOST_CLASS_IMPLEMENTATION(strider::lgp::Instruction, boost::serialization::object_serializable)
 BOOST_CLASS_TRACKING(strider::lgp::Instruction, boost::serialization::track_never)
 
-BOOST_CLASS_VERSION(strider::control::EpisodeResult, 0)
+// 1: behaviour.
+BOOST_CLASS_VERSION(strider::control::EpisodeResult, 1)
 // 1: arrived_ancestors.
 BOOST_CLASS_VERSION(strider::deme::Individual, 1)
 // 1: generations.
 BOOST_CLASS_VERSION(strider::deme::Counters, 2)
-BOOST_CLASS_VERSION(strider::deme::DemeState, 0)
+// 1: the novelty archive.
+BOOST_CLASS_VERSION(strider::deme::DemeState, 1)
+BOOST_CLASS_VERSION(strider::deme::ArchivedBehaviour, 0)
 
 namespace boost::serialization {
 
@@ -121,7 +124,7 @@ void serialize(Archive& ar, strider::lgp::Instruction& ins, const unsigned int /
 }
 
 template <class Archive>
-void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned int /*version*/) {
+void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned int version) {
     ar& r.fitness& r.steps& r.duration_s& r.distance_m& r.mean_speed_mps& r.energy_j;
     // The code, not the enum: its numbers are fixed (sim/termination.hpp), and a loaded
     // one is checked before it becomes an enum value.
@@ -138,6 +141,11 @@ void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned i
     strider::serialization::flag(ar, r.fell, "fell");
     strider::serialization::flag(ar, r.blew_up, "blew_up");
     ar& r.state_hash;
+    // Version 0 recorded no behaviour: a result loaded from it has none.
+    if (version >= 1) {
+        strider::serialization::sequence(ar, r.behaviour, strider::deme::max_behaviour_values,
+                                         "behaviour values");
+    }
 }
 
 template <class Archive>
@@ -152,6 +160,12 @@ void serialize(Archive& ar, strider::deme::Individual& in, const unsigned int ve
         sequence(ar, in.arrived_ancestors, strider::deme::max_arrived_ancestors,
                  "arrived ancestors");
     }
+}
+
+template <class Archive>
+void serialize(Archive& ar, strider::deme::ArchivedBehaviour& b, const unsigned int /*version*/) {
+    strider::serialization::sequence(ar, b.values, strider::deme::max_behaviour_values,
+                                     "behaviour values");
 }
 
 template <class Archive>
@@ -170,10 +184,17 @@ void serialize(Archive& ar, strider::deme::Counters& c, const unsigned int versi
 
 // The generator's state is a std::array (boost/serialization/array.hpp).
 template <class Archive>
-void serialize(Archive& ar, strider::deme::DemeState& s, const unsigned int /*version*/) {
+void serialize(Archive& ar, strider::deme::DemeState& s, const unsigned int version) {
+    using strider::serialization::sequence;
     ar& s.deme_id;
-    strider::serialization::sequence(ar, s.population);
+    sequence(ar, s.population);
     ar& s.rng& s.counters& s.next_serial& s.champion;
+    // Version 0 had no novelty archive: a state loaded from it has an empty one.
+    if (version >= 1) {
+        std::vector<strider::deme::ArchivedBehaviour>& archived = s.novelty.behaviours;
+        sequence(ar, archived, strider::deme::max_archive_size, "archived behaviours");
+        ar& s.novelty.added;
+    }
 }
 
 } // namespace boost::serialization

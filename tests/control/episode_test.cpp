@@ -194,6 +194,34 @@ TEST(Episode, GatedSpeedIsTheUprightCappedGainOfTheRecordedCentreOfMass) {
     EXPECT_GT(closed_steps, 0); // the gate closed in some step, so it was tested
 }
 
+TEST(Episode, BehaviourIsTheCentreOfMassPathSampledOverTheWholeOfT) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    const EpisodeResult plain = evaluate(random_program(1), config);
+    EXPECT_TRUE(plain.behaviour.empty()); // not asked for
+    config.behaviour_sample_s = 0.9;      // every 100 steps: 40 samples in 4,000 steps
+    sim::Trajectory trajectory;
+    EpisodeOptions options;
+    options.record = &trajectory;
+    const EpisodeResult r = evaluate(random_program(1), config, options);
+    // Recording the behaviour changes nothing else.
+    EXPECT_EQ(r.state_hash, plain.state_hash);
+    EXPECT_EQ(r.fitness, plain.fitness);
+    ASSERT_TRUE(r.fell);
+    ASSERT_GT(r.steps, 100);
+    ASSERT_EQ(r.behaviour.size(), 80u);
+    sim::World world(config.world);
+    const sim::Vec3 start = sim::build_humanoid26(world, config.humanoid).centre_of_mass();
+    const std::size_t last = static_cast<std::size_t>(r.steps / 100); // samples taken
+    for (std::size_t k = 0; k < 40; ++k) {
+        // Sample k is step 100 (k + 1) (trajectory sample 100 (k + 1) − 1), or, after
+        // the fall, the last one taken.
+        const sim::Vec3& com = trajectory.samples[100 * std::min(k + 1, last) - 1].centre_of_mass;
+        EXPECT_EQ(r.behaviour[2 * k], com[0] - start[0]) << k;
+        EXPECT_EQ(r.behaviour[2 * k + 1], com[1] - start[1]) << k;
+    }
+}
+
 TEST(Episode, TorsoSupportKeepsALeaningRobotUp) {
     // r41 = r55 + r55; r41 = r41 − r15: lean the waist forward to about 0.08 rad and hold.
     const lgp::Program lean = {{55, 55, 1, 41}, {41, 15, 2, 41}};

@@ -6,6 +6,7 @@ add_executable(deme_test
   evaluation_cache_test.cpp
   generational_deme_test.cpp
   individual_test.cpp
+  novelty_test.cpp
   real_variation_test.cpp
   statistics_test.cpp
 )

@@ -60,6 +60,10 @@ deme::Individual individual(int i) {
     r.fell = i % 3 == 1;
     r.blew_up = i % 5 == 4;
     r.state_hash = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(i + 1);
+    // Novelty search's path of the centre of mass: none for every third.
+    for (int j = 0; j < 2 * (i % 3); ++j) {
+        r.behaviour.push_back(0.1 * j - 1e-300 * i);
+    }
     // Migrants that arrived in deme 3 and that it descends from: none for the first.
     for (int j = 0; j < i; ++j) {
         in.arrived_ancestors.push_back((static_cast<std::uint64_t>(j + 1) << 48) | (5 * j + 1));
@@ -86,6 +90,8 @@ Checkpoint sample() {
     s.counters = {1234, 2470, 2000, 470, 8000000, {1500, 700, 200, 60, 10}, 12, 9, 617};
     s.next_serial = 2475;
     s.champion = individual(4);
+    s.novelty.behaviours = {{{0.25, -1.5, 1e-310}}, {{}}, {{3.0, 4.0}}};
+    s.novelty.added = 7;
     return c;
 }
 
@@ -166,6 +172,14 @@ TEST_F(CheckpointTest, RoundTripGivesAnEqualState) {
     EXPECT_EQ(read.state.population[2].arrived_ancestors,
               written.state.population[2].arrived_ancestors);
     EXPECT_EQ(read.state.champion.arrived_ancestors, written.state.champion.arrived_ancestors);
+    // Behaviours and the novelty archive, empty or not, too.
+    ASSERT_EQ(read.state.population[2].result.behaviour.size(), 4u);
+    EXPECT_EQ(read.state.population[2].result.behaviour,
+              written.state.population[2].result.behaviour);
+    ASSERT_EQ(read.state.novelty.behaviours.size(), 3u);
+    EXPECT_EQ(read.state.novelty.behaviours[0].values, written.state.novelty.behaviours[0].values);
+    EXPECT_TRUE(read.state.novelty.behaviours[1].values.empty());
+    EXPECT_EQ(read.state.novelty.added, 7u);
     EXPECT_EQ(read.header.format_version, checkpoint_format_version);
     EXPECT_EQ(read.header.strider_version, "0.1.0");
     EXPECT_EQ(read.header.git_hash, "0123456789abcdef");
@@ -214,6 +228,57 @@ TEST_F(CheckpointTest, CountersOfClassVersionZeroLoadWithNoGenerationsAndNoReuse
     }
     deme::Counters expected{7, 21, 15, 6, 4000, {1, 2, 3, 4, 5}, 2, 3, 0, 0, 0};
     EXPECT_EQ(text(c), text(expected));
+}
+
+TEST_F(CheckpointTest, AStateOfClassVersionZeroLoadsWithNoBehaviourAndAnEmptyArchive) {
+    // A checkpoint as Strider wrote it before novelty search (DemeState and EpisodeResult
+    // of class version 0): deme 0 of a quick.toml run of P = 4 after tournament 2.
+    const std::string hex = "535452494445524301000000f90300000000000065fe5f9beab536b616000000"
+                            "0000000073657269616c697a6174696f6e3a3a61726368697665120004080408"
+                            "0100000000000000000000000000010000000500000000000000302e312e300c"
+                            "000000000000003065353566336561643666614a6548cce31002680100000002"
+                            "00000000000000caafd01bafbf993f0000000000000000000400000000000000"
+                            "0001000000080000000000000000000000000200000000000000060000000000"
+                            "0000030000000000000002000000000000000000000001000000000000000935"
+                            "011f00000000000000000000000000c4e8f59703cc2e400b00000000000000f1"
+                            "d24d621058b93f00c0970e10271ebf49ecdb49250953bfbcc871bb567dd63f00"
+                            "00007d5d4ac64cae289900000000000000000600000000000000020000000000"
+                            "0000010000000000000003000000000000000100000000000000000000000100"
+                            "0000000000001e1d01300000000000000000c4e8f59703cc2e400b0000000000"
+                            "0000f1d24d621058b93f00c0970e10271ebf49ecdb49250953bfbcc871bb567d"
+                            "d63f0000007d5d4ac64cae289900000000000000000300000000000000020000"
+                            "0000000000000000000000000000000000000000000000000000000000000000"
+                            "0001000000000000001a3b072f0000000000000000c4e8f59703cc2e400b0000"
+                            "0000000000f1d24d621058b93f00c0970e10271ebf49ecdb49250953bfbcc871"
+                            "bb567dd63f0000007d5d4ac64cae289900000000000000000700000000000000"
+                            "0200000000000000060000000000000003000000000000000200000000000000"
+                            "0000000001000000000000004325031b0000000000000000c4e8f59703cc2e40"
+                            "0b00000000000000f1d24d621058b93f00c0970e10271ebf49ecdb49250953bf"
+                            "bcc871bb567dd63f0000007d5d4ac64cae289900000000000000000000000000"
+                            "04000000000000007b2acd3bb3cdec89e4ad44ad3dd869ee28f27a2c2f201389"
+                            "671c3a4a1c3148de000200000002000000000000000800000000000000040000"
+                            "000000000004000000000000002c000000000000000000000000080000000000"
+                            "0000080000000000000000000000000000000000000000000000000000000000"
+                            "0000000000000000000000000000000000000000000000000000000000000000"
+                            "0000000000000000000000000000000000000000000000000000020000000000"
+                            "0000160000000000000009000000000000000100000000000000020000000000"
+                            "0000000000000000000000000000000000000000000000000000000000000100"
+                            "0000000000001e1d01300000000000000000c4e8f59703cc2e400b0000000000"
+                            "0000f1d24d621058b93f00c0970e10271ebf49ecdb49250953bfbcc871bb567d"
+                            "d63f0000007d5d4ac64cae28990000000000000000";
+    const Checkpoint c =
+        read_checkpoint_bytes(testing::from_hex(hex), "deme-0.t2.bin", lgp::ode_layout());
+    EXPECT_EQ(c.header.tournament, 2);
+    ASSERT_EQ(c.state.population.size(), 4u);
+    for (const deme::Individual& in : c.state.population) {
+        EXPECT_TRUE(in.result.behaviour.empty());
+        EXPECT_GT(in.result.steps, 0);
+    }
+    EXPECT_TRUE(c.state.novelty.behaviours.empty());
+    EXPECT_EQ(c.state.novelty.added, 0u);
+    // Written again, it is read back as the same state.
+    EXPECT_EQ(text(read_checkpoint_bytes(checkpoint_bytes(c), "again", lgp::ode_layout()).state),
+              text(c.state));
 }
 
 TEST_F(CheckpointTest, PathIsBesideTheRunFileAndNamesDemeAndTournament) {
@@ -428,6 +493,11 @@ TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
              c.state.rng = {0, 0, 0, 0};
          },
          "the generator state is all zero"},
+        {[](Checkpoint& c) { c.state.population[2].result.behaviour[3] = std::nan(""); },
+         "population[2] (id " + std::to_string(individual(2).id) +
+             "): behaviour value 4 is not finite"},
+        {[](Checkpoint& c) { c.state.novelty.behaviours[2].values[1] = -INFINITY; },
+         "novelty archive[2]: a value is not finite"},
         {[](Checkpoint& c) { c.state.counters.cache_hits = -1; }, "a counter is negative"},
         {[](Checkpoint& c) { c.state.counters.generations = -1; }, "a counter is negative"},
         {[](Checkpoint& c) { c.header.tournament = 7; },

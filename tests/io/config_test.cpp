@@ -605,6 +605,30 @@ TEST_F(ConfigTest, ObjectivesAreFitnessUnlessAsked) {
     EXPECT_NE(set_error({"evolution.objectives=time"}), "");
 }
 
+TEST_F(ConfigTest, NoveltyObjectivesMakeTheEpisodesRecordTheirBehaviour) {
+    EXPECT_FALSE(load_config(std::nullopt).episode.behaviour_sample_s);
+    // The novelty keys alone do not turn it on.
+    EXPECT_FALSE(load_config(std::nullopt, {"novelty.sample_s=0.5"}).episode.behaviour_sample_s);
+    const Config on = load_config(std::nullopt, {"evolution.objectives=fitness_and_novelty",
+                                                 "novelty.sample_s=0.5", "novelty.neighbours=7",
+                                                 "novelty.archive_probability=0.1",
+                                                 "novelty.archive_capacity=300"});
+    const Config again = load_config(file(format_config(on)));
+    EXPECT_EQ(again.evolution.objectives, deme::Objectives::fitness_and_novelty);
+    EXPECT_EQ(again.episode.behaviour_sample_s, 0.5);
+    EXPECT_EQ(again.evolution.novelty.neighbours, 7);
+    EXPECT_EQ(again.evolution.novelty.archive_probability, 0.1);
+    EXPECT_EQ(again.evolution.novelty.archive_capacity, 300);
+    EXPECT_EQ(
+        load_config(std::nullopt, {"evolution.objectives=novelty"}).episode.behaviour_sample_s,
+        1.0);
+    EXPECT_EQ(set_error({"evolution.objectives=novelty", "novelty.sample_s=40"}),
+              "config: novelty.sample_s = 40.0: must be at most termination.duration_s = 36.0 "
+              "(a behaviour needs at least one sample)");
+    EXPECT_NE(set_error({"novelty.neighbours=0"}), "");
+    EXPECT_NE(set_error({"novelty.archive_probability=1.5"}), "");
+}
+
 TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockAndOdeMode) {
     EXPECT_EQ(load_config(std::nullopt).episode.control.symmetry, control::Symmetry::none);
     EXPECT_EQ(set_error({"control.symmetry=mirrored"}),

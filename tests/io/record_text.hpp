@@ -32,13 +32,21 @@ inline std::string text(const lgp::Program& program) {
     return out;
 }
 
+inline std::string text(const std::vector<double>& values) {
+    std::string out;
+    for (const double x : values) {
+        out += hex(x) + ",";
+    }
+    return out;
+}
+
 inline std::string text(const control::EpisodeResult& r) {
     return "fitness=" + hex(r.fitness) + " steps=" + std::to_string(r.steps) +
            " duration_s=" + hex(r.duration_s) + " distance_m=" + hex(r.distance_m) +
            " mean_speed_mps=" + hex(r.mean_speed_mps) + " energy_j=" + hex(r.energy_j) +
            " termination=" + std::to_string(static_cast<int>(r.termination)) +
            " fell=" + std::to_string(r.fell) + " blew_up=" + std::to_string(r.blew_up) +
-           " state_hash=" + std::to_string(r.state_hash);
+           " state_hash=" + std::to_string(r.state_hash) + " behaviour=" + text(r.behaviour);
 }
 
 inline std::string text(const deme::Individual& in) {
@@ -96,7 +104,12 @@ inline std::string text(const deme::DemeState& s) {
         out += std::to_string(w) + ",";
     }
     out += " counters: " + text(s.counters) + " next_serial=" + std::to_string(s.next_serial) +
-           "\nchampion: " + text(s.champion) + "\n";
+           "\nchampion: " + text(s.champion) +
+           "\narchive: added=" + std::to_string(s.novelty.added);
+    for (const deme::ArchivedBehaviour& b : s.novelty.behaviours) {
+        out += " {" + text(b.values) + "}";
+    }
+    out += "\n";
     for (const deme::Individual& in : s.population) {
         out += text(in) + "\n";
     }
