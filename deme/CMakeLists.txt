@@ -10,6 +10,7 @@ add_library(strider_deme
   individual.cpp
   novelty.cpp
   real_variation.cpp
+  robust_evaluator.cpp
   statistics.cpp
 )
 target_include_directories(strider_deme PUBLIC ${PROJECT_SOURCE_DIR})

@@ -45,6 +45,26 @@ struct NoveltyConfig {
     double sample_s = 1.0;             // novelty.sample_s (Lehman & Stanley: every second)
 };
 
+// How robust evaluation scores an individual's trials (deme/robust_evaluator.hpp).
+enum class RobustScore {
+    worst, // the trial of lowest F, all its metrics
+    mean,  // the nominal trial's metrics with the mean F of all trials
+};
+
+// Robust evaluation: each individual tried in the nominal world and in `trials`
+// perturbed ones, in this order: mass × (1 + m), mass × (1 − m), friction × (1 − f),
+// friction × (1 + f), a push forward, one backward, one to the left, the other ODE
+// stepper. Not in the paper; off (0 trials) by default.
+struct RobustConfig {
+    int trials = 0;                         // robust.trials: 0 … 8 perturbed trials
+    RobustScore score = RobustScore::worst; // robust.score
+    double mass_share = 0.05;               // robust.mass_share: m
+    double friction_share = 0.3;            // robust.friction_share: f
+    double push_n = 50.0;                   // robust.push_n: the pushes' force, N
+    double push_at_s = 5.0;                 // robust.push_at_s: when they come, s
+};
+inline constexpr int max_robust_trials = 8;
+
 struct EvolutionConfig {
     int population_size = 128; // population.size: P (per deme)
     int initial_length = 128;  // population.initial_length: ⟨L_i⟩
@@ -54,6 +74,7 @@ struct EvolutionConfig {
     int tournament_size = 4;   // evolution.tournament_size (the paper: 4)
     Objectives objectives = Objectives::fitness; // evolution.objectives
     NoveltyConfig novelty;                       // novelty.*
+    RobustConfig robust;                         // robust.*: read by the evaluator
     std::int64_t tournaments = 25000;            // run.tournaments: selection steps of the run
     ReplacementScheme replacement = ReplacementScheme::steady_state; // evolution.replacement_scheme
     // evolution.elitism: E, the best individuals a generation copies unchanged into the

@@ -76,24 +76,4 @@ void scale_friction(control::EpisodeConfig& config, double scale) {
     config.world.contact.friction *= scale;
 }
 
-std::function<void(std::int64_t, sim::Robot&)> push_hook(std::vector<Push> pushes, double dt) {
-    if (pushes.empty()) {
-        return {};
-    }
-    return [pushes = std::move(pushes), dt](std::int64_t step, sim::Robot& robot) {
-        // Step i runs from i·dt to (i + 1)·dt: a push acts on the steps it covers.
-        const double t = static_cast<double>(step) * dt;
-        double fx = 0.0, fy = 0.0;
-        for (const Push& p : pushes) {
-            if (t + 0.5 * dt >= p.at_s && t + 0.5 * dt < p.at_s + push_seconds) {
-                fx += p.fx;
-                fy += p.fy;
-            }
-        }
-        if (fx != 0.0 || fy != 0.0) {
-            dBodyAddForce(robot.body(sim::Role::torso).id, fx, fy, 0.0);
-        }
-    };
-}
-
 } // namespace strider::app

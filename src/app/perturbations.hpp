@@ -14,13 +14,7 @@
 
 namespace strider::app {
 
-// A horizontal force on the torso (N, world x and y) for push_seconds from `at_s`.
-struct Push {
-    double at_s = 0.0;
-    double fx = 0.0;
-    double fy = 0.0;
-};
-inline constexpr double push_seconds = 0.1;
+using control::Push; // a force on the torso for control::push_seconds
 
 // "T:FX,FY" (e.g. "5:200,0": 200 N forward at t = 5 s); throws UsageError naming
 // --push, the text and the form, or a value out of range (T in [0, 86400] s, each
@@ -31,10 +25,5 @@ Push parse_push(const std::string& text);
 void scale_mass(control::EpisodeConfig& config, double scale);
 // world.contact.friction (Coulomb μ) times `scale` (in [0, 100]); throws UsageError.
 void scale_friction(control::EpisodeConfig& config, double scale);
-
-// An EpisodeOptions::before_step that applies the pushes at a step length of dt; none
-// when `pushes` is empty.
-std::function<void(std::int64_t step, sim::Robot& robot)> push_hook(std::vector<Push> pushes,
-                                                                    double dt);
 
 } // namespace strider::app

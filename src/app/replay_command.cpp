@@ -107,9 +107,8 @@ void run_replay(const ReplayOptions& opt) {
     if (opt.friction_scale) {
         scale_friction(episode, *opt.friction_scale);
     }
-    std::vector<Push> pushes;
     for (const std::string& text : opt.pushes) {
-        pushes.push_back(parse_push(text));
+        episode.pushes.push_back(parse_push(text));
     }
     if (opt.seconds && !(*opt.seconds > 0.0 && *opt.seconds <= max_seconds)) {
         throw UsageError("--seconds " + std::to_string(*opt.seconds) + ": must be in (0, " +
@@ -126,7 +125,6 @@ void run_replay(const ReplayOptions& opt) {
     control::EpisodeOptions options;
     options.seconds = opt.seconds;
     options.no_budget = opt.no_budget;
-    options.before_step = push_hook(std::move(pushes), episode.world.dt);
     sim::FootLifts feet;
     options.foot_lifts = &feet;
     sim::Trajectory trajectory;

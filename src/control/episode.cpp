@@ -86,13 +86,7 @@ EpisodeResult evaluate(const lgp::DecodedProgram& program, const EpisodeConfig& 
                         true, config.sensors.clock_period_s.value_or(0.0)};
     settings.energy_of_holding_motors = limits.energy_of_holding_motors;
     settings.signed_energy = limits.energy_measure == EnergyMeasure::net;
-    settings.fitness = config.fitness;
-    settings.gate = config.gated_speed;
-    settings.support = config.torso_support;
-    settings.interval = control_interval_steps(config);
-    settings.max_steps = steps_for(options.seconds.value_or(limits.duration_s), config);
-    settings.speed_cap = limits.speed_cap;
-    settings.behaviour_every = detail::behaviour_interval(config);
+    detail::set_common(settings, config, options.seconds);
     detail::LoopState state(world, robot, settings);
     const dBodyID head = robot.body(sim::Role::head).id;
     const FallHeights heights = fall_heights(limits, state.pelvis, head);

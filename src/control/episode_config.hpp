@@ -116,6 +116,15 @@ struct EvoDynConfig {
     sim::EvoDynLimits limits;
 };
 
+// A horizontal force on the torso (N, world x forward and y left) for push_seconds
+// from `at_s`: a kick to test a gait's balance with.
+struct Push {
+    double at_s = 0.0;
+    double fx = 0.0;
+    double fy = 0.0;
+};
+inline constexpr double push_seconds = 0.1;
+
 struct EpisodeConfig {
     sim::WorldConfig world; // world.*
     // model.name: "humanoid26" (ODE mode), "biped14" (EvoDyn mode)
@@ -139,6 +148,9 @@ struct EpisodeConfig {
     // nothing when unset. Not a key: novelty.sample_s, when evolution.objectives ranks
     // by novelty.
     std::optional<double> behaviour_sample_s;
+    // Pushes during the episode (`strider replay --push`, robust evaluation's trials);
+    // none from a config file.
+    std::vector<Push> pushes;
 };
 
 } // namespace strider::control

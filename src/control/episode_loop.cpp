@@ -110,6 +110,11 @@ void add_shapes(std::vector<sim::BodyShape>& shapes, const sim::Body& body, std:
     }
 }
 
+// LoopSettings::behaviour_every: behaviour_sample_s in steps (at least 1), or 0 when unset.
+std::int64_t behaviour_interval(const EpisodeConfig& config) {
+    return config.behaviour_sample_s ? steps_for(*config.behaviour_sample_s, config) : 0;
+}
+
 } // namespace
 
 sim::Vec3 position(dBodyID body) {
@@ -140,8 +145,34 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
     behaviour.reserve(static_cast<std::size_t>(2 * behaviour_samples));
 }
 
-std::int64_t behaviour_interval(const EpisodeConfig& config) {
-    return config.behaviour_sample_s ? steps_for(*config.behaviour_sample_s, config) : 0;
+void set_common(LoopSettings& settings, const EpisodeConfig& config,
+                std::optional<double> seconds) {
+    settings.fitness = config.fitness;
+    settings.gate = config.gated_speed;
+    settings.support = config.torso_support;
+    settings.interval = control_interval_steps(config);
+    settings.max_steps = steps_for(seconds.value_or(config.termination.duration_s), config);
+    settings.speed_cap = config.termination.speed_cap;
+    settings.behaviour_every = behaviour_interval(config);
+    settings.pushes = config.pushes;
+    settings.dt = config.world.dt;
+}
+
+void push(sim::Robot& robot, const LoopSettings& settings, std::int64_t step) {
+    if (settings.pushes.empty()) {
+        return;
+    }
+    const double middle = (static_cast<double>(step) + 0.5) * settings.dt;
+    double fx = 0.0, fy = 0.0;
+    for (const Push& p : settings.pushes) {
+        if (middle >= p.at_s && middle < p.at_s + push_seconds) {
+            fx += p.fx;
+            fy += p.fy;
+        }
+    }
+    if (fx != 0.0 || fy != 0.0) {
+        dBodyAddForce(robot.body(sim::Role::torso).id, fx, fy, 0.0);
+    }
 }
 
 bool blown_up(const sim::Robot& robot, double speed_cap) {

@@ -43,11 +43,14 @@ struct LoopSettings {
     double speed_cap = 50.0;    // m/s and rad/s; faster is a blow-up
     // Steps between two behaviour samples (EpisodeResult::behaviour); 0 for none.
     std::int64_t behaviour_every = 0;
+    std::vector<Push> pushes; // EpisodeConfig::pushes
+    double dt = 0.0;          // the step length, for the pushes' times
 };
 
-// LoopSettings::behaviour_every for a config: behaviour_sample_s in steps (at least 1),
-// or 0 when it is unset.
-std::int64_t behaviour_interval(const EpisodeConfig& config);
+// The settings that do not depend on the mode, from the config: the torso support,
+// the fitness, K, the speed cap, the pushes, the behaviour's samples, and the steps of
+// T (or of `seconds`).
+void set_common(LoopSettings& settings, const EpisodeConfig& config, std::optional<double> seconds);
 
 // The episode's world, robot and meters, as the loop and the mode's checks see them.
 struct LoopState {
@@ -76,6 +79,10 @@ bool blown_up(const sim::Robot& robot, double speed_cap);
 // Whether every held torque (set_torque) is finite. ODE aborts on the NaN a non-finite
 // torque makes inside a step, before any check after it could see the state.
 bool torques_finite(const sim::Robot& robot);
+
+// The pushes (LoopSettings::pushes) that act in step `step`: step i runs from i·dt to
+// (i + 1)·dt, and a push acts on the steps whose middle it covers.
+void push(sim::Robot& robot, const LoopSettings& settings, std::int64_t step);
 
 // The trajectory's header (model, dt, DOF names) when the options ask for one.
 void start_recording(const EpisodeOptions& options, const LoopState& s);
@@ -109,6 +116,7 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
         if (settings.support.active()) {
             sim::apply_torso_support(s.robot, settings.support, s.world.config().gravity);
         }
+        push(s.robot, settings, step);
         if (options.before_step) {
             options.before_step(step, s.robot);
         }

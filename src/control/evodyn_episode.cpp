@@ -67,13 +67,7 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     settings.sensors = {config.sensors.moving_average, true, false, false};
     settings.torques = sim::TorqueSource::applied;
     settings.signed_energy = config.termination.energy_measure == EnergyMeasure::net;
-    settings.fitness = config.fitness;
-    settings.gate = config.gated_speed;
-    settings.support = config.torso_support;
-    settings.interval = interval;
-    settings.max_steps = steps_for(options.seconds.value_or(config.termination.duration_s), config);
-    settings.speed_cap = config.termination.speed_cap;
-    settings.behaviour_every = detail::behaviour_interval(config);
+    detail::set_common(settings, config, options.seconds);
     detail::LoopState state(world, robot, settings);
     sim::EvoDynTermination termination(robot, config.evodyn.limits);
 

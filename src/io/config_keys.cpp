@@ -539,6 +539,34 @@ std::vector<ConfigKey> make_keys() {
         "s between two samples of the behaviour, the centre of mass's x and y from where "
         "it started, over the whole of T (an episode that ends early stays where it ended)",
         [](auto& c) -> auto& { return c.evolution.novelty.sample_s; }));
+
+    // [robust]: robust evaluation, each individual also tried in perturbed worlds.
+    keys.push_back(integer(
+        "robust.trials", 0, deme::max_robust_trials,
+        "perturbed episodes beside the nominal one, in this order: mass × (1 + m), "
+        "mass × (1 − m), friction × (1 − f), friction × (1 + f), a push forward, backward, "
+        "to the left, the other ODE stepper; 0: none (each trial costs one more episode, "
+        "and evolution.prefix_reuse is off)",
+        [](auto& c) -> auto& { return c.evolution.robust.trials; }));
+    keys.push_back(choice<deme::RobustScore>(
+        "robust.score", {{"worst", deme::RobustScore::worst}, {"mean", deme::RobustScore::mean}},
+        "an individual's result over its trials: \"worst\" (the trial of lowest F) or "
+        "\"mean\" (the nominal trial's, with the mean F)",
+        [](auto& c) -> auto& { return c.evolution.robust.score; }));
+    keys.push_back(number(
+        "robust.mass_share", closed(0.0, 0.9), "m, the mass trials' share more and less",
+        [](auto& c) -> auto& { return c.evolution.robust.mass_share; }));
+    keys.push_back(number(
+        "robust.friction_share", closed(0.0, 0.9),
+        "f, the friction trials' share more and less (of world.contact.friction)",
+        [](auto& c) -> auto& { return c.evolution.robust.friction_share; }));
+    keys.push_back(number(
+        "robust.push_n", closed(0.0, 100000.0),
+        "the push trials' horizontal force on the torso, N, for 0.1 s",
+        [](auto& c) -> auto& { return c.evolution.robust.push_n; }));
+    keys.push_back(number(
+        "robust.push_at_s", closed(0.0, 3600.0), "when the push trials' pushes come, s",
+        [](auto& c) -> auto& { return c.evolution.robust.push_at_s; }));
     keys.push_back(number(
         "evolution.crossover", closed(0.0, 1.0),
         "p_c, crossover probability (Table 4: 0.0, 0.2, 0.8, 1.0)",

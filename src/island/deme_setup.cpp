@@ -6,6 +6,7 @@
 
 #include "control/evodyn_genome.hpp"
 #include "deme/generational_deme.hpp"
+#include "deme/robust_evaluator.hpp"
 #include "deme/steady_state_deme.hpp"
 
 namespace strider::island {
@@ -20,10 +21,18 @@ void set_real_genes(io::Config& config) {
 
 std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
     set_real_genes(config);
-    if (config.run.mode != io::RunMode::evodyn) {
-        return std::make_unique<deme::OdeEvaluator>(config.episode);
+    const bool evodyn = config.run.mode == io::RunMode::evodyn;
+    const auto make =
+        [evodyn](const control::EpisodeConfig& episode) -> std::unique_ptr<deme::Evaluator> {
+        if (evodyn) {
+            return std::make_unique<deme::EvoDynEvaluator>(episode);
+        }
+        return std::make_unique<deme::OdeEvaluator>(episode);
+    };
+    if (config.evolution.robust.trials == 0) {
+        return make(config.episode);
     }
-    return std::make_unique<deme::EvoDynEvaluator>(config.episode);
+    return std::make_unique<deme::RobustEvaluator>(config.episode, config.evolution.robust, make);
 }
 
 std::unique_ptr<deme::DemeCore> make_deme(const io::Config& config,

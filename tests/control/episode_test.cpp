@@ -76,6 +76,23 @@ TEST(Episode, APushMakesTheRobotFallAndTheFallIsDetected) {
     EXPECT_LT(r.steps, 4000);
 }
 
+TEST(Episode, APushInTheConfigActsForATenthOfASecondFromItsTime) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.pushes = {{0.5, 400.0, 0.0}}; // about the force of the test above
+    const EpisodeResult pushed = evaluate(idle, config);
+    EXPECT_TRUE(pushed.fell);
+    EXPECT_GT(pushed.steps, 55); // not before 0.5 s
+    // The same push sideways, or one that comes after T, is another episode.
+    config.pushes = {{0.5, 0.0, 400.0}};
+    EXPECT_NE(evaluate(idle, config).state_hash, pushed.state_hash);
+    config.pushes = {{40.0, 400.0, 0.0}};
+    const EpisodeResult late = evaluate(idle, config);
+    EXPECT_FALSE(late.fell);
+    config.pushes.clear();
+    EXPECT_EQ(evaluate(idle, config).state_hash, late.state_hash);
+}
+
 TEST(Episode, EnergyGrowsWithMotion) {
     EpisodeConfig config;
     config.termination.early_stop = false;

@@ -8,6 +8,7 @@ add_executable(deme_test
   individual_test.cpp
   novelty_test.cpp
   real_variation_test.cpp
+  robust_evaluator_test.cpp
   statistics_test.cpp
 )
 target_link_libraries(deme_test PRIVATE strider_deme strider_hash GTest::gtest_main)

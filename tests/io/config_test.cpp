@@ -629,6 +629,24 @@ TEST_F(ConfigTest, NoveltyObjectivesMakeTheEpisodesRecordTheirBehaviour) {
     EXPECT_NE(set_error({"novelty.archive_probability=1.5"}), "");
 }
 
+TEST_F(ConfigTest, RobustEvaluationIsOffUnlessTrialsAreAsked) {
+    EXPECT_EQ(load_config(std::nullopt).evolution.robust.trials, 0);
+    const Config on = load_config(
+        std::nullopt, {"robust.trials=4", "robust.score=mean", "robust.mass_share=0.1",
+                       "robust.friction_share=0.2", "robust.push_n=80", "robust.push_at_s=3"});
+    const Config again = load_config(file(format_config(on)));
+    const deme::RobustConfig& r = again.evolution.robust;
+    EXPECT_EQ(r.trials, 4);
+    EXPECT_EQ(r.score, deme::RobustScore::mean);
+    EXPECT_EQ(r.mass_share, 0.1);
+    EXPECT_EQ(r.friction_share, 0.2);
+    EXPECT_EQ(r.push_n, 80.0);
+    EXPECT_EQ(r.push_at_s, 3.0);
+    EXPECT_NE(set_error({"robust.trials=9"}), "");
+    EXPECT_NE(set_error({"robust.score=best"}), "");
+    EXPECT_NE(set_error({"robust.mass_share=1"}), "");
+}
+
 TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockAndOdeMode) {
     EXPECT_EQ(load_config(std::nullopt).episode.control.symmetry, control::Symmetry::none);
     EXPECT_EQ(set_error({"control.symmetry=mirrored"}),

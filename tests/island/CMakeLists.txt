@@ -1,6 +1,6 @@
 # The island runtime as a unit: reports and rank 0's collector (one process), and whole
 # runs of two demes on real MPI ranks (mpirun -np 2).
-add_executable(island_test island_report_test.cpp)
+add_executable(island_test island_report_test.cpp deme_setup_test.cpp)
 target_link_libraries(island_test PRIVATE strider_island GTest::gtest_main)
 target_include_directories(island_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(island_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,0 +1,55 @@
+// SPDX-FileCopyrightText: 2026 Strider developers
+// SPDX-License-Identifier: MIT
+// A configuration's evaluator (island/deme_setup.hpp): the mode's episodes, and robust
+// evaluation's trials when robust.trials asks for them.
+
+#include "island/deme_setup.hpp"
+
+#include "deme/robust_evaluator.hpp"
+#include "lgp/effective.hpp"
+#include "lgp/random.hpp"
+#include "lgp/variation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace strider::island {
+namespace {
+
+io::Config short_config(int trials) {
+    io::Config config = io::load_config(
+        std::nullopt, {"termination.duration_s=2", "robust.trials=" + std::to_string(trials),
+                       "robust.push_at_s=0.5", "robust.push_n=300"});
+    return config;
+}
+
+TEST(DemeSetup, RobustTrialsMakeTheEvaluatorScoreTheWorstWorld) {
+    io::Config plain = short_config(0);
+    io::Config robust = short_config(7);
+    const std::unique_ptr<deme::Evaluator> one = make_evaluator(plain);
+    const std::unique_ptr<deme::Evaluator> seven = make_evaluator(robust);
+    // Prefix reuse needs recordings, which only a single world's episodes make.
+    EXPECT_TRUE(one->records());
+    EXPECT_FALSE(seven->records());
+    int lower = 0;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        lgp::Rng rng(seed);
+        const lgp::Program program = lgp::effective_program(
+            lgp::random_program(lgp::ode_layout(), 64, rng), lgp::ode_layout());
+        const control::EpisodeResult nominal = one->evaluate(program, {});
+        double worst = nominal.fitness;
+        for (const control::EpisodeConfig& world :
+             deme::robust_trials(robust.episode, robust.evolution.robust)) {
+            worst = std::min(worst, deme::OdeEvaluator(world).evaluate(program, {}).fitness);
+        }
+        const control::EpisodeResult r = seven->evaluate(program, {});
+        EXPECT_EQ(r.fitness, worst) << seed;
+        lower += r.fitness < nominal.fitness;
+    }
+    EXPECT_GT(lower, 0); // some perturbed world was worse than the nominal one
+}
+
+} // namespace
+} // namespace strider::island
