@@ -3,6 +3,7 @@
 #pragma once
 // The evolutionary algorithm's settings (Tables 3–4, §3.1.4, §3.2.4), with the paper's defaults.
 
+#include "control/episode_config.hpp"
 #include "control/real_range.hpp"
 #include "deme/support_schedule.hpp"
 
@@ -43,6 +44,7 @@ struct NoveltyConfig {
     double archive_probability = 0.02; // novelty.archive_probability: per child
     int archive_capacity = 2000;       // novelty.archive_capacity: the oldest leaves
     double sample_s = 1.0;             // novelty.sample_s (Lehman & Stanley: every second)
+    control::Behaviour behaviour = control::Behaviour::centre_of_mass; // novelty.behaviour
 };
 
 // How robust evaluation scores an individual's trials (deme/robust_evaluator.hpp).

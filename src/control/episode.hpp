@@ -38,8 +38,9 @@ struct EpisodeResult {
     bool blew_up = false;
     std::uint64_t state_hash = 0; // of the final state (sim/state_hash.hpp)
     // Novelty search's descriptor (EpisodeConfig::behaviour_sample_s): x₁, y₁, x₂, y₂, …
-    // of the centre of mass every sample period, from where it started, for the whole
-    // of T: after an early end the last sample repeats. Empty unless asked for.
+    // of the centre of mass (or x_L, y_L, x_R, y_R of the feet) every sample period,
+    // from where it started, for the whole of T: after an early end the last sample
+    // repeats. Empty unless asked for.
     std::vector<double> behaviour;
 };
 

@@ -116,6 +116,18 @@ struct EvoDynConfig {
     sim::EvoDynLimits limits;
 };
 
+// What an episode's behaviour samples (EpisodeResult::behaviour), each from where it
+// started: the centre of mass's x and y, or both feet's (x_L, y_L, x_R, y_R).
+enum class Behaviour {
+    centre_of_mass,
+    feet,
+};
+
+// The numbers of one behaviour sample.
+constexpr std::size_t behaviour_width(Behaviour behaviour) {
+    return behaviour == Behaviour::feet ? 4 : 2;
+}
+
 // A horizontal force on the torso (N, world x forward and y left) for push_seconds
 // from `at_s`: a kick to test a gait's balance with.
 struct Push {
@@ -143,11 +155,12 @@ struct EpisodeConfig {
     // the torso upright and a body-weight support (not in the paper; none by default)
     sim::TorsoSupport torso_support;
     EvoDynConfig evodyn; // evodyn.*
-    // What an episode records as its behaviour, for novelty search: the centre of mass's
-    // x and y, from where it started, every this many seconds (EpisodeResult::behaviour);
-    // nothing when unset. Not a key: novelty.sample_s, when evolution.objectives ranks
-    // by novelty.
+    // What an episode records as its behaviour, for novelty search: `behaviour`'s
+    // positions every behaviour_sample_s seconds (EpisodeResult::behaviour); nothing
+    // when unset. Not keys: novelty.sample_s and novelty.behaviour, when
+    // evolution.objectives ranks by novelty.
     std::optional<double> behaviour_sample_s;
+    Behaviour behaviour = Behaviour::centre_of_mass;
     // Pushes during the episode (`strider replay --push`, robust evaluation's trials);
     // none from a config file.
     std::vector<Push> pushes;

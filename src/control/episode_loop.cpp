@@ -141,8 +141,10 @@ LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings&
       fitness(settings.fitness, settings.gate, robot_, world_.config().dt),
       feet(position(left)[2], position(right)[2]), com_start(robot_.centre_of_mass()),
       behaviour_every(settings.behaviour_every),
-      behaviour_samples(behaviour_every > 0 ? settings.max_steps / behaviour_every : 0) {
-    behaviour.reserve(static_cast<std::size_t>(2 * behaviour_samples));
+      behaviour_samples(behaviour_every > 0 ? settings.max_steps / behaviour_every : 0),
+      behaviour_kind(settings.behaviour), left_start(position(left)), right_start(position(right)) {
+    behaviour.reserve(static_cast<std::size_t>(behaviour_samples) *
+                      behaviour_width(behaviour_kind));
 }
 
 void set_common(LoopSettings& settings, const EpisodeConfig& config,
@@ -154,6 +156,7 @@ void set_common(LoopSettings& settings, const EpisodeConfig& config,
     settings.max_steps = steps_for(seconds.value_or(config.termination.duration_s), config);
     settings.speed_cap = config.termination.speed_cap;
     settings.behaviour_every = behaviour_interval(config);
+    settings.behaviour = config.behaviour;
     settings.pushes = config.pushes;
     settings.dt = config.world.dt;
 }
@@ -234,9 +237,16 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
         options.fitness_trace->push_back(s.fitness.value());
     }
     if (s.behaviour_every > 0 && step % s.behaviour_every == 0) {
-        const sim::Vec3 com = s.robot.centre_of_mass();
-        s.behaviour.push_back(com[0] - s.com_start[0]);
-        s.behaviour.push_back(com[1] - s.com_start[1]);
+        const auto add = [&](const sim::Vec3& now, const sim::Vec3& start) {
+            s.behaviour.push_back(now[0] - start[0]);
+            s.behaviour.push_back(now[1] - start[1]);
+        };
+        if (s.behaviour_kind == Behaviour::feet) {
+            add(position(s.left), s.left_start);
+            add(position(s.right), s.right_start);
+        } else {
+            add(s.robot.centre_of_mass(), s.com_start);
+        }
     }
     if (options.record != nullptr && step % options.record_every == 0) {
         options.record->samples.push_back(sample(s));
@@ -255,10 +265,11 @@ EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t step
     // An episode that ended early stays where it ended for the rest of T (a robot that
     // never got to its first sample, where it started).
     result.behaviour = s.behaviour;
-    const std::size_t samples = static_cast<std::size_t>(2 * s.behaviour_samples);
-    while (result.behaviour.size() < samples) {
+    const std::size_t width = behaviour_width(s.behaviour_kind);
+    const std::size_t values = static_cast<std::size_t>(s.behaviour_samples) * width;
+    while (result.behaviour.size() < values) {
         const std::size_t n = result.behaviour.size();
-        result.behaviour.push_back(n >= 2 ? result.behaviour[n - 2] : 0.0);
+        result.behaviour.push_back(n >= width ? result.behaviour[n - width] : 0.0);
     }
     if (result.blew_up) {
         result.fitness = blow_up_fitness;

@@ -43,8 +43,9 @@ struct LoopSettings {
     double speed_cap = 50.0;    // m/s and rad/s; faster is a blow-up
     // Steps between two behaviour samples (EpisodeResult::behaviour); 0 for none.
     std::int64_t behaviour_every = 0;
-    std::vector<Push> pushes; // EpisodeConfig::pushes
-    double dt = 0.0;          // the step length, for the pushes' times
+    Behaviour behaviour = Behaviour::centre_of_mass; // what each sample holds
+    std::vector<Push> pushes;                        // EpisodeConfig::pushes
+    double dt = 0.0;                                 // the step length, for the pushes' times
 };
 
 // The settings that do not depend on the mode, from the config: the torso support,
@@ -70,7 +71,10 @@ struct LoopState {
     sim::Vec3 com_start;
     std::int64_t behaviour_every;   // LoopSettings::behaviour_every
     std::int64_t behaviour_samples; // samples in the whole episode: max_steps / every
-    std::vector<double> behaviour;  // the samples so far
+    Behaviour behaviour_kind;       // LoopSettings::behaviour
+    sim::Vec3 left_start;           // the feet where they started
+    sim::Vec3 right_start;
+    std::vector<double> behaviour; // the samples so far
 };
 
 // A numerical blow-up: a body whose position is not finite or that moves faster

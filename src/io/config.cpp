@@ -417,6 +417,7 @@ void resolve(Config& config) {
                               " (a behaviour needs at least one sample)");
         }
         config.episode.behaviour_sample_s = sample_s;
+        config.episode.behaviour = evolution.novelty.behaviour;
     } else {
         config.episode.behaviour_sample_s.reset();
     }

@@ -536,9 +536,17 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.evolution.novelty.archive_capacity; }));
     keys.push_back(number(
         "novelty.sample_s", left_open(0.0, 3600.0),
-        "s between two samples of the behaviour, the centre of mass's x and y from where "
-        "it started, over the whole of T (an episode that ends early stays where it ended)",
+        "s between two samples of the behaviour (novelty.behaviour's positions), over the "
+        "whole of T (an episode that ends early stays where it ended)",
         [](auto& c) -> auto& { return c.evolution.novelty.sample_s; }));
+    keys.push_back(choice<control::Behaviour>(
+        "novelty.behaviour",
+        {{"centre_of_mass", control::Behaviour::centre_of_mass},
+         {"feet", control::Behaviour::feet}},
+        "what a behaviour sample holds, from where it started: \"centre_of_mass\" (its x "
+        "and y, Lehman & Stanley's) or \"feet\" (both feet's x and y: a fall that leaves "
+        "the feet where they stood is not novel, a step is)",
+        [](auto& c) -> auto& { return c.evolution.novelty.behaviour; }));
 
     // [robust]: robust evaluation, each individual also tried in perturbed worlds.
     keys.push_back(integer(

@@ -239,6 +239,34 @@ TEST(Episode, BehaviourIsTheCentreOfMassPathSampledOverTheWholeOfT) {
     }
 }
 
+TEST(Episode, FeetBehaviourIsBothFeetsPathFromWhereTheyStood) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.behaviour_sample_s = 0.9;
+    config.behaviour = Behaviour::feet;
+    sim::Trajectory trajectory;
+    EpisodeOptions options;
+    options.record = &trajectory;
+    const EpisodeResult r = evaluate(random_program(2), config, options);
+    ASSERT_GT(r.steps, 100);
+    ASSERT_EQ(r.behaviour.size(), 160u); // 40 samples of x_L, y_L, x_R, y_R
+    sim::World world(config.world);
+    const sim::Robot start = sim::build_humanoid26(world, config.humanoid);
+    const auto at = [&](sim::Role role) {
+        const dReal* p = dBodyGetPosition(start.body(role).id);
+        return sim::Vec3{p[0], p[1], p[2]};
+    };
+    const sim::Vec3 left = at(sim::Role::left_foot), right = at(sim::Role::right_foot);
+    const std::size_t last = static_cast<std::size_t>(r.steps / 100);
+    for (std::size_t k = 0; k < 40; ++k) {
+        const sim::TrajectorySample& s = trajectory.samples[100 * std::min(k + 1, last) - 1];
+        EXPECT_EQ(r.behaviour[4 * k], s.left_foot[0] - left[0]) << k;
+        EXPECT_EQ(r.behaviour[4 * k + 1], s.left_foot[1] - left[1]) << k;
+        EXPECT_EQ(r.behaviour[4 * k + 2], s.right_foot[0] - right[0]) << k;
+        EXPECT_EQ(r.behaviour[4 * k + 3], s.right_foot[1] - right[1]) << k;
+    }
+}
+
 TEST(Episode, TorsoSupportKeepsALeaningRobotUp) {
     // r41 = r55 + r55; r41 = r41 − r15: lean the waist forward to about 0.08 rad and hold.
     const lgp::Program lean = {{55, 55, 1, 41}, {41, 15, 2, 41}};

@@ -616,6 +616,10 @@ TEST_F(ConfigTest, NoveltyObjectivesMakeTheEpisodesRecordTheirBehaviour) {
     const Config again = load_config(file(format_config(on)));
     EXPECT_EQ(again.evolution.objectives, deme::Objectives::fitness_and_novelty);
     EXPECT_EQ(again.episode.behaviour_sample_s, 0.5);
+    EXPECT_EQ(again.episode.behaviour, control::Behaviour::centre_of_mass);
+    EXPECT_EQ(load_config(std::nullopt, {"evolution.objectives=novelty", "novelty.behaviour=feet"})
+                  .episode.behaviour,
+              control::Behaviour::feet);
     EXPECT_EQ(again.evolution.novelty.neighbours, 7);
     EXPECT_EQ(again.evolution.novelty.archive_probability, 0.1);
     EXPECT_EQ(again.evolution.novelty.archive_capacity, 300);
