@@ -56,16 +56,17 @@ enum class RobustScore {
 // Robust evaluation: each individual tried in the nominal world and in `trials`
 // perturbed ones, in this order: mass × (1 + m), mass × (1 − m), friction × (1 − f),
 // friction × (1 + f), a push forward, one backward, one to the left, the other ODE
-// stepper. Not in the paper; off (0 trials) by default.
+// stepper, the step halved (the control interval and the contact's spring and damper
+// kept, as `strider replay --dt`). Not in the paper; off (0 trials) by default.
 struct RobustConfig {
-    int trials = 0;                         // robust.trials: 0 … 8 perturbed trials
+    int trials = 0;                         // robust.trials: 0 … 9 perturbed trials
     RobustScore score = RobustScore::worst; // robust.score
     double mass_share = 0.05;               // robust.mass_share: m
     double friction_share = 0.3;            // robust.friction_share: f
     double push_n = 50.0;                   // robust.push_n: the pushes' force, N
     double push_at_s = 5.0;                 // robust.push_at_s: when they come, s
 };
-inline constexpr int max_robust_trials = 8;
+inline constexpr int max_robust_trials = 9;
 
 struct EvolutionConfig {
     int population_size = 128; // population.size: P (per deme)

@@ -4,6 +4,8 @@
 
 #include "deme/robust_evaluator.hpp"
 
+#include "control/episode.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -53,9 +55,12 @@ std::vector<control::EpisodeConfig> robust_trials(const control::EpisodeConfig& 
         case 7:
             c.pushes.push_back({robust.push_at_s, 0.0, push});
             break;
-        default:
+        case 8:
             c.world.stepper =
                 c.world.stepper == sim::Stepper::quick ? sim::Stepper::world : sim::Stepper::quick;
+            break;
+        default:
+            control::change_step_length(c, 0.5 * c.world.dt);
             break;
         }
         trials.push_back(std::move(c));

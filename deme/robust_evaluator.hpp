@@ -17,7 +17,7 @@
 namespace strider::deme {
 
 // The trials' worlds: `nominal` first, then robust.trials perturbed copies of it in the
-// order of RobustConfig. Throws std::invalid_argument for trials outside 0 … 8, a
+// order of RobustConfig. Throws std::invalid_argument for trials outside 0 … 9, a
 // share outside [0, 1), or a push force or time negative or not finite.
 std::vector<control::EpisodeConfig> robust_trials(const control::EpisodeConfig& nominal,
                                                   const RobustConfig& robust);

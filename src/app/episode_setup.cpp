@@ -74,17 +74,7 @@ void change_step_length(control::EpisodeConfig& config, double dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) {
         throw UsageError("--dt " + std::to_string(dt) + ": must be a step length > 0 s");
     }
-    sim::WorldConfig& world = config.world;
-    if (!config.control.interval_s) {
-        config.control.interval_s = control::control_interval_steps(config) * world.dt;
-    }
-    sim::ContactConfig& contact = world.contact;
-    if (!contact.spring_kp || !contact.damper_kd) {
-        // Invert ERP = h·kp/(h·kp + kd), CFM = 1/(h·kp + kd) at the old step h.
-        contact.spring_kp = contact.erp / (contact.cfm * world.dt);
-        contact.damper_kd = (1.0 - contact.erp) / contact.cfm;
-    }
-    world.dt = dt;
+    control::change_step_length(config, dt);
 }
 
 } // namespace strider::app

@@ -31,9 +31,7 @@ std::vector<double> load_reals_file(const std::string& file);
 // "r.txt:3: ".
 double parse_real(std::string_view text, const std::string& where);
 
-// Sets world.dt to `dt` and keeps what it should: the control interval in seconds
-// (K·dt), and the contact as the same spring and damper (kp, kd; derived from the
-// old ERP/CFM when the contact was given that way).
+// control::change_step_length, after refusing a `dt` that is not > 0 (UsageError).
 void change_step_length(control::EpisodeConfig& config, double dt);
 
 } // namespace strider::app

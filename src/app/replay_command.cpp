@@ -99,7 +99,7 @@ void run_replay(const ReplayOptions& opt) {
         episode.world.stepper = opt.stepper == "world" ? sim::Stepper::world : sim::Stepper::quick;
     }
     if (opt.dt) {
-        change_step_length(episode, *opt.dt);
+        app::change_step_length(episode, *opt.dt); // the checked one
     }
     if (opt.mass_scale) {
         scale_mass(episode, *opt.mass_scale);

@@ -53,6 +53,20 @@ bool fallen(const sim::Robot& robot, const sim::World& world, const TerminationC
 
 } // namespace
 
+void change_step_length(EpisodeConfig& config, double dt) {
+    sim::WorldConfig& world = config.world;
+    if (!config.control.interval_s) {
+        config.control.interval_s = control_interval_steps(config) * world.dt;
+    }
+    sim::ContactConfig& contact = world.contact;
+    if (!contact.spring_kp || !contact.damper_kd) {
+        // Invert ERP = h·kp/(h·kp + kd), CFM = 1/(h·kp + kd) at the old step h.
+        contact.spring_kp = contact.erp / (contact.cfm * world.dt);
+        contact.damper_kd = (1.0 - contact.erp) / contact.cfm;
+    }
+    world.dt = dt;
+}
+
 int control_interval_steps(const EpisodeConfig& config) {
     if (config.control.interval_s) {
         return std::max(

@@ -70,6 +70,10 @@ struct EpisodeOptions {
 
 // K in steps: control.interval_s / dt rounded when given, else control.interval_steps.
 int control_interval_steps(const EpisodeConfig& config);
+// Sets world.dt to `dt` (> 0) and keeps what it should: the control interval in
+// seconds (K·dt), and the contact as the same spring and damper (kp, kd; derived from
+// the old ERP/CFM when the contact was given that way).
+void change_step_length(EpisodeConfig& config, double dt);
 // The number of steps of `seconds` at the config's dt (rounded, at least 1).
 std::int64_t steps_for(double seconds, const EpisodeConfig& config);
 

@@ -553,8 +553,8 @@ std::vector<ConfigKey> make_keys() {
         "robust.trials", 0, deme::max_robust_trials,
         "perturbed episodes beside the nominal one, in this order: mass × (1 + m), "
         "mass × (1 − m), friction × (1 − f), friction × (1 + f), a push forward, backward, "
-        "to the left, the other ODE stepper; 0: none (each trial costs one more episode, "
-        "and evolution.prefix_reuse is off)",
+        "to the left, the other ODE stepper, the step halved (as replay --dt); 0: none "
+        "(each trial costs one more episode, and evolution.prefix_reuse is off)",
         [](auto& c) -> auto& { return c.evolution.robust.trials; }));
     keys.push_back(choice<deme::RobustScore>(
         "robust.score", {{"worst", deme::RobustScore::worst}, {"mean", deme::RobustScore::mean}},

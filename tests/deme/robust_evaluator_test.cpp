@@ -32,7 +32,7 @@ RobustConfig all_trials() {
 TEST(RobustEvaluator, TrialsAreTheNominalWorldThenThePerturbedOnesInOrder) {
     const control::EpisodeConfig nominal = test_support::short_episodes();
     const std::vector<control::EpisodeConfig> t = robust_trials(nominal, all_trials());
-    ASSERT_EQ(t.size(), 9u);
+    ASSERT_EQ(t.size(), 10u);
     const double mass = nominal.humanoid.mass;
     const double mu = nominal.world.contact.friction;
     EXPECT_EQ(t[0].humanoid.mass, mass);
@@ -51,6 +51,10 @@ TEST(RobustEvaluator, TrialsAreTheNominalWorldThenThePerturbedOnesInOrder) {
     EXPECT_EQ(push_of(t[7]).fy, 50.0);
     EXPECT_EQ(t[8].world.stepper, sim::Stepper::world);
     EXPECT_EQ(t[7].world.stepper, sim::Stepper::quick);
+    // The step halved, the control interval kept in seconds (K = 8 steps of 0.009 s).
+    EXPECT_DOUBLE_EQ(t[9].world.dt, 0.5 * nominal.world.dt);
+    EXPECT_EQ(control::control_interval_steps(t[9]), 16);
+    EXPECT_EQ(t[9].world.stepper, sim::Stepper::quick);
     // Each trial changes one thing: the mass trials keep the friction, and so on.
     EXPECT_EQ(t[1].world.contact.friction, mu);
     EXPECT_EQ(t[3].humanoid.mass, mass);
@@ -62,7 +66,7 @@ TEST(RobustEvaluator, TrialsAreTheNominalWorldThenThePerturbedOnesInOrder) {
 TEST(RobustEvaluator, RefusesTrialsItCannotMake) {
     const control::EpisodeConfig nominal = test_support::short_episodes();
     RobustConfig bad = all_trials();
-    bad.trials = 9;
+    bad.trials = 10;
     EXPECT_THROW(robust_trials(nominal, bad), std::invalid_argument);
     bad = all_trials();
     bad.mass_share = 1.0; // a massless robot

@@ -646,7 +646,7 @@ TEST_F(ConfigTest, RobustEvaluationIsOffUnlessTrialsAreAsked) {
     EXPECT_EQ(r.friction_share, 0.2);
     EXPECT_EQ(r.push_n, 80.0);
     EXPECT_EQ(r.push_at_s, 3.0);
-    EXPECT_NE(set_error({"robust.trials=9"}), "");
+    EXPECT_NE(set_error({"robust.trials=10"}), "");
     EXPECT_NE(set_error({"robust.score=best"}), "");
     EXPECT_NE(set_error({"robust.mass_share=1"}), "");
 }
