@@ -5,7 +5,6 @@
 #include "app/perturbations.hpp"
 
 #include "app/usage_error.hpp"
-#include "sim/robot.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -5,12 +5,9 @@
 // the robot's mass and the ground's friction scaled, and pushes on the torso. (The
 // step length and the stepper are --dt and --stepper.)
 
-#include "control/episode.hpp"
 #include "control/episode_config.hpp"
 
-#include <functional>
 #include <string>
-#include <vector>
 
 namespace strider::app {
 
