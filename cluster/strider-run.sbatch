@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-FileCopyrightText: 2026 Strider developers
 # SPDX-License-Identifier: MIT
-# One N-rank `strider evolve` run under Slurm (one deme per rank), resumed by itself after a requeue.
+# One N-rank `strider evolve` run under Slurm (run.demes demes, default one per rank), resumed by itself after a requeue.
 #
 #SBATCH --job-name=strider
 #SBATCH --ntasks=4

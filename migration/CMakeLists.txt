@@ -1,8 +1,10 @@
 # strider_migration: the island model's parts: topology, migrant selection and
 # replacement policies, the migrant codec (and, with MPI, the transport).
 add_library(strider_migration
+  addressed_bytes.cpp
   byte_channel.cpp
   codec.cpp
+  deme_placement.cpp
   drain.cpp
   epoch_exchange.cpp
   mpi_check.cpp

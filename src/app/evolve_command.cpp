@@ -126,19 +126,57 @@ std::string resume_command(const EvolveOptions& opt, const std::string& out, int
     return resume;
 }
 
-// Rank 0: the run file's committed checkpoints, checked against this launch.
-std::vector<std::int64_t> resumable_checkpoints(const fs::path& out, int ranks, bool sync) {
+// Rank 0, for --resume: D, the number of demes of the run in `out`, checked against
+// the run.demes asked for (0: whatever the run has).
+int demes_to_resume(const fs::path& out, int asked) {
     if (!fs::exists(out)) {
         throw UsageError("no run to resume: " + out.string() +
                          " does not exist; start it without --resume");
     }
+    const int demes = static_cast<int>(io::read_run_file(out).checkpoints.size());
+    if (asked != 0 && asked != demes) {
+        throw UsageError("cannot resume " + out.string() +
+                         " with run.demes = " + std::to_string(asked) + ": it is a run of " +
+                         std::to_string(demes) + " demes (leave run.demes out, or set it to " +
+                         std::to_string(demes) + ")");
+    }
+    return demes;
+}
+
+// Every rank: the run's D (run.demes resolved: the run file's on --resume, else the
+// config's, else one deme per rank), which must leave every rank a deme.
+void resolve_demes(io::Config& config, const EvolveOptions& opt, const fs::path& out, int rank,
+                   int ranks) {
+    int demes = config.run.demes;
+    on_every_rank(rank, [&] {
+        if (rank == 0 && opt.resume) {
+            demes = demes_to_resume(out, config.run.demes);
+        }
+    });
+    if (MPI_Bcast(&demes, 1, MPI_INT, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
+        throw std::runtime_error("MPI_Bcast of the run's number of demes failed");
+    }
+    config.run.demes = demes == 0 ? ranks : demes;
+    on_every_rank(rank, [&] {
+        if (config.run.demes < ranks) {
+            const std::string d = std::to_string(config.run.demes);
+            throw UsageError(
+                (opt.resume ? "cannot resume " + out.string() + ": it is a run of "
+                            : "run.demes = ") +
+                d + (opt.resume ? " demes" : "") + ", launched now as " + std::to_string(ranks) +
+                " ranks: every rank needs a deme; launch at most " + d +
+                (config.run.demes == 1 ? " rank" : " ranks") + " (mpirun -np " + d + ")");
+        }
+    });
+}
+
+// Rank 0: the run file's committed checkpoints, one per deme, checked against this launch.
+std::vector<std::int64_t> resumable_checkpoints(const fs::path& out, int demes, bool sync) {
     const io::RunContents run = io::read_run_file(out);
-    const int demes = static_cast<int>(run.checkpoints.size());
-    if (demes != ranks) {
-        throw UsageError("cannot resume " + out.string() + ": it is a run of " +
-                         std::to_string(demes) + " demes, launched now as " +
-                         std::to_string(ranks) + " ranks; resume it with mpirun -np " +
-                         std::to_string(demes));
+    if (static_cast<int>(run.checkpoints.size()) != demes) {
+        throw UsageError("cannot resume " + out.string() + ": it changed while starting (" +
+                         std::to_string(run.checkpoints.size()) + " demes, not " +
+                         std::to_string(demes) + ")");
     }
     for (int k = 0; k < demes; ++k) {
         if (run.checkpoints[static_cast<std::size_t>(k)] < 0) {
@@ -163,7 +201,7 @@ void or_abort(int rank, int ranks, Step&& step) {
         if (ranks == 1) {
             throw;
         }
-        std::fprintf(stderr, "strider: deme %d: %s\n", rank, e.what());
+        std::fprintf(stderr, "strider: rank %d: %s\n", rank, e.what());
         std::fflush(stderr);
         MPI_Abort(MPI_COMM_WORLD, 2); // takes every rank down: nothing to check after it
     }
@@ -176,9 +214,9 @@ void start_run(island::IslandRun& this_island, const EvolveOptions& opt, const i
     const std::vector<std::string> hosts = gather_hosts(rank, ranks);
     on_every_rank(rank, [&] {
         if (rank == 0) {
-            io::RunFile file =
-                io::RunFile::create(out, metadata(config, command_line, ranks, hosts), ranks,
-                                    opt.overwrite, config.evolution.support_schedule);
+            io::RunFile file = io::RunFile::create(
+                out, metadata(config, command_line, ranks, hosts), config.run.demes, opt.overwrite,
+                config.evolution.support_schedule);
             std::error_code ec;
             fs::remove_all(io::checkpoint_folder(out), ec);
             this_island.keep_run_file(std::move(file));
@@ -190,19 +228,19 @@ void start_run(island::IslandRun& this_island, const EvolveOptions& opt, const i
 // A run continued: rank 0 finds the checkpoints every deme can resume from, each deme
 // restores its own, and only then is the run file rewritten for the resume.
 void resume_run(island::IslandRun& this_island, const EvolveOptions& opt, const io::Config& config,
-                const fs::path& out, int rank, int ranks) {
+                const fs::path& out, int rank) {
     const bool sync = config.migration.mode == io::MigrationMode::sync;
-    std::vector<std::int64_t> checkpoints(static_cast<std::size_t>(ranks));
+    const int demes = config.run.demes;
+    std::vector<std::int64_t> checkpoints(static_cast<std::size_t>(demes));
     on_every_rank(rank, [&] {
         if (rank == 0) {
-            checkpoints = resumable_checkpoints(out, ranks, sync);
+            checkpoints = resumable_checkpoints(out, demes, sync);
         }
     });
-    if (MPI_Bcast(checkpoints.data(), ranks, MPI_INT64_T, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    if (MPI_Bcast(checkpoints.data(), demes, MPI_INT64_T, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
         throw std::runtime_error("MPI_Bcast of the resumable checkpoints failed");
     }
-    on_every_rank(
-        rank, [&] { this_island.resume(checkpoints[static_cast<std::size_t>(rank)], opt.force); });
+    on_every_rank(rank, [&] { this_island.resume(checkpoints, opt.force); });
     on_every_rank(rank, [&] {
         if (rank == 0) {
             this_island.keep_run_file(io::RunFile::resume(out, config.evolution.support_schedule));
@@ -214,7 +252,7 @@ void resume_run(island::IslandRun& this_island, const EvolveOptions& opt, const 
             }
             this_island.set_resumed_tournaments_total(sum);
             std::fprintf(stderr, "strider: resuming %s at tournament%s %s of %lld\n",
-                         out.string().c_str(), ranks > 1 ? "s" : "", at.c_str(),
+                         out.string().c_str(), demes > 1 ? "s" : "", at.c_str(),
                          static_cast<long long>(this_island.budget_tournaments()));
         }
     });
@@ -240,6 +278,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
         }
     });
     const fs::path out = config.run.output;
+    resolve_demes(config, opt, out, rank, ranks);
     std::unique_ptr<island::IslandRun> this_island;
     on_every_rank(
         rank, [&] { this_island = std::make_unique<island::IslandRun>(config, out, rank, ranks); });
@@ -252,7 +291,7 @@ void run_evolve(const EvolveOptions& opt, const std::string& command_line) {
         }
     });
     if (opt.resume) {
-        resume_run(*this_island, opt, config, out, rank, ranks);
+        resume_run(*this_island, opt, config, out, rank);
     } else {
         start_run(*this_island, opt, config, command_line, out, rank, ranks);
     }
@@ -270,7 +309,8 @@ void add_evolve_command(CLI::App& app, const std::string& command_line) {
         "evolve",
         "Evolve gait controllers with the paper's steady-state EA (§3.1.4) as an island "
         "model: started as N MPI ranks (mpirun -np N strider evolve ...; directly: one rank), "
-        "rank k evolves deme k in its own ODE world with its own random stream (run.seed, k). "
+        "it evolves D demes (run.demes, default N) dealt to the ranks, deme d on rank d mod N, "
+        "each in its own ODE worlds with its own random stream (run.seed, d). "
         "Each deme starts from P random programs (expected length ⟨L_i⟩); each tournament "
         "takes 4 individuals at random, the best two breed (two-point crossover with p_c, "
         "mutation with r_mut) and their two offspring replace the worst two. With probability "
@@ -278,7 +318,7 @@ void add_evolve_command(CLI::App& app, const std::string& command_line) {
         "to the next deme on the ring (migration.mode: async sends at once; sync exchanges "
         "every migration.sync_interval tournaments, so that a seed gives one run). Rank 0 "
         "writes every deme's statistics (every S tournaments), champions and migrations into "
-        "one HDF5 run file; checkpoints every C tournaments let --resume (with the same N) "
+        "one HDF5 run file; checkpoints every C tournaments let --resume (on any N up to D) "
         "continue after a kill. SIGINT, SIGTERM and SIGUSR1 (mpirun forwards SIGUSR1; Slurm: "
         "--signal) stop every deme cleanly: run file and checkpoints written, exit 0.");
     add_config_options(*sub, opt->config);

@@ -45,6 +45,7 @@ struct RunConfig {
     std::string output = "run.h5";     // run.output: the HDF5 run file (--out overrides)
     std::int64_t stats_interval = 100; // run.stats_interval: S, tournaments between stats rows
     std::int64_t checkpoint_interval = 1000; // run.checkpoint_interval: C, tournaments
+    int demes = 0; // run.demes: D, the run's demes, dealt to the ranks (0: one per rank)
 };
 
 // How demes exchange migrants (migration.mode).

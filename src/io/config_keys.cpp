@@ -464,6 +464,11 @@ std::vector<ConfigKey> make_keys() {
         "run.seed", 0, INT64_MAX, "seed of the run; deme k draws from the stream (seed, k)",
         [](auto& c) -> auto& { return c.run.seed; }));
     keys.push_back(integer(
+        "run.demes", 0, 65536,
+        "D, the run's demes, dealt to the ranks (deme d on rank d mod R; 0: one per rank); "
+        "the same D makes the same run on any number of ranks up to D",
+        [](auto& c) -> auto& { return c.run.demes; }));
+    keys.push_back(integer(
         "run.tournaments", 1, 1000000000,
         "selection steps (tournaments) per deme of a steady-state run (§4.1: 25,000)",
         [](auto& c) -> auto& { return c.evolution.tournaments; }));

@@ -34,6 +34,11 @@ constexpr int report_tag = 2;
 constexpr int control_tag = 3;
 constexpr int epoch_tag = 4;
 
+// Whether a step from `before` to `after` tournaments reached a multiple of `every`.
+bool due(std::int64_t before, std::int64_t after, std::int64_t every) {
+    return after / every > before / every;
+}
+
 // Refuses a checkpoint from another configuration or build unless --force.
 void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_hash,
                       const fs::path& path, bool force) {
@@ -55,49 +60,80 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
 
 } // namespace
 
+namespace {
+
+// D: the config's, or one deme per rank when it names none.
+int demes_of(const io::Config& config, int ranks) {
+    return config.run.demes == 0 ? ranks : config.run.demes;
+}
+
+io::Config with_demes(io::Config config, int ranks) {
+    config.run.demes = demes_of(config, ranks);
+    return config;
+}
+
+} // namespace
+
 IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks)
-    : config_(config), out_(std::move(out)), rank_(rank), ranks_(ranks),
-      sync_epochs_(config.migration.mode == io::MigrationMode::sync && ranks > 1),
+    : config_(with_demes(config, ranks)), out_(std::move(out)), rank_(rank), ranks_(ranks),
+      placement_(config_.run.demes, ranks),
+      sync_epochs_(config_.migration.mode == io::MigrationMode::sync && config_.run.demes > 1),
       config_text_(io::format_config(config_)), layout_(io::mode_layout(config_)),
-      evaluator_(make_evaluator(config_)), deme_(make_deme(config_, layout_, rank, *evaluator_)),
-      topology_(migration::make_topology(config_.migration.topology, ranks)),
-      destinations_(topology_->destinations(rank)),
+      topology_(migration::make_topology(config_.migration.topology, config_.run.demes)),
       selection_(migration::make_selection_policy(config_.migration.selection)),
       replacement_(migration::make_replacement_policy(config_.migration.replacement)),
       migrants_(migrant_tag), reports_(report_tag), control_(control_tag) {
+    for (const int id : placement_.demes_of(rank_)) {
+        Local d;
+        d.id = id;
+        d.evaluator = make_evaluator(config_);
+        d.core = make_deme(config_, layout_, id, *d.evaluator);
+        d.destinations = topology_->destinations(id);
+        demes_.push_back(std::move(d));
+    }
     if (sync_epochs_) {
-        exchange_.emplace(*topology_, rank_, epoch_tag);
+        exchange_.emplace(*topology_, placement_, rank_, epoch_tag);
     }
 }
 
 void IslandRun::keep_run_file(io::RunFile file) {
-    collector_.emplace(std::move(file), ranks_, sync_epochs_);
+    collector_.emplace(std::move(file), demes(), sync_epochs_);
 }
 
 void IslandRun::start() {
-    deme_->initialise();
-    report_champion(0);
-    report_stats(0);
-    checkpoint(0);
-    if (rank_ == 0) {
-        serve();
+    for (Local& d : demes_) {
+        d.core->initialise();
+        report_champion(d, 0);
+        report_stats(d);
+        checkpoint(d);
+        if (rank_ == 0) {
+            serve();
+        }
     }
 }
 
-void IslandRun::resume(std::int64_t tournament, bool force) {
-    const fs::path path = io::checkpoint_path(out_, rank_, tournament);
-    const io::Checkpoint checkpoint = io::read_checkpoint(path, layout_);
-    check_compatible(checkpoint.header, io::config_hash(config_text_), path, force);
-    if (checkpoint.header.tournament != tournament) {
-        throw io::CheckpointError("cannot read checkpoint " + path.string() +
-                                  ": it holds tournament " +
-                                  std::to_string(checkpoint.header.tournament) +
-                                  ", the run file names " + std::to_string(tournament));
+void IslandRun::resume(const std::vector<std::int64_t>& tournaments, bool force) {
+    if (tournaments.size() != static_cast<std::size_t>(demes())) {
+        throw std::invalid_argument(
+            "resume needs one checkpoint per deme: " + std::to_string(tournaments.size()) +
+            " for " + std::to_string(demes()) + " demes");
     }
-    deme_->restore(checkpoint.state);
-    earlier_seconds_ = checkpoint.header.wall_seconds;
-    last_checkpoint_ = tournament;
-    last_stats_ = tournament; // the row at the checkpoint is in the run file (or none is due)
+    for (Local& d : demes_) {
+        const std::int64_t tournament = tournaments[static_cast<std::size_t>(d.id)];
+        const fs::path path = io::checkpoint_path(out_, d.id, tournament);
+        const io::Checkpoint checkpoint = io::read_checkpoint(path, layout_);
+        check_compatible(checkpoint.header, io::config_hash(config_text_), path, force);
+        if (checkpoint.header.tournament != tournament) {
+            throw io::CheckpointError("cannot read checkpoint " + path.string() +
+                                      ": it holds tournament " +
+                                      std::to_string(checkpoint.header.tournament) +
+                                      ", the run file names " + std::to_string(tournament));
+        }
+        d.core->restore(checkpoint.state);
+        d.earlier_seconds = checkpoint.header.wall_seconds;
+        d.last_checkpoint = tournament;
+        d.last_stats = tournament; // the row at the checkpoint is in the run file (or none is due)
+    }
 }
 
 void IslandRun::report(const Report& r) {
@@ -108,99 +144,167 @@ void IslandRun::report(const Report& r) {
     }
 }
 
-void IslandRun::report_stats(std::int64_t t) {
-    report({rank_, StatsReport{deme_->stats(wall_seconds())}});
-    last_stats_ = t;
+void IslandRun::report_stats(Local& d) {
+    report({d.id, StatsReport{d.core->stats(wall_seconds(d))}});
+    d.last_stats = d.core->counters().tournaments;
 }
 
-void IslandRun::report_champion(std::int64_t t) {
-    report({rank_, ChampionReport{{rank_, t, deme_->champion()}}});
+void IslandRun::report_champion(const Local& d, std::int64_t t) {
+    report({d.id, ChampionReport{{d.id, t, d.core->champion()}}});
 }
 
 // The checkpoint file first, then the report: rank 0 names it in the run file (the
 // commit) only after every record before it, and only then removes the older ones.
-void IslandRun::checkpoint(std::int64_t t) {
+void IslandRun::checkpoint(Local& d) {
+    const std::int64_t t = d.core->counters().tournaments;
     io::Checkpoint c;
     c.header.strider_version = io::strider_version();
     c.header.git_hash = io::git_hash();
     c.header.config_hash = io::config_hash(config_text_);
     c.header.ranks = ranks_;
     c.header.tournament = t;
-    c.header.wall_seconds = wall_seconds();
-    c.state = deme_->state();
-    io::write_checkpoint(io::checkpoint_path(out_, rank_, t), c);
-    report({rank_, CheckpointReport{t}});
-    last_checkpoint_ = t;
+    c.header.wall_seconds = wall_seconds(d);
+    c.state = d.core->state();
+    io::write_checkpoint(io::checkpoint_path(out_, d.id, t), c);
+    report({d.id, CheckpointReport{t}});
+    d.last_checkpoint = t;
 }
 
-std::vector<deme::Individual> IslandRun::departing(std::size_t count) {
+std::vector<deme::Individual> IslandRun::departing(Local& d, std::size_t count) {
     std::vector<deme::Individual> copies;
-    for (const std::size_t i : selection_->select(deme_->population(), count, deme_->rng())) {
-        deme::Individual copy = deme_->population()[i];
+    for (const std::size_t i : selection_->select(d.core->population(), count, d.core->rng())) {
+        deme::Individual copy = d.core->population()[i];
         copy.arrived_ancestors.clear();
         copies.push_back(std::move(copy));
     }
     return copies;
 }
 
-void IslandRun::emigrate(std::int64_t t) {
-    const auto count = static_cast<std::size_t>(config_.migration.migrants);
-    const std::string bytes = migration::encode(departing(count), rank_, t);
-    for (const int destination : destinations_) {
-        migrants_.send(destination, bytes);
-    }
-    deme_->note_emigrants(static_cast<std::int64_t>(count * destinations_.size()));
-}
-
-void IslandRun::exchange_epoch(std::int64_t t) {
-    const auto population = static_cast<std::int64_t>(config_.evolution.population_size);
-    const std::int64_t count = std::min(fired_ * config_.migration.migrants, population);
-    fired_ = 0;
-    std::map<int, std::string> outgoing;
-    if (count > 0) {
-        const std::string bytes =
-            migration::encode(departing(static_cast<std::size_t>(count)), rank_, t);
-        for (const int destination : destinations_) {
-            outgoing[destination] = bytes;
+IslandRun::Local* IslandRun::local(int deme) {
+    for (Local& d : demes_) {
+        if (d.id == deme) {
+            return &d;
         }
-        deme_->note_emigrants(count * static_cast<std::int64_t>(destinations_.size()));
     }
-    for (const migration::ReceivedBytes& arrival : exchange_->exchange(outgoing)) {
-        immigrate(arrival, t);
+    return nullptr;
+}
+
+void IslandRun::emigrate(Local& d) {
+    const auto count = static_cast<std::size_t>(config_.migration.migrants);
+    const std::string bytes =
+        migration::encode(departing(d, count), d.id, d.core->counters().tournaments);
+    for (const int destination : d.destinations) {
+        if (Local* here = local(destination)) {
+            // A neighbour on this rank: no message, no wait. One that has finished
+            // counts the migrants as late, as a rank would.
+            if (here->finished) {
+                here->late += static_cast<std::int64_t>(count);
+            } else {
+                immigrate(*here, bytes, d.id);
+            }
+        } else {
+            migrants_.send(placement_.owner(destination),
+                           migration::address(d.id, destination, bytes));
+        }
+    }
+    d.core->note_emigrants(static_cast<std::int64_t>(count * d.destinations.size()));
+}
+
+void IslandRun::exchange_epoch() {
+    const auto population = static_cast<std::int64_t>(config_.evolution.population_size);
+    std::map<migration::Route, std::string> outgoing;
+    for (Local& d : demes_) {
+        const std::int64_t count = std::min(d.fired * config_.migration.migrants, population);
+        d.fired = 0;
+        if (count == 0) {
+            continue;
+        }
+        const std::string bytes = migration::encode(departing(d, static_cast<std::size_t>(count)),
+                                                    d.id, d.core->counters().tournaments);
+        for (const int destination : d.destinations) {
+            outgoing[{d.id, destination}] = bytes;
+        }
+        d.core->note_emigrants(count * static_cast<std::int64_t>(d.destinations.size()));
+    }
+    for (const migration::AddressedBytes& arrival : exchange_->exchange(outgoing)) {
+        immigrate(*local(arrival.destination), arrival.payload, arrival.source);
     }
 }
 
-void IslandRun::immigrate(const migration::ReceivedBytes& bytes, std::int64_t t) {
+void IslandRun::take_arrivals() {
+    while (const auto message = migrants_.poll()) {
+        arrive(*message);
+    }
+}
+
+// A message from another rank: to a deme at work, placed; to one that has finished,
+// counted as late; one that names no route into this rank, refused.
+void IslandRun::arrive(const migration::ReceivedBytes& message) {
+    Local* d = nullptr;
+    migration::AddressedBytes addressed;
+    try {
+        addressed = migration::read_address(message.bytes, demes());
+        d = local(addressed.destination);
+        const std::vector<int> routes = topology_->destinations(addressed.source);
+        if (d == nullptr || placement_.owner(addressed.source) != message.source ||
+            std::find(routes.begin(), routes.end(), addressed.destination) == routes.end()) {
+            throw migration::CodecError("a migrant message from rank " +
+                                        std::to_string(message.source) + " names deme " +
+                                        std::to_string(addressed.source) + " → deme " +
+                                        std::to_string(addressed.destination) +
+                                        ", not a route into rank " + std::to_string(rank_));
+        }
+    } catch (const migration::CodecError& e) {
+        ++demes_.front().rejected;
+        std::fprintf(stderr, "strider: rank %d: refused a message: %s\n", rank_, e.what());
+        return;
+    }
+    if (!d->finished) {
+        immigrate(*d, addressed.payload, addressed.source);
+        return;
+    }
+    try {
+        d->late += static_cast<std::int64_t>(
+            migration::decode(addressed.payload, layout_,
+                              static_cast<std::size_t>(config_.migration.migrants))
+                .migrants.size());
+    } catch (const migration::CodecError&) {
+        ++d->rejected;
+    }
+}
+
+void IslandRun::immigrate(Local& d, const std::string& bytes, int source) {
+    const std::int64_t t = d.core->counters().tournaments;
     // Sync messages carry up to P migrants (see exchange_epoch), async ones `migrants`.
     const auto most = static_cast<std::size_t>(sync_epochs_ ? config_.evolution.population_size
                                                             : config_.migration.migrants);
     migration::Message message;
     try {
-        message = migration::decode(bytes.bytes, layout_, most);
-        if (message.source_deme != bytes.source) {
+        message = migration::decode(bytes, layout_, most);
+        if (message.source_deme != source) {
             throw migration::CodecError("cannot decode migrant message: it names deme " +
                                         std::to_string(message.source_deme) +
-                                        " but came from rank " + std::to_string(bytes.source));
+                                        " but came from deme " + std::to_string(source));
         }
     } catch (const migration::CodecError& e) {
-        ++rejected_;
-        std::fprintf(stderr, "strider: deme %d: refused a message: %s\n", rank_, e.what());
+        ++d.rejected;
+        std::fprintf(stderr, "strider: deme %d: refused a message: %s\n", d.id, e.what());
         return;
     }
-    const std::uint64_t champion = deme_->champion().id;
-    migration::receive(*deme_, message.migrants, *replacement_);
+    const std::uint64_t champion = d.core->champion().id;
+    migration::receive(*d.core, message.migrants, *replacement_);
     for (const deme::Individual& migrant : message.migrants) {
         MigrationReport r;
         r.migration.tournament = message.source_tournament;
         r.migration.arrival_tournament = t;
         r.migration.source = message.source_deme;
-        r.migration.destination = rank_;
+        r.migration.destination = d.id;
         r.migration.id = migrant.id;
         r.migration.fitness = migrant.fitness();
-        report({rank_, r});
+        report({d.id, r});
     }
-    if (deme_->champion().id != champion) {
-        report_champion(t);
+    if (d.core->champion().id != champion) {
+        report_champion(d, t);
     }
 }
 
@@ -215,13 +319,13 @@ bool IslandRun::stop_now() {
         stop_ordered_ = true;
     }
     if (stop_requested() && !stop_asked_) {
-        report({rank_, StopRequestReport{stop_signal()}});
+        report({demes_.front().id, StopRequestReport{stop_signal()}});
         stop_asked_ = true;
     }
     return stop_ordered_ || stop_requested();
 }
 
-// Every other deme is told once; one that has finished meanwhile gets its order in drain().
+// Every other rank is told once; one that has finished meanwhile gets its order in drain().
 void IslandRun::order_stop() {
     if (stop_ordered_) {
         return;
@@ -260,7 +364,7 @@ void IslandRun::show_progress() {
         ++reported;
     }
     if (!progress_) {
-        progress_.emplace(resumed_tournaments_total_, budget_tournaments() * ranks_);
+        progress_.emplace(resumed_tournaments_total_, budget_tournaments() * demes());
     }
     if (reported > 0 && progress_->due(done)) {
         std::optional<double> reused_share;
@@ -273,70 +377,128 @@ void IslandRun::show_progress() {
 }
 
 std::int64_t IslandRun::budget_tournaments() const {
-    return deme_->budget_tournaments();
+    return demes_.front().core->budget_tournaments();
 }
 
-bool IslandRun::run() {
-    const std::int64_t s = config_.run.stats_interval;
-    const std::int64_t c = config_.run.checkpoint_interval;
-    const std::int64_t epoch = config_.migration.sync_interval;
+std::int64_t IslandRun::advance(Local& d) {
+    const std::int64_t before = d.core->counters().tournaments;
+    const bool new_champion = d.core->step().new_champion;
+    if (new_champion) {
+        report_champion(d, d.core->counters().tournaments);
+    }
     const double p = config_.migration.probability;
-    const bool migrating = !destinations_.empty() && p > 0.0;
-    // Whether a step from `before` to `after` tournaments reached a multiple of `every`.
-    const auto due = [](std::int64_t before, std::int64_t after, std::int64_t every) {
-        return after / every > before / every;
-    };
+    if (!d.destinations.empty() && p > 0.0 && d.core->rng().bernoulli(p)) {
+        if (sync_epochs_) {
+            ++d.fired;
+        } else {
+            emigrate(d);
+        }
+    }
+    return before;
+}
+
+void IslandRun::records_due(Local& d, std::int64_t before) {
+    const std::int64_t t = d.core->counters().tournaments;
+    if (due(before, t, config_.run.stats_interval)) {
+        report_stats(d);
+    }
+    if (due(before, t, config_.run.checkpoint_interval)) {
+        checkpoint(d);
+    }
+}
+
+void IslandRun::finish_deme(Local& d) {
+    if (d.finished) {
+        return;
+    }
+    const std::int64_t t = d.core->counters().tournaments;
+    if (d.last_stats != t) {
+        report_stats(d);
+    }
+    if (d.last_checkpoint != t) {
+        checkpoint(d);
+    }
+    report({d.id, FinishedReport{t, d.core->budget_spent(), d.core->champion().arrived_ancestors}});
+    d.finished = true;
+}
+
+// One step of each deme at work in turn, arrivals taken after each.
+void IslandRun::run_async() {
+    bool working = true;
+    while (working && !stop_now()) {
+        working = false;
+        for (Local& d : demes_) {
+            if (d.finished) {
+                continue;
+            }
+            const std::int64_t before = advance(d);
+            take_arrivals();
+            records_due(d, before);
+            if (d.core->budget_spent()) {
+                finish_deme(d);
+            }
+            working = working || !d.finished;
+            if (rank_ == 0) {
+                serve();
+                show_progress();
+            }
+        }
+    }
+}
+
+// Each deme to the next epoch boundary in turn, then the exchange of all of them.
+void IslandRun::run_sync() {
+    const std::int64_t epoch = config_.migration.sync_interval;
     bool stopping = false;
-    while (!deme_->budget_spent() && !stopping) {
-        if (!sync_epochs_ && stop_now()) {
-            break;
-        }
-        const std::int64_t before = deme_->counters().tournaments;
-        const bool new_champion = deme_->step().new_champion;
-        const std::int64_t t = deme_->counters().tournaments;
-        if (new_champion) {
-            report_champion(t);
-        }
-        if (migrating && deme_->rng().bernoulli(p)) {
-            if (sync_epochs_) {
-                ++fired_;
-            } else {
-                emigrate(t);
+    while (!stopping) {
+        bool at_boundary = false;
+        for (Local& d : demes_) {
+            while (!d.core->budget_spent()) {
+                const std::int64_t before = advance(d);
+                if (due(before, d.core->counters().tournaments, epoch) && !d.core->budget_spent()) {
+                    d.boundary_from = before; // its records wait for the exchange
+                    at_boundary = true;
+                    break;
+                }
+                records_due(d, before);
+                if (rank_ == 0) {
+                    serve();
+                    show_progress();
+                }
             }
         }
-        if (sync_epochs_ && due(before, t, epoch) && !deme_->budget_spent()) {
-            exchange_epoch(t);
-            stopping = migration::any_rank(stop_requested());
-        } else if (!sync_epochs_) {
-            while (const auto arrival = migrants_.poll()) {
-                immigrate(*arrival, t);
+        if (!at_boundary) {
+            break; // every deme has spent its budget (they share one)
+        }
+        exchange_epoch();
+        for (Local& d : demes_) {
+            if (d.boundary_from) {
+                records_due(d, *d.boundary_from);
+                d.boundary_from.reset();
             }
-        }
-        if (due(before, t, s)) {
-            report_stats(t);
-        }
-        if (due(before, t, c)) {
-            checkpoint(t);
         }
         if (rank_ == 0) {
             serve();
             show_progress();
         }
+        stopping = migration::any_rank(stop_requested());
+    }
+}
+
+bool IslandRun::run() {
+    if (sync_epochs_) {
+        run_sync();
+    } else {
+        run_async();
     }
     finish();
     return complete_;
 }
 
 void IslandRun::finish() {
-    const std::int64_t t = deme_->counters().tournaments;
-    const bool complete = deme_->budget_spent();
-    if (last_stats_ != t) {
-        report_stats(t);
+    for (Local& d : demes_) {
+        finish_deme(d);
     }
-    if (last_checkpoint_ != t) {
-        checkpoint(t);
-    }
-    report({rank_, FinishedReport{t, complete, deme_->champion().arrived_ancestors}});
     if (rank_ == 0) {
         // Rank 0 keeps the run file going until every deme is done; a stop asked for
         // meanwhile (here or by another deme) still reaches the demes at work.
@@ -358,30 +520,29 @@ void IslandRun::finish() {
     std::array<migration::ByteChannel*, 3> channels{&migrants_, &reports_, &control_};
     migration::drain(channels, [&](std::size_t channel, migration::ReceivedBytes message) {
         if (channel == 0) {
-            try {
-                late_ += static_cast<std::int64_t>(
-                    migration::decode(message.bytes, layout_,
-                                      static_cast<std::size_t>(config_.migration.migrants))
-                        .migrants.size());
-            } catch (const migration::CodecError&) {
-                ++rejected_;
-            }
+            arrive(message);
         } else if (channel == 1) {
             collector_->apply(decode_report(message.bytes));
         }
     });
-    const std::array<std::int64_t, 2> mine{late_, rejected_};
-    std::vector<std::int64_t> all(static_cast<std::size_t>(2 * ranks_));
-    if (MPI_Gather(mine.data(), 2, MPI_INT64_T, all.data(), 2, MPI_INT64_T, 0, MPI_COMM_WORLD) !=
-        MPI_SUCCESS) {
-        throw std::runtime_error("MPI_Gather of the demes' migrant totals failed");
+    // Every deme's late and refused counts, summed over the ranks (each deme lives on one).
+    std::vector<std::int64_t> mine(static_cast<std::size_t>(2 * demes()), 0);
+    for (const Local& d : demes_) {
+        mine[static_cast<std::size_t>(2 * d.id)] = d.late;
+        mine[static_cast<std::size_t>(2 * d.id + 1)] = d.rejected;
+    }
+    std::vector<std::int64_t> all(mine.size(), 0);
+    if (MPI_Reduce(mine.data(), all.data(), static_cast<int>(mine.size()), MPI_INT64_T, MPI_SUM, 0,
+                   MPI_COMM_WORLD) != MPI_SUCCESS) {
+        throw std::runtime_error("MPI_Reduce of the demes' migrant totals failed");
     }
     if (rank_ != 0) {
-        complete_ = complete;
+        complete_ = std::all_of(demes_.begin(), demes_.end(),
+                                [](const Local& d) { return d.core->budget_spent(); });
         return;
     }
     io::RunFile& file = collector_->file();
-    for (int k = 0; k < ranks_; ++k) {
+    for (int k = 0; k < demes(); ++k) {
         const auto i = static_cast<std::size_t>(2 * k);
         totals_.push_back({all[i], all[i + 1]});
         file.set_migrant_totals(k, all[i], all[i + 1]);
@@ -392,31 +553,34 @@ void IslandRun::finish() {
     collector_->flush_commits();
 }
 
-double IslandRun::wall_seconds() const {
-    return earlier_seconds_ +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+double IslandRun::elapsed_seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+double IslandRun::wall_seconds(const Local& d) const {
+    return d.earlier_seconds + elapsed_seconds();
 }
 
 void IslandRun::print_summary(const std::string& resume_command) const {
     // The signal rank 0 got, or the one that reached another deme first.
     const int signal = stop_signal() != 0 ? stop_signal() : collector_->stop_signal();
     const io::RunContents& run = collector_->file().contents();
-    const auto& demes = collector_->demes();
+    const auto& views = collector_->demes();
     if (!complete_) {
         std::int64_t done = 0;
-        for (const DemeView& d : demes) {
+        for (const DemeView& d : views) {
             done += d.latest.tournament;
         }
         std::printf("strider: stopped by signal %d at %lld of %lld tournaments; the run file and "
                     "the checkpoints are written.\nresume with: %s\n",
                     signal, static_cast<long long>(done),
-                    static_cast<long long>(budget_tournaments() * ranks_), resume_command.c_str());
+                    static_cast<long long>(budget_tournaments() * demes()), resume_command.c_str());
         return;
     }
     std::int64_t evaluations = 0;
     std::int64_t hits = 0;
     std::int64_t reused = 0;
-    for (const DemeView& d : demes) {
+    for (const DemeView& d : views) {
         evaluations += d.latest.evaluations;
         hits += d.latest.cache_hits;
         reused += d.latest.reused_episodes;
@@ -433,15 +597,16 @@ void IslandRun::print_summary(const std::string& resume_command) const {
         (config_.evolution.replacement == deme::ReplacementScheme::generational
              ? " (" + std::to_string(config_.evolution.generations) + " generations)"
              : std::string());
-    if (ranks_ == 1) {
+    if (demes() == 1) {
         std::printf("strider: run complete: %s, %lld evaluations (%s), %.1f s\n", budget.c_str(),
-                    static_cast<long long>(evaluations), unsimulated.c_str(), wall_seconds());
+                    static_cast<long long>(evaluations), unsimulated.c_str(),
+                    wall_seconds(demes_.front()));
     } else {
-        std::printf("strider: run complete: %d demes × %s, %lld evaluations (%s), %.1f s\n", ranks_,
-                    budget.c_str(), static_cast<long long>(evaluations), unsimulated.c_str(),
-                    wall_seconds());
-        for (int k = 0; k < ranks_; ++k) {
-            const deme::StatsRecord& s = demes[static_cast<std::size_t>(k)].latest;
+        std::printf("strider: run complete: %d demes × %s, %lld evaluations (%s), %.1f s\n",
+                    demes(), budget.c_str(), static_cast<long long>(evaluations),
+                    unsimulated.c_str(), wall_seconds(demes_.front()));
+        for (int k = 0; k < demes(); ++k) {
+            const deme::StatsRecord& s = views[static_cast<std::size_t>(k)].latest;
             const DemeTotals& n = totals_[static_cast<std::size_t>(k)];
             std::printf("deme %d: best %.6g, mean %.6g, %lld evaluations, migrants in %lld, out "
                         "%lld, late %lld, refused messages %lld\n",

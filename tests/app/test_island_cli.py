@@ -3,6 +3,7 @@ episodes, real migrants, one HDF5 run file written by rank 0 and read back with 
 
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -49,24 +50,30 @@ class IslandTest(unittest.TestCase):
     def path(self, name):
         return os.path.join(self.dir.name, name)
 
-    def evolve(self, out, *extra):
-        r = mpirun(2, "evolve", "--out", out, *SMALL, *extra)
+    def evolve(self, out, *extra, ranks=2):
+        r = mpirun(ranks, "evolve", "--out", out, *SMALL, *extra)
         self.assertEqual(r.returncode, 0, r.stderr)
         return r
 
-    def assert_same_run(self, a, b, stats_fields=SEEDED):
+    def assert_same_run(self, a, b, stats_fields=SEEDED, demes=2):
         with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
-            for k in ("0", "1"):
+            self.assertEqual(len(fa["demes"]), demes)
+            self.assertEqual(len(fb["demes"]), demes)
+            for k in map(str, range(demes)):
                 for field in stats_fields:
                     self.assertEqual(list(fa[f"demes/{k}/stats"][field]),
                                      list(fb[f"demes/{k}/stats"][field]), f"deme {k} {field}")
                 ca, cb = fa[f"demes/{k}/champions"], fb[f"demes/{k}/champions"]
                 for field in ca.dtype.names:
                     self.assertEqual(list(ca[field]), list(cb[field]), f"champions {field}")
-            ma, mb = fa["migrations"], fb["migrations"]
+            # Each destination's rows in arrival order (rows of different destinations
+            # interleave as the reports reach rank 0).
+            ma, mb = fa["migrations"][()], fb["migrations"][()]
             self.assertGreater(len(ma), 0)
-            for field in ma.dtype.names:
-                self.assertEqual(list(ma[field]), list(mb[field]), f"migrations {field}")
+            for k in range(demes):
+                ra, rb = ma[ma["destination"] == k], mb[mb["destination"] == k]
+                for field in ma.dtype.names:
+                    self.assertEqual(list(ra[field]), list(rb[field]), f"migrations {field}")
             self.assertEqual(fa["champion"].attrs["program"], fb["champion"].attrs["program"])
 
     def test_two_ranks_write_both_demes_and_exchange_migrants(self):
@@ -302,22 +309,92 @@ class IslandTest(unittest.TestCase):
         self.assertEqual(replay.returncode, 0, replay.stderr)
         self.assertIn('"reproduced": true', replay.stdout)
 
-    def test_resume_with_another_number_of_ranks_is_refused_in_one_line(self):
+    def test_four_demes_give_one_run_on_one_two_and_four_ranks(self):
+        four = [*BUSY, *SYNC, "--set", "run.demes=4"]
+        runs = {n: self.path(f"np{n}.h5") for n in (1, 2, 4)}
+        for n, out in runs.items():
+            r = self.evolve(out, *four, ranks=n)
+            self.assertIn("run complete: 4 demes", r.stdout)
+            with h5py.File(out, "r") as f:
+                self.assertEqual(int(f.attrs["ranks"]), n)
+                self.assertIn("demes = 4", f.attrs["config"])
+                for k in range(4):
+                    stats = f[f"demes/{k}/stats"]
+                    self.assertEqual(list(stats["tournament"]), list(range(0, 81, 10)))
+                    self.assertGreater(int(stats["migrants_in"][-1]), 0, f"deme {k}")
+        self.assert_same_run(runs[1], runs[2], demes=4)
+        self.assert_same_run(runs[1], runs[4], demes=4)
+        # Two ranks of two demes each are not four ranks of one: another D, another run.
+        self.evolve(self.path("d2.h5"), *BUSY, *SYNC)
+        with h5py.File(runs[2], "r") as f4, h5py.File(self.path("d2.h5"), "r") as f2:
+            self.assertNotEqual(list(f4["demes/1/stats"]["mean"]),
+                                list(f2["demes/1/stats"]["mean"]))
+
+    def test_four_demes_stopped_on_two_ranks_resume_on_one_and_on_four(self):
+        longer = [*BUSY, *SYNC, "--set", "run.demes=4", "--set", "run.tournaments=200"]
+        whole = self.path("whole.h5")
+        self.evolve(whole, *longer, ranks=1)
+        # Relative --out in folders of their own: the copies resume under the same name
+        # (run.output is part of the configuration a checkpoint was written with).
+        folders = {n: self.path(f"np{n}") for n in (2, 1, 4)}
+        for folder in folders.values():
+            os.mkdir(folder)
+        cut = os.path.join(folders[2], "cut.h5")
+        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
+                              "--out", "cut.h5", *SMALL, *longer], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=ENV, cwd=folders[2])
+        deadline = time.monotonic() + 120
+        while not self.checkpointed(cut, deme=3, tournament=40):
+            self.assertLess(time.monotonic(), deadline)
+            self.assertIsNone(p.poll())
+            time.sleep(0.05)
+        p.send_signal(signal.SIGUSR1)
+        stdout, stderr = p.communicate(timeout=300)
+        self.assertEqual(p.returncode, 0, stderr)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            stops = {int(f[f"demes/{k}"].attrs["checkpoint_tournament"]) for k in range(4)}
+        self.assertEqual(len(stops), 1, "one global checkpoint")
+        self.assertLess(stops.pop(), 200)
+        # The stopped run, twice: resumed on one rank, and on four.
+        for n in (1, 4):
+            copy = os.path.join(folders[n], "cut.h5")
+            shutil.copy(cut, copy)
+            shutil.copytree(cut + ".checkpoint", copy + ".checkpoint")
+            r = subprocess.run(["mpirun", "-np", str(n), "--oversubscribe", STRIDER, "evolve",
+                                "--out", "cut.h5", "--resume", *SMALL, *longer],
+                               capture_output=True, text=True, timeout=900, env=ENV,
+                               cwd=folders[n])
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with h5py.File(copy, "r") as f:
+                self.assertEqual(f.attrs["status"], "complete")
+                for k in range(4):
+                    stats = f[f"demes/{k}/stats"]
+                    self.assertEqual(list(stats["tournament"]), list(range(0, 201, 10)),
+                                     f"np {n}, deme {k}: no gap, no duplicate")
+                    self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * 200)
+            self.assert_same_run(whole, copy, demes=4)
+
+    def test_resume_on_more_ranks_than_demes_is_refused_in_one_line(self):
         out = self.path("two.h5")
         self.evolve(out)
         before = os.path.getmtime(out)
-        r = subprocess.run([STRIDER, "evolve", "--out", out, "--resume", *SMALL],
-                           capture_output=True, text=True, timeout=120)
-        self.assertEqual(r.returncode, 2)
-        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
-        self.assertIn("mpirun -np 2", r.stderr)
-        self.assertEqual(os.path.getmtime(out), before, "the run file is untouched")
+        for ranks, extra, says in [(4, [], "launch at most 2 ranks"),
+                                   (1, ["--set", "run.demes=3"], "it is a run of 2 demes")]:
+            with self.subTest(ranks=ranks):
+                r = mpirun(ranks, "evolve", "--out", out, "--resume", *SMALL, *extra)
+                self.assertEqual(r.returncode, 2)
+                lines = strider_lines(r.stderr)
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertIn(says, lines[0])
+                self.assertEqual(os.path.getmtime(out), before, "the run file is untouched")
 
     def test_bad_input_on_two_ranks_prints_one_line_and_exits_2(self):
         out = self.path("bad.h5")
         for bad, says in [(["--set", "migration.probability=1.5"], "migration.probability"),
                           (["--set", "migration.migrants=9"], "population.size"),
-                          ([*SYNC, "--set", "run.checkpoint_interval=25"], "multiple")]:
+                          ([*SYNC, "--set", "run.checkpoint_interval=25"], "multiple"),
+                          (["--set", "run.demes=1"], "launch at most 1 rank")]:
             with self.subTest(bad=bad):
                 r = mpirun(2, "evolve", "--out", out, *SMALL, *bad)
                 self.assertEqual(r.returncode, 2, r.stderr)

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -65,7 +66,7 @@ io::RunContents run_islands(const io::Config& config, const fs::path& out) {
         m.seed = config.run.seed;
         m.ranks = ranks();
         island.keep_run_file(
-            io::RunFile::create(out, m, ranks(), false, config.evolution.support_schedule));
+            io::RunFile::create(out, m, island.demes(), false, config.evolution.support_schedule));
     }
     island.start();
     EXPECT_TRUE(island.run());
@@ -74,7 +75,8 @@ io::RunContents run_islands(const io::Config& config, const fs::path& out) {
 }
 
 // What a run computed, without what the clock or the host add: every stats row's
-// numbers but wall_seconds, every champion's program and fitness, every migration.
+// numbers but wall_seconds, every champion's program and fitness, every migration (in
+// arrival order per destination: rows of different destinations interleave by timing).
 std::uint64_t digest(const io::RunContents& run) {
     std::ostringstream text;
     text.precision(17);
@@ -94,7 +96,10 @@ std::uint64_t digest(const io::RunContents& run) {
             text << '\n';
         }
     }
-    for (const io::MigrationRecord& m : run.migrations) {
+    std::vector<io::MigrationRecord> migrations = run.migrations;
+    std::stable_sort(migrations.begin(), migrations.end(),
+                     [](const auto& a, const auto& b) { return a.destination < b.destination; });
+    for (const io::MigrationRecord& m : migrations) {
         text << m.tournament << ' ' << m.source << ' ' << m.destination << ' ' << m.id << ' '
              << m.arrival_tournament << '\n';
     }
@@ -139,6 +144,44 @@ TEST(IslandRun, SyncModeGivesTheSameRunForTheSameSeed) {
     EXPECT_EQ(digest(first), digest(second));
     EXPECT_NE(digest(first), digest(third));
     EXPECT_FALSE(first.migrations.empty());
+}
+
+// run.demes = 4 on two ranks: demes 0 and 2 here, 1 and 3 there, each of them
+// spending its budget; in sync mode the run is one run, hash for hash.
+TEST(IslandRun, FourDemesOnTwoRanksEachSpendTheirBudget) {
+    ASSERT_EQ(ranks(), 2) << "run as mpirun -np 2";
+    const fs::path folder = shared_folder("four");
+    for (const std::string mode : {"async", "sync"}) {
+        io::Config config = tiny_config(mode);
+        config.run.demes = 4;
+        const io::RunContents first = run_islands(config, folder / (mode + "-first.h5"));
+        const io::RunContents second = run_islands(config, folder / (mode + "-second.h5"));
+        if (rank() != 0) {
+            continue;
+        }
+        ASSERT_EQ(first.stats.size(), 4u) << mode;
+        for (std::size_t d = 0; d < 4; ++d) {
+            EXPECT_EQ(first.stats[d].back().tournament, 60) << mode << " deme " << d;
+            EXPECT_EQ(first.stats[d].back().evaluations, 8 + 2 * 60) << mode << " deme " << d;
+            EXPECT_EQ(first.checkpoints[d], 60) << mode << " deme " << d;
+        }
+        // Around the ring of four: every deme hears from its one source.
+        for (int d = 0; d < 4; ++d) {
+            const int source = (d + 3) % 4;
+            const auto from =
+                std::count_if(first.migrations.begin(), first.migrations.end(),
+                              [&](const io::MigrationRecord& m) { return m.destination == d; });
+            const auto right = std::count_if(first.migrations.begin(), first.migrations.end(),
+                                             [&](const io::MigrationRecord& m) {
+                                                 return m.destination == d && m.source == source;
+                                             });
+            EXPECT_GT(from, 0) << mode << " deme " << d;
+            EXPECT_EQ(from, right) << mode << " deme " << d << " hears only from " << source;
+        }
+        if (mode == "sync") {
+            EXPECT_EQ(digest(first), digest(second));
+        }
+    }
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 add_executable(migration_test
   codec_test.cpp
+  deme_placement_test.cpp
   policy_test.cpp
   topology_test.cpp
 )

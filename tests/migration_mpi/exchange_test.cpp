@@ -7,6 +7,7 @@
 #include "lgp/variation.hpp"
 #include "migration/byte_channel.hpp"
 #include "migration/codec.hpp"
+#include "migration/deme_placement.hpp"
 #include "migration/epoch_exchange.hpp"
 #include "migration/topology.hpp"
 
@@ -134,23 +135,39 @@ TEST(MpiExchange, PolledArrivalsAllComeInWithoutWaiting) {
     MPI_Barrier(MPI_COMM_WORLD);
 }
 
-TEST(EpochExchange, EveryDemeGetsExactlyItsSourcesMessagesEachEpoch) {
-    const RingTopology ring(size());
-    EpochExchange exchange(ring, rank(), migrant_tag + 4);
+// Sends along every route of this rank's demes for 20 epochs and checks what arrives:
+// deme s sends on even epochs only when s is even, to test empty epochs too.
+void exchange_for_20_epochs(const Topology& topology, const DemePlacement& placement, int tag) {
+    EpochExchange exchange(topology, placement, rank(), tag);
+    const std::vector<int> mine = placement.demes_of(rank());
+    const auto sends = [](int source, int epoch) { return epoch % 2 == 0 || source % 2 == 1; };
     for (int epoch = 0; epoch < 20; ++epoch) {
-        // Deme r sends on even epochs only when r is even, to test empty epochs too.
-        std::map<int, std::string> outgoing;
-        if (epoch % 2 == 0 || rank() % 2 == 1) {
-            outgoing[ring.destinations(rank()).at(0)] =
-                encode(migrants_of(rank(), 1 + epoch % 3), rank(), epoch);
+        std::map<Route, std::string> outgoing;
+        for (const int source : mine) {
+            if (sends(source, epoch)) {
+                for (const int destination : topology.destinations(source)) {
+                    outgoing[{source, destination}] =
+                        encode(migrants_of(source, 1 + epoch % 3), source, epoch);
+                }
+            }
         }
-        const std::vector<ReceivedBytes> arrivals = exchange.exchange(outgoing);
-        const int source = ring.sources(rank()).at(0);
-        const bool expected = epoch % 2 == 0 || source % 2 == 1;
-        ASSERT_EQ(arrivals.size(), expected ? 1u : 0u) << "epoch " << epoch;
-        if (expected) {
-            const Message m = decode(arrivals[0].bytes, lgp::ode_layout(), 8);
-            EXPECT_EQ(m.source_deme, source);
+        const std::vector<AddressedBytes> arrivals = exchange.exchange(outgoing);
+        // Expected: every route into this rank's demes whose source sent, ordered by
+        // destination, then source.
+        std::vector<Route> expected;
+        for (const int destination : mine) {
+            for (const int source : topology.sources(destination)) {
+                if (sends(source, epoch)) {
+                    expected.emplace_back(destination, source);
+                }
+            }
+        }
+        ASSERT_EQ(arrivals.size(), expected.size()) << "epoch " << epoch;
+        for (std::size_t k = 0; k < arrivals.size(); ++k) {
+            EXPECT_EQ(arrivals[k].destination, expected[k].first) << "epoch " << epoch;
+            EXPECT_EQ(arrivals[k].source, expected[k].second) << "epoch " << epoch;
+            const Message m = decode(arrivals[k].payload, lgp::ode_layout(), 8);
+            EXPECT_EQ(m.source_deme, arrivals[k].source);
             EXPECT_EQ(m.source_tournament, epoch); // this epoch's, never a neighbour's
             EXPECT_EQ(m.migrants.size(), static_cast<std::size_t>(1 + epoch % 3));
         }
@@ -158,11 +175,29 @@ TEST(EpochExchange, EveryDemeGetsExactlyItsSourcesMessagesEachEpoch) {
     EXPECT_EQ(exchange.epochs(), 20);
 }
 
-TEST(EpochExchange, RefusesADestinationTheTopologyDoesNotHave) {
+TEST(EpochExchange, EveryDemeGetsExactlyItsSourcesMessagesEachEpoch) {
     const RingTopology ring(size());
-    EpochExchange exchange(ring, rank(), migrant_tag + 5);
-    std::map<int, std::string> outgoing{{rank(), "to myself"}};
-    EXPECT_THROW(exchange.exchange(outgoing), std::invalid_argument);
+    exchange_for_20_epochs(ring, DemePlacement(size(), size()), migrant_tag + 4);
+}
+
+// Four demes on two ranks: 0 and 2 here, 1 and 3 there. The ring's routes all cross
+// ranks; the full graph's 0 → 2 and 1 → 3 stay on one rank and never touch MPI.
+TEST(EpochExchange, SeveralDemesPerRankEachGetTheirOwnMessagesInOrder) {
+    const DemePlacement four(4, size());
+    exchange_for_20_epochs(RingTopology(4), four, migrant_tag + 6);
+    exchange_for_20_epochs(FullyConnectedTopology(4), four, migrant_tag + 7);
+}
+
+TEST(EpochExchange, RefusesARouteTheTopologyDoesNotHave) {
+    const RingTopology ring(size());
+    const DemePlacement placement(size(), size());
+    EpochExchange exchange(ring, placement, rank(), migrant_tag + 5);
+    std::map<Route, std::string> to_myself{{{rank(), rank()}, "to myself"}};
+    EXPECT_THROW(exchange.exchange(to_myself), std::invalid_argument);
+    // Nor from a deme of another rank.
+    const int other = (rank() + 1) % size();
+    std::map<Route, std::string> not_mine{{{other, ring.destinations(other).at(0)}, "x"}};
+    EXPECT_THROW(exchange.exchange(not_mine), std::invalid_argument);
 }
 
 } // namespace
