@@ -101,4 +101,19 @@ struct EvolutionConfig {
     double real_mutation_sigma = 0.1; // evolution.real_mutation_sigma: σ, share of a range
 };
 
+// A generation's tournaments of 4: ⌈(P − E)/2⌉, two children each (§3.2.4).
+inline std::int64_t tournaments_per_generation(const EvolutionConfig& config) {
+    const std::int64_t places = config.population_size - config.elitism;
+    return (places + 1) / 2;
+}
+
+// A deme's budget in tournaments: run.tournaments (steady state, §3.1.4), or
+// run.generations generations (generational).
+inline std::int64_t budget_tournaments(const EvolutionConfig& config) {
+    if (config.replacement == ReplacementScheme::steady_state) {
+        return config.tournaments;
+    }
+    return config.generations * tournaments_per_generation(config);
+}
+
 } // namespace strider::deme

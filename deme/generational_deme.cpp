@@ -48,8 +48,7 @@ GenerationalDeme::GenerationalDeme(const EvolutionConfig& config, const lgp::Reg
 }
 
 std::int64_t GenerationalDeme::tournaments_per_generation() const {
-    const std::int64_t places = config().population_size - config().elitism;
-    return (places + 1) / 2;
+    return deme::tournaments_per_generation(config());
 }
 
 GenerationOutcome GenerationalDeme::generation() {

@@ -55,9 +55,7 @@ public:
         return {end_step() || new_champion};
     }
     bool budget_spent() const override { return counters().generations >= config().generations; }
-    std::int64_t budget_tournaments() const override {
-        return config().generations * tournaments_per_generation();
-    }
+    std::int64_t budget_tournaments() const override { return deme::budget_tournaments(config()); }
 };
 
 } // namespace strider::deme

@@ -51,7 +51,7 @@ public:
         return {end_step() || new_champion};
     }
     bool budget_spent() const override { return counters().tournaments >= config().tournaments; }
-    std::int64_t budget_tournaments() const override { return config().tournaments; }
+    std::int64_t budget_tournaments() const override { return deme::budget_tournaments(config()); }
 };
 
 } // namespace strider::deme

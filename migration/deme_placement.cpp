@@ -9,11 +9,12 @@
 
 namespace strider::migration {
 
-DemePlacement::DemePlacement(int demes, int ranks) : demes_(demes), ranks_(ranks) {
-    if (ranks < 1 || demes < ranks) {
-        throw std::invalid_argument("cannot deal " + std::to_string(demes) + " demes to " +
-                                    std::to_string(ranks) +
-                                    " ranks: every rank needs a deme (run.demes ≥ ranks ≥ 1)");
+DemePlacement::DemePlacement(int demes, int ranks, int first_rank)
+    : demes_(demes), ranks_(ranks), first_(first_rank) {
+    if (first_rank < 0 || first_rank >= ranks || demes < ranks - first_rank) {
+        throw std::invalid_argument("cannot deal " + std::to_string(demes) + " demes to ranks " +
+                                    std::to_string(first_rank) + " … " + std::to_string(ranks - 1) +
+                                    ": every one of them needs a deme");
     }
 }
 
@@ -22,7 +23,7 @@ int DemePlacement::owner(int deme) const {
         throw std::out_of_range("deme " + std::to_string(deme) + " is not one of demes 0 … " +
                                 std::to_string(demes_ - 1));
     }
-    return deme % ranks_;
+    return first_ + deme % deme_ranks();
 }
 
 std::vector<int> DemePlacement::demes_of(int rank) const {
@@ -31,7 +32,7 @@ std::vector<int> DemePlacement::demes_of(int rank) const {
                                 std::to_string(ranks_ - 1));
     }
     std::vector<int> held;
-    for (int d = rank; d < demes_; d += ranks_) {
+    for (int d = rank - first_; rank >= first_ && d < demes_; d += deme_ranks()) {
         held.push_back(d);
     }
     return held;

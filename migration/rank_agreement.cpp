@@ -16,10 +16,10 @@ int first_failed_rank(bool failed) {
     return first < world_size() ? first : -1;
 }
 
-bool any_rank(bool wanted) {
+bool any_rank(bool wanted, MPI_Comm ranks) {
     const int mine = wanted ? 1 : 0;
     int any = 0;
-    check_mpi(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+    check_mpi(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, ranks), "MPI_Allreduce");
     return any != 0;
 }
 

@@ -2,7 +2,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Decisions every rank takes together: each is one MPI_Allreduce, collective over
-// MPI_COMM_WORLD, so every rank must call it at the same point.
+// MPI_COMM_WORLD (or the communicator given), so every rank of it must call it at the
+// same point.
+
+#include <mpi.h>
 
 namespace strider::migration {
 
@@ -10,7 +13,7 @@ namespace strider::migration {
 // leave together when one of them cannot go on.
 int first_failed_rank(bool failed);
 
-// Whether `wanted` is true on any rank.
-bool any_rank(bool wanted);
+// Whether `wanted` is true on any rank of `ranks`.
+bool any_rank(bool wanted, MPI_Comm ranks = MPI_COMM_WORLD);
 
 } // namespace strider::migration

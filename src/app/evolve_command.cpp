@@ -144,9 +144,18 @@ int demes_to_resume(const fs::path& out, int asked) {
 }
 
 // Every rank: the run's D (run.demes resolved: the run file's on --resume, else the
-// config's, else one deme per rank), which must leave every rank a deme.
+// config's, else one deme per rank that holds demes), which must leave each of those
+// ranks a deme.
 void resolve_demes(io::Config& config, const EvolveOptions& opt, const fs::path& out, int rank,
                    int ranks) {
+    const int first = island::first_deme_rank(config);
+    on_every_rank(rank, [&] {
+        if (first >= ranks) {
+            throw UsageError("run.collector_rank = \"dedicated\" needs at least 2 ranks (rank 0 "
+                             "keeps the run file, the others evolve the demes): launch with "
+                             "mpirun -np N, N ≥ 2, or leave it \"shared\"");
+        }
+    });
     int demes = config.run.demes;
     on_every_rank(rank, [&] {
         if (rank == 0 && opt.resume) {
@@ -156,16 +165,18 @@ void resolve_demes(io::Config& config, const EvolveOptions& opt, const fs::path&
     if (MPI_Bcast(&demes, 1, MPI_INT, 0, MPI_COMM_WORLD) != MPI_SUCCESS) {
         throw std::runtime_error("MPI_Bcast of the run's number of demes failed");
     }
-    config.run.demes = demes == 0 ? ranks : demes;
+    config.run.demes = demes == 0 ? ranks - first : demes;
     on_every_rank(rank, [&] {
-        if (config.run.demes < ranks) {
+        if (config.run.demes < ranks - first) {
+            const int most = config.run.demes + first;
             const std::string d = std::to_string(config.run.demes);
             throw UsageError(
                 (opt.resume ? "cannot resume " + out.string() + ": it is a run of "
                             : "run.demes = ") +
                 d + (opt.resume ? " demes" : "") + ", launched now as " + std::to_string(ranks) +
-                " ranks: every rank needs a deme; launch at most " + d +
-                (config.run.demes == 1 ? " rank" : " ranks") + " (mpirun -np " + d + ")");
+                " ranks" + (first > 0 ? " with a dedicated collector" : "") +
+                ": every rank needs a deme; launch at most " + std::to_string(most) +
+                (most == 1 ? " rank" : " ranks") + " (mpirun -np " + std::to_string(most) + ")");
         }
     });
 }

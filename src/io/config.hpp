@@ -38,6 +38,12 @@ constexpr std::string_view run_mode_name(RunMode mode) {
     return mode == RunMode::evodyn ? "evodyn" : "ode";
 }
 
+// Whether rank 0 holds demes besides the run file (run.collector_rank).
+enum class CollectorRank {
+    shared,    // rank 0 evolves demes and keeps the run file
+    dedicated, // rank 0 keeps the run file only; the demes go to ranks 1 … N−1
+};
+
 // How a run is driven: its seed, output and the rhythm of records and checkpoints.
 struct RunConfig {
     std::uint64_t seed = 1;            // run.seed: deme k draws from Rng(seed, k)
@@ -46,6 +52,7 @@ struct RunConfig {
     std::int64_t stats_interval = 100; // run.stats_interval: S, tournaments between stats rows
     std::int64_t checkpoint_interval = 1000; // run.checkpoint_interval: C, tournaments
     int demes = 0; // run.demes: D, the run's demes, dealt to the ranks (0: one per rank)
+    CollectorRank collector_rank = CollectorRank::shared; // run.collector_rank
 };
 
 // How demes exchange migrants (migration.mode).

@@ -468,6 +468,12 @@ std::vector<ConfigKey> make_keys() {
         "D, the run's demes, dealt to the ranks (deme d on rank d mod R; 0: one per rank); "
         "the same D makes the same run on any number of ranks up to D",
         [](auto& c) -> auto& { return c.run.demes; }));
+    keys.push_back(choice<CollectorRank>(
+        "run.collector_rank",
+        {{"shared", CollectorRank::shared}, {"dedicated", CollectorRank::dedicated}},
+        "\"shared\": rank 0 evolves demes and keeps the run file; \"dedicated\": rank 0 only "
+        "keeps the run file, the demes go to ranks 1 … N−1 (for many demes; needs 2 ranks)",
+        [](auto& c) -> auto& { return c.run.collector_rank; }));
     keys.push_back(integer(
         "run.tournaments", 1, 1000000000,
         "selection steps (tournaments) per deme of a steady-state run (§4.1: 25,000)",

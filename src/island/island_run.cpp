@@ -62,9 +62,9 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
 
 namespace {
 
-// D: the config's, or one deme per rank when it names none.
+// D: the config's, or one deme per rank that holds demes when it names none.
 int demes_of(const io::Config& config, int ranks) {
-    return config.run.demes == 0 ? ranks : config.run.demes;
+    return config.run.demes == 0 ? ranks - first_deme_rank(config) : config.run.demes;
 }
 
 io::Config with_demes(io::Config config, int ranks) {
@@ -74,9 +74,13 @@ io::Config with_demes(io::Config config, int ranks) {
 
 } // namespace
 
+int first_deme_rank(const io::Config& config) {
+    return config.run.collector_rank == io::CollectorRank::dedicated ? 1 : 0;
+}
+
 IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks)
     : config_(with_demes(config, ranks)), out_(std::move(out)), rank_(rank), ranks_(ranks),
-      placement_(config_.run.demes, ranks),
+      placement_(config_.run.demes, ranks, first_deme_rank(config_)),
       sync_epochs_(config_.migration.mode == io::MigrationMode::sync && config_.run.demes > 1),
       config_text_(io::format_config(config_)), layout_(io::mode_layout(config_)),
       topology_(migration::make_topology(config_.migration.topology, config_.run.demes)),
@@ -255,7 +259,9 @@ void IslandRun::arrive(const migration::ReceivedBytes& message) {
                                         ", not a route into rank " + std::to_string(rank_));
         }
     } catch (const migration::CodecError& e) {
-        ++demes_.front().rejected;
+        if (!demes_.empty()) { // counted on this rank's first deme
+            ++demes_.front().rejected;
+        }
         std::fprintf(stderr, "strider: rank %d: refused a message: %s\n", rank_, e.what());
         return;
     }
@@ -377,7 +383,7 @@ void IslandRun::show_progress() {
 }
 
 std::int64_t IslandRun::budget_tournaments() const {
-    return demes_.front().core->budget_tournaments();
+    return deme::budget_tournaments(config_.evolution);
 }
 
 std::int64_t IslandRun::advance(Local& d) {
@@ -481,13 +487,23 @@ void IslandRun::run_sync() {
             serve();
             show_progress();
         }
-        stopping = migration::any_rank(stop_requested());
+        // A stop asked here, or ordered by a dedicated rank 0, agreed by the deme ranks.
+        while (control_.poll()) {
+            stop_ordered_ = true;
+        }
+        stopping = migration::any_rank(stop_requested() || stop_ordered_, deme_ranks_);
     }
 }
 
 bool IslandRun::run() {
     if (sync_epochs_) {
-        run_sync();
+        // The stop agreement at epoch boundaries is among the ranks with demes: a
+        // dedicated rank 0 has no boundaries to meet them at.
+        MPI_Comm_split(MPI_COMM_WORLD, demes_.empty() ? MPI_UNDEFINED : 0, rank_, &deme_ranks_);
+        if (!demes_.empty()) {
+            run_sync();
+            MPI_Comm_free(&deme_ranks_);
+        }
     } else {
         run_async();
     }
@@ -504,7 +520,10 @@ void IslandRun::finish() {
         // meanwhile (here or by another deme) still reaches the demes at work.
         serve();
         while (!collector_->all_finished()) {
-            if (!sync_epochs_ && (stop_requested() || collector_->stop_requested())) {
+            // In sync mode a rank 0 with demes took its own signal to the boundary
+            // agreement; a dedicated one orders the stop, which the demes agree on there.
+            if ((!sync_epochs_ || demes_.empty()) &&
+                (stop_requested() || collector_->stop_requested())) {
                 order_stop();
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -566,6 +585,10 @@ void IslandRun::print_summary(const std::string& resume_command) const {
     const int signal = stop_signal() != 0 ? stop_signal() : collector_->stop_signal();
     const io::RunContents& run = collector_->file().contents();
     const auto& views = collector_->demes();
+    double seconds = 0.0; // the run's wall time: its slowest deme's, at its last row
+    for (const DemeView& d : views) {
+        seconds = std::max(seconds, d.latest.wall_seconds);
+    }
     if (!complete_) {
         std::int64_t done = 0;
         for (const DemeView& d : views) {
@@ -599,12 +622,11 @@ void IslandRun::print_summary(const std::string& resume_command) const {
              : std::string());
     if (demes() == 1) {
         std::printf("strider: run complete: %s, %lld evaluations (%s), %.1f s\n", budget.c_str(),
-                    static_cast<long long>(evaluations), unsimulated.c_str(),
-                    wall_seconds(demes_.front()));
+                    static_cast<long long>(evaluations), unsimulated.c_str(), seconds);
     } else {
         std::printf("strider: run complete: %d demes × %s, %lld evaluations (%s), %.1f s\n",
                     demes(), budget.c_str(), static_cast<long long>(evaluations),
-                    unsimulated.c_str(), wall_seconds(demes_.front()));
+                    unsimulated.c_str(), seconds);
         for (int k = 0; k < demes(); ++k) {
             const deme::StatsRecord& s = views[static_cast<std::size_t>(k)].latest;
             const DemeTotals& n = totals_[static_cast<std::size_t>(k)];

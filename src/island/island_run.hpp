@@ -41,6 +41,8 @@
 #include "migration/selection_policy.hpp"
 #include "migration/topology.hpp"
 
+#include <mpi.h>
+
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -65,10 +67,15 @@ struct DemeTotals {
     std::int64_t rejected_messages = 0; // malformed migrant messages refused
 };
 
+// The first rank that holds demes: 1 with a dedicated collector
+// (run.collector_rank = "dedicated": rank 0 only keeps the run file), else 0.
+int first_deme_rank(const io::Config& config);
+
 class IslandRun {
 public:
-    // `config.run.demes` is D (0: one deme per rank). Throws std::invalid_argument for
-    // settings the demes or the policies refuse, and for fewer demes than ranks.
+    // `config.run.demes` is D (0: one deme per rank that holds demes). Throws
+    // std::invalid_argument for settings the demes or the policies refuse, and for
+    // fewer demes than ranks to hold them.
     IslandRun(const io::Config& config, std::filesystem::path out, int rank, int ranks);
 
     // Rank 0 only: keeps the run file (new, or resumed) and feeds it every report.
@@ -171,6 +178,7 @@ private:
     std::optional<migration::EpochExchange> exchange_;
     std::optional<RunCollector> collector_;
     std::optional<Progress> progress_;
+    MPI_Comm deme_ranks_ = MPI_COMM_NULL; // sync: the ranks that hold demes, during run()
 
     std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
     bool stop_asked_ = false;   // this rank asked rank 0 for a stop

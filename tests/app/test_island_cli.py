@@ -217,19 +217,8 @@ class IslandTest(unittest.TestCase):
 
     def test_a_signal_to_one_rank_alone_stops_every_deme(self):
         out = self.path("one-signal.h5")
-        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
-                              "--out", out, *SMALL, *BUSY, "--set", "run.tournaments=100000"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-        self.addCleanup(lambda: p.poll() is None and p.kill())
-        rank_1 = None
-        deadline = time.monotonic() + 60
-        while rank_1 is None or not self.checkpointed(out, deme=1, tournament=20):
-            self.assertLess(time.monotonic(), deadline)
-            self.assertIsNone(p.poll())
-            rank_1 = rank_1 or self.pid_of_rank(1, out)
-            time.sleep(0.05)
-        os.kill(rank_1, signal.SIGUSR1)  # not through mpirun: rank 1 alone hears it
-        stdout, stderr = p.communicate(timeout=120)
+        # Not through mpirun: rank 1 alone hears it.
+        p, stdout, stderr = self.signal_one_rank(2, 1, out, [*BUSY])
         self.assertEqual(p.returncode, 0, stderr)
         self.assertIn(f"stopped by signal {int(signal.SIGUSR1)}", stdout)
         with h5py.File(out, "r") as f:
@@ -240,6 +229,24 @@ class IslandTest(unittest.TestCase):
                 stopped = int(f[f"demes/{k}/stats"]["tournament"][-1])
                 self.assertLess(stopped, 100000)
                 self.assertEqual(int(f[f"demes/{k}"].attrs["checkpoint_tournament"]), stopped)
+
+    def signal_one_rank(self, ranks, rank, out, extra):
+        """Starts a long run on `ranks` ranks, and once deme 1 has checkpointed at 20
+        sends SIGUSR1 to rank `rank` alone; returns the process and its output."""
+        p = subprocess.Popen(["mpirun", "-np", str(ranks), "--oversubscribe", STRIDER, "evolve",
+                              "--out", out, *SMALL, *extra, "--set", "run.tournaments=100000"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+        self.addCleanup(lambda: p.poll() is None and p.kill())
+        pid = None
+        deadline = time.monotonic() + 60
+        while pid is None or not self.checkpointed(out, deme=1, tournament=20):
+            self.assertLess(time.monotonic(), deadline)
+            self.assertIsNone(p.poll())
+            pid = pid or self.pid_of_rank(rank, out)
+            time.sleep(0.05)
+        os.kill(pid, signal.SIGUSR1)
+        stdout, stderr = p.communicate(timeout=120)
+        return p, stdout, stderr
 
     @staticmethod
     def checkpointed(out, deme, tournament):
@@ -311,9 +318,11 @@ class IslandTest(unittest.TestCase):
 
     def test_four_demes_give_one_run_on_one_two_and_four_ranks(self):
         four = [*BUSY, *SYNC, "--set", "run.demes=4"]
-        runs = {n: self.path(f"np{n}.h5") for n in (1, 2, 4)}
+        dedicated = ["--set", "run.collector_rank=dedicated"]
+        runs = {n: self.path(f"np{n}.h5") for n in (1, 2, 4, 3)}
         for n, out in runs.items():
-            r = self.evolve(out, *four, ranks=n)
+            # Three ranks: rank 0 keeps the run file, ranks 1 and 2 two demes each.
+            r = self.evolve(out, *four, *(dedicated if n == 3 else []), ranks=n)
             self.assertIn("run complete: 4 demes", r.stdout)
             with h5py.File(out, "r") as f:
                 self.assertEqual(int(f.attrs["ranks"]), n)
@@ -324,6 +333,7 @@ class IslandTest(unittest.TestCase):
                     self.assertGreater(int(stats["migrants_in"][-1]), 0, f"deme {k}")
         self.assert_same_run(runs[1], runs[2], demes=4)
         self.assert_same_run(runs[1], runs[4], demes=4)
+        self.assert_same_run(runs[1], runs[3], demes=4)
         # Two ranks of two demes each are not four ranks of one: another D, another run.
         self.evolve(self.path("d2.h5"), *BUSY, *SYNC)
         with h5py.File(runs[2], "r") as f4, h5py.File(self.path("d2.h5"), "r") as f2:
@@ -375,6 +385,20 @@ class IslandTest(unittest.TestCase):
                     self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * 200)
             self.assert_same_run(whole, copy, demes=4)
 
+    def test_a_dedicated_rank_0_alone_signalled_stops_a_sync_run(self):
+        out = self.path("dedicated.h5")
+        # The collector alone hears it.
+        p, stdout, stderr = self.signal_one_rank(
+            3, 0, out, [*BUSY, *SYNC, "--set", "run.collector_rank=dedicated"])
+        self.assertEqual(p.returncode, 0, stderr)
+        self.assertIn(f"stopped by signal {int(signal.SIGUSR1)}", stdout)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f.attrs["status"], "interrupted")
+            self.assertEqual(len(f["demes"]), 2, "D = ranks − 1 by default")
+            stops = {int(f[f"demes/{k}"].attrs["checkpoint_tournament"]) for k in (0, 1)}
+            self.assertEqual(len(stops), 1, "one global checkpoint")
+            self.assertEqual(stops.pop() % 10, 0, "at an epoch boundary")
+
     def test_resume_on_more_ranks_than_demes_is_refused_in_one_line(self):
         out = self.path("two.h5")
         self.evolve(out)
@@ -402,6 +426,14 @@ class IslandTest(unittest.TestCase):
                 self.assertEqual(len(lines), 1, r.stderr)
                 self.assertIn(says, lines[0])
                 self.assertFalse(os.path.exists(out))
+        # A dedicated collector on one rank would leave no rank for the demes.
+        r = subprocess.run([STRIDER, "evolve", "--out", out, *SMALL,
+                            "--set", "run.collector_rank=dedicated"],
+                           capture_output=True, text=True, timeout=120, env=ENV)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertEqual(len(strider_lines(r.stderr)), 1, r.stderr)
+        self.assertIn("needs at least 2 ranks", r.stderr)
+        self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":

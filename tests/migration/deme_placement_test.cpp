@@ -38,6 +38,18 @@ TEST(DemePlacement, OneRankHoldsEveryDemeAndOneDemeARankIsTheClassicLayout) {
     }
 }
 
+TEST(DemePlacement, ADedicatedCollectorHoldsNoDemeAndTheOthersShareThem) {
+    const DemePlacement placement(5, 3, 1);
+    EXPECT_EQ(placement.deme_ranks(), 2);
+    EXPECT_EQ(placement.demes_of(0), Demes{});
+    EXPECT_EQ(placement.demes_of(1), (Demes{0, 2, 4}));
+    EXPECT_EQ(placement.demes_of(2), (Demes{1, 3}));
+    EXPECT_EQ(placement.owner(4), 1);
+    EXPECT_EQ(placement.owner(3), 2);
+    EXPECT_THROW(DemePlacement(1, 1, 1), std::invalid_argument); // no rank left for demes
+    EXPECT_THROW(DemePlacement(1, 3, 1), std::invalid_argument); // rank 2 would have none
+}
+
 TEST(DemePlacement, RefusesARankWithoutADemeAndNamesOutOfRange) {
     EXPECT_THROW(DemePlacement(2, 3), std::invalid_argument);
     EXPECT_THROW(DemePlacement(2, 0), std::invalid_argument);
