@@ -53,6 +53,7 @@ struct RunConfig {
     std::int64_t checkpoint_interval = 1000; // run.checkpoint_interval: C, tournaments
     int demes = 0; // run.demes: D, the run's demes, dealt to the ranks (0: one per rank)
     CollectorRank collector_rank = CollectorRank::shared; // run.collector_rank
+    double flush_interval_s = 0.0; // run.flush_interval_s: least s between commit writes
 };
 
 // How demes exchange migrants (migration.mode).

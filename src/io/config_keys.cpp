@@ -474,6 +474,11 @@ std::vector<ConfigKey> make_keys() {
         "\"shared\": rank 0 evolves demes and keeps the run file; \"dedicated\": rank 0 only "
         "keeps the run file, the demes go to ranks 1 … N−1 (for many demes; needs 2 ranks)",
         [](auto& c) -> auto& { return c.run.collector_rank; }));
+    keys.push_back(number(
+        "run.flush_interval_s", closed(0.0, 86400.0),
+        "least seconds between two writes of the run file for checkpoint commits (0: every "
+        "commit); a kill resumes from the last written commit, redoing at most this much work",
+        [](auto& c) -> auto& { return c.run.flush_interval_s; }));
     keys.push_back(integer(
         "run.tournaments", 1, 1000000000,
         "selection steps (tournaments) per deme of a steady-state run (§4.1: 25,000)",

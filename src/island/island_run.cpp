@@ -101,7 +101,7 @@ IslandRun::IslandRun(const io::Config& config, fs::path out, int rank, int ranks
 }
 
 void IslandRun::keep_run_file(io::RunFile file) {
-    collector_.emplace(std::move(file), demes(), sync_epochs_);
+    collector_.emplace(std::move(file), demes(), sync_epochs_, config_.run.flush_interval_s);
 }
 
 void IslandRun::start() {
@@ -568,8 +568,7 @@ void IslandRun::finish() {
     }
     complete_ = collector_->all_complete();
     file.set_status(complete_ ? io::RunStatus::complete : io::RunStatus::interrupted);
-    file.flush();
-    collector_->flush_commits();
+    collector_->flush_commits(/*force=*/true);
 }
 
 double IslandRun::elapsed_seconds() const {

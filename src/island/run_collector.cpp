@@ -12,8 +12,9 @@
 
 namespace strider::island {
 
-RunCollector::RunCollector(io::RunFile file, int demes, bool sync)
-    : file_(std::move(file)), sync_(sync), demes_(static_cast<std::size_t>(demes)) {}
+RunCollector::RunCollector(io::RunFile file, int demes, bool sync, double flush_interval_s)
+    : file_(std::move(file)), sync_(sync), demes_(static_cast<std::size_t>(demes)),
+      flush_interval_s_(flush_interval_s) {}
 
 void RunCollector::apply(const Report& report) {
     const int deme = report.deme;
@@ -62,11 +63,16 @@ void RunCollector::commit(int deme, std::int64_t tournament) {
     committed_.emplace_back(deme, tournament);
 }
 
-void RunCollector::flush_commits() {
-    if (committed_.empty()) {
+void RunCollector::flush_commits(bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && (committed_.empty() ||
+                   (last_flush_ && std::chrono::duration<double>(now - *last_flush_).count() <
+                                       flush_interval_s_))) {
         return;
     }
     file_.flush();
+    last_flush_ = now;
+    ++flushes_;
     // Only now are the older checkpoints no longer named by the file on disk.
     for (const auto& [deme, tournament] : committed_) {
         io::remove_checkpoints_before(file_.path(), deme, tournament);

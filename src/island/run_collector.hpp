@@ -15,8 +15,10 @@
 #include "io/run_file.hpp"
 #include "island/island_report.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -33,15 +35,22 @@ struct DemeView {
 class RunCollector {
 public:
     // `sync`: commit checkpoints globally (see above); otherwise deme by deme.
-    RunCollector(io::RunFile file, int demes, bool sync);
+    // `flush_interval_s` (run.flush_interval_s): the least time between two writes of
+    // the run file for commits; 0 writes at every commit.
+    RunCollector(io::RunFile file, int demes, bool sync, double flush_interval_s = 0.0);
 
     // Takes one report into the run file (in memory) or the demes' state. Throws
     // io::IoError when the run file refuses a record.
     void apply(const Report& report);
 
-    // Writes the run file when a checkpoint was committed since the last write, then
-    // removes the checkpoint files that the commit replaced.
-    void flush_commits();
+    // Writes the run file when a checkpoint was committed since the last write and
+    // the flush interval has passed since that write (or `force`: at once, even with
+    // nothing committed), then removes the checkpoint files that the commits replaced.
+    // Until then the file on disk names the older checkpoints, which stay: a kill
+    // resumes from them, redoing at most the interval's work.
+    void flush_commits(bool force = false);
+    // The run file's writes so far (creation and resume aside).
+    std::int64_t flushes() const { return flushes_; }
 
     // Some deme asked for a stop, and the number of the first signal that asked.
     bool stop_requested() const { return stop_requested_; }
@@ -65,6 +74,10 @@ private:
     std::vector<std::pair<int, std::int64_t>> committed_; // since the last flush
     bool stop_requested_ = false;
     int stop_signal_ = 0;
+    double flush_interval_s_;
+    std::optional<std::chrono::steady_clock::time_point>
+        last_flush_; // none: the first commit writes at once
+    std::int64_t flushes_ = 0;
 };
 
 } // namespace strider::island

@@ -321,8 +321,10 @@ class IslandTest(unittest.TestCase):
         dedicated = ["--set", "run.collector_rank=dedicated"]
         runs = {n: self.path(f"np{n}.h5") for n in (1, 2, 4, 3)}
         for n, out in runs.items():
-            # Three ranks: rank 0 keeps the run file, ranks 1 and 2 two demes each.
-            r = self.evolve(out, *four, *(dedicated if n == 3 else []), ranks=n)
+            # Three ranks: rank 0 keeps the run file, ranks 1 and 2 two demes each. Four:
+            # commits written at most every 2 s, which changes no record.
+            extra = {3: dedicated, 4: ["--set", "run.flush_interval_s=2"]}.get(n, [])
+            r = self.evolve(out, *four, *extra, ranks=n)
             self.assertIn("run complete: 4 demes", r.stdout)
             with h5py.File(out, "r") as f:
                 self.assertEqual(int(f.attrs["ranks"]), n)

@@ -125,5 +125,40 @@ TEST_F(RunCollectorTest, AsyncModeCommitsEachDemesCheckpointByItself) {
     EXPECT_EQ(collector.stop_signal(), 15);
 }
 
+// run.flush_interval_s: the first commit is written at once, later ones wait for the
+// interval (the file on disk keeps naming the older checkpoint), and a forced write
+// (the end of the run) takes them all.
+TEST_F(RunCollectorTest, FlushIntervalHoldsLaterCommitsUntilItHasPassed) {
+    RunCollector collector(new_file(), 2, false, 3600.0);
+    collector.apply({0, StatsReport{stats_at(0, 1.0)}});
+    collector.apply({0, CheckpointReport{0}});
+    collector.flush_commits();
+    EXPECT_EQ(collector.flushes(), 1);
+    EXPECT_EQ(io::read_run_file(path()).checkpoints, (std::vector<std::int64_t>{0, -1}));
+    collector.apply({0, StatsReport{stats_at(100, 2.0)}});
+    collector.apply({0, CheckpointReport{100}});
+    collector.apply({1, StatsReport{stats_at(0, 1.0)}});
+    collector.apply({1, CheckpointReport{0}});
+    collector.flush_commits();
+    EXPECT_EQ(collector.flushes(), 1) << "within the hour: not written";
+    EXPECT_EQ(io::read_run_file(path()).checkpoints, (std::vector<std::int64_t>{0, -1}));
+    collector.flush_commits(/*force=*/true);
+    EXPECT_EQ(collector.flushes(), 2);
+    EXPECT_EQ(io::read_run_file(path()).checkpoints, (std::vector<std::int64_t>{100, 0}));
+}
+
+TEST_F(RunCollectorTest, WithoutAnIntervalEveryCommitIsWritten) {
+    RunCollector collector(new_file(), 2, false);
+    for (std::int64_t t : {0, 100, 200}) {
+        collector.apply({0, StatsReport{stats_at(t, 1.0)}});
+        collector.apply({0, CheckpointReport{t}});
+        collector.flush_commits();
+        EXPECT_EQ(io::read_run_file(path()).checkpoints[0], t);
+    }
+    EXPECT_EQ(collector.flushes(), 3);
+    collector.flush_commits();
+    EXPECT_EQ(collector.flushes(), 3) << "nothing new committed";
+}
+
 } // namespace
 } // namespace strider::island
