@@ -7,6 +7,9 @@ add_executable(migration_bench migration_bench.cpp)
 target_link_libraries(migration_bench PRIVATE strider_migration)
 add_executable(run_file_bench run_file_bench.cpp)
 target_link_libraries(run_file_bench PRIVATE strider_io)
+# Rank 0 under a modelled load of many demes: the real collector, fed their reports.
+add_executable(collector_bench collector_bench.cpp)
+target_link_libraries(collector_bench PRIVATE strider_island)
 
 # pagmo2 as a peer (Debian's libpagmo-dev): only the benchmark links it, never the core.
 find_package(Pagmo QUIET)

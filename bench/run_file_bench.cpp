@@ -5,7 +5,7 @@
 // checkpoint commit does) as a function of how many records the file holds.
 // Prints one JSON line. Usage: run_file_bench [--dir DIR] [--demes D] [--max-records N]
 
-#include "deme/statistics.hpp"
+#include "bench/stats_row.hpp"
 #include "io/run_file.hpp"
 
 #include <algorithm>
@@ -21,28 +21,8 @@
 namespace {
 
 using namespace strider;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-deme::StatsRecord row(std::int64_t tournament) {
-    deme::StatsRecord r;
-    r.tournament = tournament;
-    r.evaluations = 2 * tournament + 64;
-    r.simulated = r.evaluations;
-    r.simulated_steps = 4000 * r.evaluations;
-    r.wall_seconds = 0.01 * static_cast<double>(tournament);
-    r.best = 126.0;
-    r.mean = 50.0;
-    r.median = 48.0;
-    r.std = 10.0;
-    r.worst = -3.0;
-    r.mean_length = 128.0;
-    r.mean_effective_length = 60.0;
-    return r;
-}
+using bench::Clock;
+using bench::seconds_since;
 
 } // namespace
 
@@ -76,7 +56,7 @@ int main(int argc, char** argv) {
         const auto start = Clock::now();
         for (; records < target; ++records) {
             const int deme = static_cast<int>(records % demes);
-            file.append_stats(deme, row(100 * (records / demes)));
+            file.append_stats(deme, bench::stats_row(100 * (records / demes)));
         }
         append_seconds += seconds_since(start);
         // The median of three flushes at this size.
