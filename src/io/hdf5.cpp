@@ -422,9 +422,13 @@ Dataset Group::write_table(std::string_view name, const CompoundType& type, cons
     if (!space || !create) {
         fail("write", at, "create table");
     }
-    // An extendible dataset must be chunked; chunks of about chunk_bytes of rows.
-    const hsize_t chunk =
+    // An extendible dataset must be chunked: chunks of about chunk_bytes of rows, or of
+    // the table's rows when they are fewer. A whole chunk is allocated and compressed at
+    // every write, so a short table in a chunk sized for a long one costs as much as
+    // the long one (2.6 ms per deme and flush at 1,024 demes, before this).
+    const hsize_t most =
         std::max<hsize_t>(1, chunk_bytes / std::max<std::size_t>(1, H5Tget_size(type.file())));
+    const hsize_t chunk = std::clamp<hsize_t>(count, 1, most);
     if (H5Pset_chunk(create.get(), 1, &chunk) < 0) {
         fail("write", at, "set chunking");
     }
