@@ -28,6 +28,8 @@ packages=(
   libtomlplusplus-dev # configuration files
   libboost-serialization-dev # checkpoints and migrants
   openmpi-bin       # mpirun
+  slurm-wlm         # tests/cluster: a one-node Slurm cluster the tests start (sbatch, srun)
+  munge             # Slurm's authentication, for that cluster
   libopenmpi-dev    # the island model's MPI transport
   python3           # command-line tests
   python3-h5py      # tests read HDF5 files back as a user's notebook does
