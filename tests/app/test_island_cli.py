@@ -230,6 +230,27 @@ class IslandTest(unittest.TestCase):
                 self.assertLess(stopped, 100000)
                 self.assertEqual(int(f[f"demes/{k}"].attrs["checkpoint_tournament"]), stopped)
 
+    def resume_copies(self, cut, folders, args, budget):
+        """Resumes a copy of the run in `cut` (relative name cut.h5) on 1 and on 4 ranks,
+        each in its folder, and checks that each completes its 4 demes' exact budget."""
+        for n in (1, 4):
+            copy = os.path.join(folders[n], "cut.h5")
+            shutil.copy(cut, copy)
+            shutil.copytree(cut + ".checkpoint", copy + ".checkpoint")
+            r = subprocess.run(["mpirun", "-np", str(n), "--oversubscribe", STRIDER, "evolve",
+                                "--out", "cut.h5", "--resume", *SMALL, *args],
+                               capture_output=True, text=True, timeout=900, env=ENV,
+                               cwd=folders[n])
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with h5py.File(copy, "r") as f:
+                self.assertEqual(f.attrs["status"], "complete")
+                for k in range(4):
+                    stats = f[f"demes/{k}/stats"]
+                    self.assertEqual(list(stats["tournament"]), list(range(0, budget + 1, 10)),
+                                     f"np {n}, deme {k}: no gap, no duplicate")
+                    self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * budget)
+            yield copy
+
     def signal_one_rank(self, ranks, rank, out, extra):
         """Starts a long run on `ranks` ranks, and once deme 1 has checkpointed at 20
         sends SIGUSR1 to rank `rank` alone; returns the process and its output."""
@@ -369,22 +390,7 @@ class IslandTest(unittest.TestCase):
         self.assertEqual(len(stops), 1, "one global checkpoint")
         self.assertLess(stops.pop(), 200)
         # The stopped run, twice: resumed on one rank, and on four.
-        for n in (1, 4):
-            copy = os.path.join(folders[n], "cut.h5")
-            shutil.copy(cut, copy)
-            shutil.copytree(cut + ".checkpoint", copy + ".checkpoint")
-            r = subprocess.run(["mpirun", "-np", str(n), "--oversubscribe", STRIDER, "evolve",
-                                "--out", "cut.h5", "--resume", *SMALL, *longer],
-                               capture_output=True, text=True, timeout=900, env=ENV,
-                               cwd=folders[n])
-            self.assertEqual(r.returncode, 0, r.stderr)
-            with h5py.File(copy, "r") as f:
-                self.assertEqual(f.attrs["status"], "complete")
-                for k in range(4):
-                    stats = f[f"demes/{k}/stats"]
-                    self.assertEqual(list(stats["tournament"]), list(range(0, 201, 10)),
-                                     f"np {n}, deme {k}: no gap, no duplicate")
-                    self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * 200)
+        for copy in self.resume_copies(cut, folders, longer, budget=200):
             self.assert_same_run(whole, copy, demes=4)
 
     def test_a_dedicated_rank_0_alone_signalled_stops_a_sync_run(self):
@@ -400,6 +406,27 @@ class IslandTest(unittest.TestCase):
             stops = {int(f[f"demes/{k}"].attrs["checkpoint_tournament"]) for k in (0, 1)}
             self.assertEqual(len(stops), 1, "one global checkpoint")
             self.assertEqual(stops.pop() % 10, 0, "at an epoch boundary")
+
+    def test_four_demes_killed_on_two_ranks_resume_on_one_and_on_four(self):
+        longer = [*BUSY, "--set", "run.demes=4", "--set", "run.tournaments=200"]
+        folders = {n: self.path(f"kill-np{n}") for n in (2, 1, 4)}
+        for folder in folders.values():
+            os.mkdir(folder)
+        cut = os.path.join(folders[2], "cut.h5")
+        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
+                              "--out", "cut.h5", *SMALL, *longer], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=ENV, cwd=folders[2],
+                             start_new_session=True)
+        deadline = time.monotonic() + 120
+        while not self.checkpointed(cut, deme=3, tournament=40):
+            self.assertLess(time.monotonic(), deadline)
+            self.assertIsNone(p.poll())
+            time.sleep(0.05)
+        kill_session(p.pid)  # mpirun and both ranks, kill -9
+        p.wait(timeout=60)
+        with h5py.File(cut, "r") as f:
+            self.assertEqual(f.attrs["status"], "running")
+        self.assertEqual(len(list(self.resume_copies(cut, folders, longer, budget=200))), 2)
 
     def test_resume_on_more_ranks_than_demes_is_refused_in_one_line(self):
         out = self.path("two.h5")
