@@ -232,6 +232,11 @@ fs::path checkpoint_path(const fs::path& run_file, int deme, std::int64_t tourna
 }
 
 void remove_checkpoints_before(const fs::path& run_file, int deme, std::int64_t tournament) {
+    remove_checkpoints_before(run_file, std::map<int, std::int64_t>{{deme, tournament}});
+}
+
+void remove_checkpoints_before(const fs::path& run_file,
+                               const std::map<int, std::int64_t>& newest) {
     const fs::path folder = checkpoint_folder(run_file);
     // The names first, then the removals: the listing is not disturbed by them.
     std::vector<fs::path> old;
@@ -239,7 +244,11 @@ void remove_checkpoints_before(const fs::path& run_file, int deme, std::int64_t 
     fs::directory_iterator it(folder, ec);
     for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
         const std::optional<CheckpointName> name = parse_checkpoint_name(it->path().filename());
-        if (name && name->deme == deme && name->tournament < tournament) {
+        if (!name) {
+            continue;
+        }
+        const auto kept = newest.find(name->deme);
+        if (kept != newest.end() && name->tournament < kept->second) {
             old.push_back(it->path());
         }
     }

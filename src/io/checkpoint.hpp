@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -59,6 +60,11 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& run_file, int
 // harm). Throws IoError only when the folder cannot be listed.
 void remove_checkpoints_before(const std::filesystem::path& run_file, int deme,
                                std::int64_t tournament);
+// The same for many demes in one listing of the folder: each deme d of `newest` loses
+// its checkpoints of tournaments below newest[d] (one scan per commit write, not one
+// per deme: the folder holds two files per deme).
+void remove_checkpoints_before(const std::filesystem::path& run_file,
+                               const std::map<int, std::int64_t>& newest);
 
 // Writes atomically: a temporary file beside it, fsync, rename, fsync of the folder
 // (made when missing: RUN.checkpoint/; its parent must exist). The payload is framed

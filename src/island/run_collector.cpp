@@ -7,6 +7,7 @@
 #include "io/checkpoint.hpp"
 
 #include <algorithm>
+#include <map>
 #include <type_traits>
 #include <variant>
 
@@ -74,9 +75,11 @@ void RunCollector::flush_commits(bool force) {
     last_flush_ = now;
     ++flushes_;
     // Only now are the older checkpoints no longer named by the file on disk.
+    std::map<int, std::int64_t> newest;
     for (const auto& [deme, tournament] : committed_) {
-        io::remove_checkpoints_before(file_.path(), deme, tournament);
+        newest[deme] = std::max(newest[deme], tournament);
     }
+    io::remove_checkpoints_before(file_.path(), newest);
     committed_.clear();
 }
 

@@ -25,6 +25,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -347,6 +348,21 @@ TEST_F(CheckpointTest, RemovingOlderCheckpointsKeepsNewerOnesOtherDemesAndOtherF
     // Nothing older is left: a second call removes nothing and does not fail.
     remove_checkpoints_before(run_, 1, 2000);
     EXPECT_EQ(names_in(folder), expected);
+}
+
+TEST_F(CheckpointTest, OneListingRemovesTheOlderCheckpointsOfManyDemes) {
+    const fs::path folder = checkpoint_folder(run_);
+    fs::create_directories(folder);
+    for (int deme = 0; deme < 3; ++deme) {
+        for (const std::int64_t t : {0, 100, 200}) {
+            std::ofstream(checkpoint_path(run_, deme, t)) << t;
+        }
+    }
+    // Deme 0 keeps 200, deme 1 keeps 100 and 200, deme 2 (not named) keeps all.
+    remove_checkpoints_before(run_, std::map<int, std::int64_t>{{0, 200}, {1, 100}});
+    EXPECT_EQ(names_in(folder),
+              (std::vector<std::string>{"deme-0.t200.bin", "deme-1.t100.bin", "deme-1.t200.bin",
+                                        "deme-2.t0.bin", "deme-2.t100.bin", "deme-2.t200.bin"}));
 }
 
 TEST_F(CheckpointTest, RemovingCheckpointsThatVanishMeanwhileIsNoError) {
