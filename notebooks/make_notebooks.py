@@ -145,7 +145,7 @@ arrival, and how many of them are ancestors of the destination's present best
     ("code", '''\
 mig = sr.migrations(STRIDER_RUN)
 if mig.empty:
-    display(Markdown(f"**No migrations** in this run ({md['ranks']} rank(s)): nothing moved "
+    display(Markdown(f"**No migrations** in this run ({md['demes']} deme(s)): nothing moved "
                      "between demes."))
     fig, ax = plt.subplots(figsize=(6, 2))
     ax.axis("off")
