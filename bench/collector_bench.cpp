@@ -7,8 +7,9 @@
 // file's writes, the removal of replaced checkpoint files) is divided by the modelled
 // time. Each deme does r tournaments/s, reports a stats row every S tournaments and
 // commits a checkpoint every C (the deme's checkpoint file is made first, as a deme
-// rank would, untimed); the demes' phases are staggered. Commits are written every F
-// modelled seconds (run.flush_interval_s), or at each one when F = 0.
+// rank would, untimed), and a new champion (a random program of ⟨L_i⟩ = 128) with each
+// commit; the demes' phases are staggered. Commits are written every F modelled
+// seconds (run.flush_interval_s), or at each one when F = 0.
 // Prints one JSON line. Usage: collector_bench [--dir DIR] [--demes D] [--seconds T]
 //   [--rate r] [--stats-interval S] [--checkpoint-interval C] [--flush-interval F]
 
@@ -17,6 +18,9 @@
 #include "io/run_file.hpp"
 #include "island/island_report.hpp"
 #include "island/run_collector.hpp"
+#include "lgp/random.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/variation.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
     // that its reports and commits are spread over the interval.
     const auto ticks = static_cast<std::int64_t>(s.seconds * s.rate);
     const auto flush_ticks = static_cast<std::int64_t>(s.flush_interval_s * s.rate);
+    lgp::Rng rng(17, 0);
     double busy = 0.0;
     double flush_seconds = 0.0;
     double last_flush = 0.0;
@@ -112,6 +117,19 @@ int main(int argc, char** argv) {
                 ++rows;
             }
             if (t % s.checkpoint_every == 0) {
+                io::ChampionRecord champion;
+                champion.deme = d;
+                champion.tournament = t;
+                champion.individual.id = static_cast<std::uint64_t>(k * s.demes + d + 1);
+                champion.individual.origin_deme = d;
+                champion.individual.program = lgp::random_program(lgp::ode_layout(), 128, rng);
+                champion.individual.result.fitness = static_cast<double>(t);
+                const std::string best =
+                    island::encode_report({d, island::ChampionReport{champion}});
+                const auto champion_start = Clock::now();
+                collector.apply(island::decode_report(best));
+                busy += seconds_since(champion_start);
+                ++reports;
                 std::ofstream(io::checkpoint_path(path, d, t)).put('c'); // the deme's, untimed
                 const std::string bytes = island::encode_report({d, island::CheckpointReport{t}});
                 const auto start = Clock::now();
