@@ -58,10 +58,6 @@ void check_compatible(const io::CheckpointHeader& header, std::uint64_t config_h
     }
 }
 
-} // namespace
-
-namespace {
-
 // D: the config's, or one deme per rank that holds demes when it names none.
 int demes_of(const io::Config& config, int ranks) {
     return config.run.demes == 0 ? ranks - first_deme_rank(config) : config.run.demes;
