@@ -433,6 +433,10 @@ void IslandRun::run_async() {
             if (d.finished) {
                 continue;
             }
+            if (d.core->budget_spent()) { // resumed after its budget: nothing more to do
+                finish_deme(d);
+                continue;
+            }
             const std::int64_t before = advance(d);
             take_arrivals();
             records_due(d, before);

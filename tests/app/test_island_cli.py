@@ -249,6 +249,15 @@ class IslandTest(unittest.TestCase):
                     self.assertEqual(list(stats["tournament"]), list(range(0, budget + 1, 10)),
                                      f"np {n}, deme {k}: no gap, no duplicate")
                     self.assertEqual(int(stats["evaluations"][-1]), 8 + 2 * budget)
+                rows = [f[f"demes/{k}/stats"][()].tolist() for k in range(4)]
+            # A complete run resumed again ends at once, with nothing added.
+            again = subprocess.run(["mpirun", "-np", str(n), "--oversubscribe", STRIDER,
+                                    "evolve", "--out", "cut.h5", "--resume", *SMALL, *args],
+                                   capture_output=True, text=True, timeout=900, env=ENV,
+                                   cwd=folders[n])
+            self.assertEqual(again.returncode, 0, again.stderr)
+            with h5py.File(copy, "r") as f:
+                self.assertEqual([f[f"demes/{k}/stats"][()].tolist() for k in range(4)], rows)
             yield copy
 
     def signal_one_rank(self, ranks, rank, out, extra):
