@@ -13,9 +13,10 @@
 
 namespace strider::island {
 
-RunCollector::RunCollector(io::RunFile file, int demes, bool sync, double flush_interval_s)
+RunCollector::RunCollector(io::RunFile file, int demes, bool sync, double flush_interval_s,
+                           double write_share)
     : file_(std::move(file)), sync_(sync), demes_(static_cast<std::size_t>(demes)),
-      flush_interval_s_(flush_interval_s) {}
+      flush_interval_s_(flush_interval_s), write_share_(write_share) {}
 
 void RunCollector::apply(const Report& report) {
     const int deme = report.deme;
@@ -66,9 +67,10 @@ void RunCollector::commit(int deme, std::int64_t tournament) {
 
 void RunCollector::flush_commits(bool force) {
     const auto now = std::chrono::steady_clock::now();
-    if (!force && (committed_.empty() ||
-                   (last_flush_ && std::chrono::duration<double>(now - *last_flush_).count() <
-                                       flush_interval_s_))) {
+    const double wait_s = std::max(flush_interval_s_, last_write_s_ / write_share_);
+    if (!force &&
+        (committed_.empty() ||
+         (last_flush_ && std::chrono::duration<double>(now - *last_flush_).count() < wait_s))) {
         return;
     }
     file_.flush();
@@ -81,6 +83,7 @@ void RunCollector::flush_commits(bool force) {
     }
     io::remove_checkpoints_before(file_.path(), newest);
     committed_.clear();
+    last_write_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
 }
 
 bool RunCollector::all_finished() const {

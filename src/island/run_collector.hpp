@@ -36,15 +36,19 @@ class RunCollector {
 public:
     // `sync`: commit checkpoints globally (see above); otherwise deme by deme.
     // `flush_interval_s` (run.flush_interval_s): the least time between two writes of
-    // the run file for commits; 0 writes at every commit.
-    RunCollector(io::RunFile file, int demes, bool sync, double flush_interval_s = 0.0);
+    // the run file for commits; 0 writes at every commit. Whatever it is, a write also
+    // waits until the last one took at most `write_share` of the time since it began,
+    // so that writing for commits never takes more than that share of rank 0's time,
+    // however large the file grows (1: no such wait).
+    RunCollector(io::RunFile file, int demes, bool sync, double flush_interval_s = 0.0,
+                 double write_share = 0.1);
 
     // Takes one report into the run file (in memory) or the demes' state. Throws
     // io::IoError when the run file refuses a record.
     void apply(const Report& report);
 
     // Writes the run file when a checkpoint was committed since the last write and
-    // the flush interval has passed since that write (or `force`: at once, even with
+    // the flush interval (and the write share) allow it (or `force`: at once, even with
     // nothing committed), then removes the checkpoint files that the commits replaced.
     // Until then the file on disk names the older checkpoints, which stay: a kill
     // resumes from them, redoing at most the interval's work.
@@ -75,6 +79,8 @@ private:
     bool stop_requested_ = false;
     int stop_signal_ = 0;
     double flush_interval_s_;
+    double write_share_;
+    double last_write_s_ = 0.0; // how long the last write took
     std::optional<std::chrono::steady_clock::time_point>
         last_flush_; // none: the first commit writes at once
     std::int64_t flushes_ = 0;

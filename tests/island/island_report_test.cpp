@@ -88,7 +88,7 @@ protected:
 };
 
 TEST_F(RunCollectorTest, SyncModeCommitsACheckpointOnlyWhenEveryDemeHasWrittenIt) {
-    RunCollector collector(new_file(), 2, true);
+    RunCollector collector(new_file(), 2, true, 0.0, /*write_share=*/1.0);
     for (int d = 0; d < 2; ++d) {
         collector.apply({d, StatsReport{stats_at(0, 1.0)}});
         collector.apply({d, champion_at(d, 0, 1.0 + d)});
@@ -115,7 +115,7 @@ TEST_F(RunCollectorTest, SyncModeCommitsACheckpointOnlyWhenEveryDemeHasWrittenIt
 }
 
 TEST_F(RunCollectorTest, AsyncModeCommitsEachDemesCheckpointByItself) {
-    RunCollector collector(new_file(), 2, false);
+    RunCollector collector(new_file(), 2, false, 0.0, /*write_share=*/1.0);
     collector.apply({1, StatsReport{stats_at(0, 1.0)}});
     collector.apply({1, CheckpointReport{0}});
     collector.flush_commits();
@@ -147,8 +147,8 @@ TEST_F(RunCollectorTest, FlushIntervalHoldsLaterCommitsUntilItHasPassed) {
     EXPECT_EQ(io::read_run_file(path()).checkpoints, (std::vector<std::int64_t>{100, 0}));
 }
 
-TEST_F(RunCollectorTest, WithoutAnIntervalEveryCommitIsWritten) {
-    RunCollector collector(new_file(), 2, false);
+TEST_F(RunCollectorTest, WithoutAnIntervalOrAShareEveryCommitIsWritten) {
+    RunCollector collector(new_file(), 2, false, 0.0, /*write_share=*/1.0);
     for (std::int64_t t : {0, 100, 200}) {
         collector.apply({0, StatsReport{stats_at(t, 1.0)}});
         collector.apply({0, CheckpointReport{t}});
@@ -158,6 +158,22 @@ TEST_F(RunCollectorTest, WithoutAnIntervalEveryCommitIsWritten) {
     EXPECT_EQ(collector.flushes(), 3);
     collector.flush_commits();
     EXPECT_EQ(collector.flushes(), 3) << "nothing new committed";
+}
+
+// However short the interval, writes for commits take at most `write_share` of the
+// time: with a share of a billionth, the write after the first waits for ages.
+TEST_F(RunCollectorTest, TheWriteShareSpacesWritesByWhatTheyCost) {
+    RunCollector collector(new_file(), 2, false, 0.0, 1e-9);
+    collector.apply({0, StatsReport{stats_at(0, 1.0)}});
+    collector.apply({0, CheckpointReport{0}});
+    collector.flush_commits();
+    collector.apply({1, StatsReport{stats_at(0, 1.0)}});
+    collector.apply({1, CheckpointReport{0}});
+    collector.flush_commits();
+    EXPECT_EQ(collector.flushes(), 1);
+    EXPECT_EQ(io::read_run_file(path()).checkpoints, (std::vector<std::int64_t>{0, -1}));
+    collector.flush_commits(/*force=*/true);
+    EXPECT_EQ(io::read_run_file(path()).checkpoints, (std::vector<std::int64_t>{0, 0}));
 }
 
 } // namespace
