@@ -230,6 +230,27 @@ class IslandTest(unittest.TestCase):
                 self.assertLess(stopped, 100000)
                 self.assertEqual(int(f[f"demes/{k}"].attrs["checkpoint_tournament"]), stopped)
 
+    def four_demes_on_two_ranks(self, name, args):
+        """Starts a run of `args` on two ranks, as cut.h5 in folder NAME-np2 (with empty
+        NAME-np1 and NAME-np4 for resumed copies: a relative --out, since run.output is
+        part of the configuration a checkpoint was written with), and returns once deme 3
+        has checkpointed at 40: the process, the folders by ranks, and the run file."""
+        folders = {n: self.path(f"{name}-np{n}") for n in (2, 1, 4)}
+        for folder in folders.values():
+            os.mkdir(folder)
+        cut = os.path.join(folders[2], "cut.h5")
+        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
+                              "--out", "cut.h5", *SMALL, *args], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=ENV, cwd=folders[2],
+                             start_new_session=True)
+        self.addCleanup(lambda: p.poll() is None and kill_session(p.pid))
+        deadline = time.monotonic() + 120
+        while not self.checkpointed(cut, deme=3, tournament=40):
+            self.assertLess(time.monotonic(), deadline)
+            self.assertIsNone(p.poll())
+            time.sleep(0.05)
+        return p, folders, cut
+
     def resume_copies(self, cut, folders, args, budget):
         """Resumes a copy of the run in `cut` (relative name cut.h5) on 1 and on 4 ranks,
         each in its folder, and checks that each completes its 4 demes' exact budget."""
@@ -376,23 +397,10 @@ class IslandTest(unittest.TestCase):
         longer = [*BUSY, *SYNC, "--set", "run.demes=4", "--set", "run.tournaments=200"]
         whole = self.path("whole.h5")
         self.evolve(whole, *longer, ranks=1)
-        # Relative --out in folders of their own: the copies resume under the same name
-        # (run.output is part of the configuration a checkpoint was written with).
-        folders = {n: self.path(f"np{n}") for n in (2, 1, 4)}
-        for folder in folders.values():
-            os.mkdir(folder)
-        cut = os.path.join(folders[2], "cut.h5")
-        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
-                              "--out", "cut.h5", *SMALL, *longer], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True, env=ENV, cwd=folders[2])
-        deadline = time.monotonic() + 120
-        while not self.checkpointed(cut, deme=3, tournament=40):
-            self.assertLess(time.monotonic(), deadline)
-            self.assertIsNone(p.poll())
-            time.sleep(0.05)
+        p, folders, cut = self.four_demes_on_two_ranks("stop", longer)
         p.send_signal(signal.SIGUSR1)
-        stdout, stderr = p.communicate(timeout=300)
-        self.assertEqual(p.returncode, 0, stderr)
+        p.wait(timeout=300)
+        self.assertEqual(p.returncode, 0)
         with h5py.File(cut, "r") as f:
             self.assertEqual(f.attrs["status"], "interrupted")
             stops = {int(f[f"demes/{k}"].attrs["checkpoint_tournament"]) for k in range(4)}
@@ -418,19 +426,7 @@ class IslandTest(unittest.TestCase):
 
     def test_four_demes_killed_on_two_ranks_resume_on_one_and_on_four(self):
         longer = [*BUSY, "--set", "run.demes=4", "--set", "run.tournaments=200"]
-        folders = {n: self.path(f"kill-np{n}") for n in (2, 1, 4)}
-        for folder in folders.values():
-            os.mkdir(folder)
-        cut = os.path.join(folders[2], "cut.h5")
-        p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", STRIDER, "evolve",
-                              "--out", "cut.h5", *SMALL, *longer], stdout=subprocess.DEVNULL,
-                             stderr=subprocess.DEVNULL, env=ENV, cwd=folders[2],
-                             start_new_session=True)
-        deadline = time.monotonic() + 120
-        while not self.checkpointed(cut, deme=3, tournament=40):
-            self.assertLess(time.monotonic(), deadline)
-            self.assertIsNone(p.poll())
-            time.sleep(0.05)
+        p, folders, cut = self.four_demes_on_two_ranks("kill", longer)
         kill_session(p.pid)  # mpirun and both ranks, kill -9
         p.wait(timeout=60)
         with h5py.File(cut, "r") as f:
