@@ -1,8 +1,9 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 // What rank 0 pays for the run file (docs/benchmarks.md): appending one statistics
-// record, and one flush (the whole file written anew, fsynced and renamed, as every
-// checkpoint commit does) as a function of how many records the file holds.
+// record, and one commit's flush (a stats row and a committed checkpoint per deme, the
+// spare copy updated, fsynced and swapped in) as a function of how many records the file
+// holds.
 // Prints one JSON line. Usage: run_file_bench [--dir DIR] [--demes D] [--max-records N]
 
 #include "bench/stats_row.hpp"
@@ -59,9 +60,16 @@ int main(int argc, char** argv) {
             file.append_stats(deme, bench::stats_row(100 * (records / demes)));
         }
         append_seconds += seconds_since(start);
-        // The median of three flushes at this size.
+        file.flush(); // the bulk, into the file and (at the next flush) its spare
+        // The median of three commits at this size: each a row and a checkpoint per deme.
         double times[3];
         for (double& t : times) {
+            for (int i = 0; i < demes; ++i, ++records) {
+                const int deme = static_cast<int>(records % demes);
+                const std::int64_t tournament = 100 * (records / demes);
+                file.append_stats(deme, bench::stats_row(tournament));
+                file.commit_checkpoint(deme, tournament);
+            }
             const auto flush_start = Clock::now();
             file.flush();
             t = seconds_since(flush_start);
@@ -75,6 +83,7 @@ int main(int argc, char** argv) {
         flushes += entry;
     }
     std::filesystem::remove(path);
+    std::filesystem::remove(io::RunFile::spare_of(path));
     std::printf("{\"demes\": %d, \"append_ns_per_record\": %.1f, \"flushes\": [%s]}\n", demes,
                 append_seconds * 1e9 / static_cast<double>(records), flushes.c_str());
     return 0;

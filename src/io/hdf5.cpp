@@ -17,6 +17,9 @@ namespace {
 constexpr std::size_t compress_from_bytes = 16 * 1024;
 // Chunks of about this size keep deflate effective and fit HDF5's 1 MiB chunk cache.
 constexpr std::size_t chunk_bytes = 256 * 1024;
+// The chunks of tables and other extendible datasets, which grow by appends: each append
+// reads, inflates, deflates and writes the last chunk again, so they are kept small.
+constexpr std::size_t extendible_chunk_bytes = 16 * 1024;
 
 // Frees the variable-length data HDF5 allocated while reading `buffer`.
 void vlen_reclaim(hid_t type, hid_t space, void* buffer) {
@@ -71,8 +74,14 @@ std::string attribute_what(std::string_view name) {
 void write_attribute_data(hid_t object, const Location& where, std::string_view name,
                           hid_t file_type, hid_t memory_type, hid_t space, const void* data) {
     const std::string what = attribute_what(name);
+    const std::string text(name);
+    // Writing an attribute again replaces it (a file updated in place).
+    const htri_t exists = H5Aexists(object, text.c_str());
+    if (exists < 0 || (exists > 0 && H5Adelete(object, text.c_str()) < 0)) {
+        fail("write", where, what);
+    }
     AttributeHandle attribute(
-        H5Acreate2(object, std::string(name).c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT));
+        H5Acreate2(object, text.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT));
     if (!attribute) {
         fail("write", where, what);
     }
@@ -349,7 +358,7 @@ Group Group::open_group(std::string_view name) const {
 
 Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t file_type,
                              std::size_t element_size, const void* data, std::size_t count,
-                             const std::vector<hsize_t>& dims) const {
+                             const std::vector<hsize_t>& dims, bool extendible) const {
     // A caller's bug, not a user's: but a wrong count would read past `data`.
     const hsize_t total =
         std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
@@ -357,15 +366,30 @@ Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t fil
         throw std::invalid_argument("hdf5::Group::write_dataset: dims do not match the values");
     }
     Location at = child(name);
-    DataspaceHandle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+    std::vector<hsize_t> max_dims = dims;
+    if (extendible) {
+        max_dims[0] = H5S_UNLIMITED;
+    }
+    DataspaceHandle space(
+        H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()));
     PropertyListHandle create(H5Pcreate(H5P_DATASET_CREATE));
     if (!space || !create) {
         fail("write", at, "create dataset");
     }
     // A row is everything under one first index: (B, 3) values of a (N, B, 3) dataset.
-    const std::size_t row_bytes = element_size * std::accumulate(dims.begin() + 1, dims.end(),
-                                                                 hsize_t{1}, std::multiplies<>());
-    if (total * element_size >= compress_from_bytes && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+    const std::size_t row_bytes =
+        element_size * std::max<hsize_t>(1, std::accumulate(dims.begin() + 1, dims.end(),
+                                                            hsize_t{1}, std::multiplies<>()));
+    if (extendible) {
+        std::vector<hsize_t> chunk = dims;
+        chunk[0] = std::max<hsize_t>(1, extendible_chunk_bytes / row_bytes);
+        if (H5Pset_chunk(create.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+            (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+             (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), 4) < 0))) {
+            fail("write", at, "set chunking and compression");
+        }
+    } else if (total * element_size >= compress_from_bytes &&
+               H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
         std::vector<hsize_t> chunk = dims;
         chunk[0] = std::clamp<hsize_t>(chunk_bytes / row_bytes, 1, dims[0]);
         // Shuffle first: it groups the bytes of doubles by significance, so deflate finds runs.
@@ -422,13 +446,10 @@ Dataset Group::write_table(std::string_view name, const CompoundType& type, cons
     if (!space || !create) {
         fail("write", at, "create table");
     }
-    // An extendible dataset must be chunked: chunks of about chunk_bytes of rows, or of
-    // the table's rows when they are fewer. A whole chunk is allocated and compressed at
-    // every write, so a short table in a chunk sized for a long one costs as much as
-    // the long one (2.6 ms per deme and flush at 1,024 demes, before this).
-    const hsize_t most =
-        std::max<hsize_t>(1, chunk_bytes / std::max<std::size_t>(1, H5Tget_size(type.file())));
-    const hsize_t chunk = std::clamp<hsize_t>(count, 1, most);
+    // An extendible dataset must be chunked. A whole chunk is compressed at every write
+    // and an append rewrites the last one, so chunks are small (extendible_chunk_bytes).
+    const hsize_t chunk = std::max<hsize_t>(
+        1, extendible_chunk_bytes / std::max<std::size_t>(1, H5Tget_size(type.file())));
     if (H5Pset_chunk(create.get(), 1, &chunk) < 0) {
         fail("write", at, "set chunking");
     }
@@ -456,10 +477,16 @@ bool Group::has(std::string_view name) const {
     return exists > 0;
 }
 
+void Group::remove(std::string_view name) const {
+    if (H5Ldelete(id(), std::string(name).c_str(), H5P_DEFAULT) < 0) {
+        fail("write", child(name), "remove");
+    }
+}
+
 namespace {
 
 // Opens dataset `name` of `group` (found at `where`); IoError naming it when missing.
-DatasetHandle open_dataset(hid_t group, std::string_view child, const Location& where) {
+DatasetHandle open_dataset_in(hid_t group, std::string_view child, const Location& where) {
     const std::string name(child);
     if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) {
         H5Eclear2(H5E_DEFAULT);
@@ -474,25 +501,90 @@ DatasetHandle open_dataset(hid_t group, std::string_view child, const Location& 
 
 } // namespace
 
-std::vector<hsize_t> Group::dataset_dims(std::string_view name) const {
-    const Location at = child(name);
-    const DatasetHandle dataset = open_dataset(id(), name, at);
-    const DataspaceHandle space(H5Dget_space(dataset.get()));
+Dataset Group::open_dataset(std::string_view name) const {
+    Location at = child(name);
+    DatasetHandle dataset = open_dataset_in(id(), name, at);
+    return Dataset(std::move(dataset), std::move(at));
+}
+
+namespace {
+
+// The shape of `dataset`'s dataspace.
+std::vector<hsize_t> shape_of(hid_t dataset, const Location& where, std::string_view verb) {
+    const DataspaceHandle space(H5Dget_space(dataset));
     const int rank = space ? H5Sget_simple_extent_ndims(space.get()) : -1;
     if (rank < 0) {
-        fail("read", at, "read shape");
+        fail(verb, where, "read shape");
     }
     std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
     if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) {
-        fail("read", at, "read shape");
+        fail(verb, where, "read shape");
     }
     return dims;
+}
+
+} // namespace
+
+void Dataset::append(hid_t memory_type, const void* data, std::size_t count) const {
+    std::vector<hsize_t> dims = shape_of(id(), where_, "write");
+    const hsize_t row = std::accumulate(dims.begin() + (dims.empty() ? 0 : 1), dims.end(),
+                                        hsize_t{1}, std::multiplies<>());
+    if (dims.empty() || count % row != 0) {
+        throw std::invalid_argument("hdf5::Dataset::append: not whole rows");
+    }
+    if (count == 0) {
+        return;
+    }
+    std::vector<hsize_t> start(dims.size(), 0);
+    start[0] = dims[0];
+    std::vector<hsize_t> rows = dims;
+    rows[0] = count / row;
+    dims[0] += rows[0];
+    if (H5Dset_extent(id(), dims.data()) < 0) {
+        fail("write", where_, "extend");
+    }
+    const DataspaceHandle file_space(H5Dget_space(id()));
+    const DataspaceHandle memory_space(
+        H5Screate_simple(static_cast<int>(rows.size()), rows.data(), nullptr));
+    if (!file_space || !memory_space ||
+        H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, rows.data(),
+                            nullptr) < 0 ||
+        H5Dwrite(id(), memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, data) < 0) {
+        fail("write", where_, "append");
+    }
+}
+
+void Dataset::append_rows(const CompoundType& type, const void* rows, std::size_t count) const {
+    append(type.memory(), rows, count);
+}
+
+void Dataset::write_fields_at(const CompoundType& fields, std::span<const hsize_t> indices,
+                              const void* values) const {
+    if (indices.empty()) {
+        return;
+    }
+    const hsize_t count = indices.size();
+    const DataspaceHandle file_space(H5Dget_space(id()));
+    const DataspaceHandle memory_space(H5Screate_simple(1, &count, nullptr));
+    // HDF5 converts by field name: the fields `fields` lacks are read back and kept.
+    if (!file_space || !memory_space ||
+        H5Sselect_elements(file_space.get(), H5S_SELECT_SET, indices.size(), indices.data()) < 0 ||
+        H5Dwrite(id(), fields.memory(), memory_space.get(), file_space.get(), H5P_DEFAULT, values) <
+            0) {
+        fail("write", where_, "write rows");
+    }
+}
+
+std::vector<hsize_t> Group::dataset_dims(std::string_view name) const {
+    const Location at = child(name);
+    const DatasetHandle dataset = open_dataset_in(id(), name, at);
+    return shape_of(dataset.get(), at, "read");
 }
 
 void Group::read_dataset(std::string_view name, hid_t memory_type, void* data,
                          std::size_t count) const {
     const Location at = child(name);
-    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatasetHandle dataset = open_dataset_in(id(), name, at);
     const DatatypeHandle type(H5Dget_type(dataset.get()));
     const H5T_class_t type_class = type ? H5Tget_class(type.get()) : H5T_NO_CLASS;
     if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) {
@@ -505,7 +597,7 @@ void Group::read_dataset(std::string_view name, hid_t memory_type, void* data,
 
 std::vector<std::string> Group::read_strings(std::string_view name) const {
     const Location at = child(name);
-    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatasetHandle dataset = open_dataset_in(id(), name, at);
     const DatatypeHandle type(H5Dget_type(dataset.get()));
     const DataspaceHandle space(H5Dget_space(dataset.get()));
     if (!type || !space) {
@@ -536,7 +628,7 @@ std::vector<std::string> Group::read_strings(std::string_view name) const {
 
 bool Group::table_has_field(std::string_view name, std::string_view field) const {
     const Location at = child(name);
-    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatasetHandle dataset = open_dataset_in(id(), name, at);
     const DatatypeHandle file_type(H5Dget_type(dataset.get()));
     if (!file_type || H5Tget_class(file_type.get()) != H5T_COMPOUND) {
         throw IoError("cannot read " + at.file + ": " + at.path + ": not a table");
@@ -548,7 +640,7 @@ bool Group::table_has_field(std::string_view name, std::string_view field) const
 
 std::size_t Group::table_rows(std::string_view name, const CompoundType& type) const {
     const Location at = child(name);
-    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatasetHandle dataset = open_dataset_in(id(), name, at);
     const DatatypeHandle file_type(H5Dget_type(dataset.get()));
     if (!file_type || H5Tget_class(file_type.get()) != H5T_COMPOUND) {
         throw IoError("cannot read " + at.file + ": " + at.path + ": not a table");
@@ -569,7 +661,7 @@ std::size_t Group::table_rows(std::string_view name, const CompoundType& type) c
 void Group::read_table_rows(std::string_view name, const CompoundType& type, void* rows,
                             std::size_t count) const {
     const Location at = child(name);
-    const DatasetHandle dataset = open_dataset(id(), name, at);
+    const DatasetHandle dataset = open_dataset_in(id(), name, at);
     if (count > 0 &&
         H5Dread(dataset.get(), type.memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows) < 0) {
         fail("read", at, "read rows");
@@ -588,7 +680,23 @@ Group::VlenGuard::~VlenGuard() {
     }
 }
 
-File File::create(const std::filesystem::path& path, std::string shown_as) {
+namespace {
+
+// Files keep their free space across opens (HDF5's persistent free-space manager): a
+// file updated in place reuses what its rewritten chunks and attributes freed, instead
+// of growing by them at every update.
+PropertyListHandle creation_properties(const std::string& shown_as) {
+    PropertyListHandle create(H5Pcreate(H5P_FILE_CREATE));
+    if (!create ||
+        H5Pset_file_space_strategy(create.get(), H5F_FSPACE_STRATEGY_FSM_AGGR, 1, 1) < 0) {
+        fail("create", {shown_as, ""}, "file space strategy");
+    }
+    return create;
+}
+
+} // namespace
+
+File File::create(const std::filesystem::path& path, std::string shown_as, bool keep_free_space) {
     quiet_errors();
     if (shown_as.empty()) {
         shown_as = path.string();
@@ -599,7 +707,12 @@ File File::create(const std::filesystem::path& path, std::string shown_as) {
     if (!access || H5Pset_fclose_degree(access.get(), H5F_CLOSE_SEMI) < 0) {
         fail("create", {shown_as, ""}, "");
     }
-    FileHandle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()));
+    PropertyListHandle create;
+    if (keep_free_space) {
+        create = creation_properties(shown_as);
+    }
+    FileHandle file(
+        H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create ? create.get() : H5P_DEFAULT, access.get()));
     if (!file) {
         fail("create", {shown_as, ""}, "");
     }
@@ -646,6 +759,19 @@ File File::open(const std::filesystem::path& path) {
         fail("open", {path.string(), ""}, "");
     }
     return File(std::move(file), path.string());
+}
+
+File File::open_for_update(const std::filesystem::path& path, std::string shown_as) {
+    quiet_errors();
+    PropertyListHandle access(H5Pcreate(H5P_FILE_ACCESS));
+    if (!access || H5Pset_fclose_degree(access.get(), H5F_CLOSE_SEMI) < 0) {
+        fail("write", {shown_as, ""}, "");
+    }
+    FileHandle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, access.get()));
+    if (!file) {
+        fail("write", {shown_as, ""}, "open");
+    }
+    return File(std::move(file), std::move(shown_as));
 }
 
 Group File::root() const {

@@ -212,7 +212,23 @@ public:
     hid_t id() const { return handle_.get(); }
     const Location& where() const { return where_; }
 
+    // Appends rows to an extendible dataset (its first dimension unlimited): `values`
+    // holds whole rows, everything under one first index. Throws IoError.
+    template <class T>
+    void append(std::span<const T> values) const {
+        append(TypeOf<T>::memory(), values.data(), values.size());
+    }
+    // Appends `count` rows of `type` to a table.
+    void append_rows(const CompoundType& type, const void* rows, std::size_t count) const;
+    // Writes the fields of `fields` (a row type with some of the table's fields) into the
+    // rows at `indices`, from `values` (one row of `fields` per index); the other fields
+    // keep what they held.
+    void write_fields_at(const CompoundType& fields, std::span<const hsize_t> indices,
+                         const void* values) const;
+
 private:
+    void append(hid_t memory_type, const void* data, std::size_t count) const;
+
     DatasetHandle handle_;
     Location where_;
 };
@@ -237,6 +253,20 @@ public:
         return write_dataset(name, TypeOf<T>::memory(), TypeOf<T>::file(), sizeof(T), values.data(),
                              values.size(), dims);
     }
+
+    // As write_dataset, but always chunked, compressed and extendible along the first
+    // dimension (Dataset::append), whatever its size.
+    template <class T>
+    Dataset write_extendible(std::string_view name, std::span<const T> values,
+                             const std::vector<hsize_t>& dims) const {
+        return write_dataset(name, TypeOf<T>::memory(), TypeOf<T>::file(), sizeof(T), values.data(),
+                             values.size(), dims, true);
+    }
+
+    // Opens dataset `name` for appending or writing; IoError when it is missing.
+    Dataset open_dataset(std::string_view name) const;
+    // Removes link `name` (a group or dataset) from this group; its space is reused.
+    void remove(std::string_view name) const;
 
     // A 1-D dataset of variable-length UTF-8 strings.
     Dataset write_strings(std::string_view name, const std::vector<std::string>& values) const;
@@ -305,7 +335,7 @@ private:
 
     Dataset write_dataset(std::string_view name, hid_t memory_type, hid_t file_type,
                           std::size_t element_size, const void* data, std::size_t count,
-                          const std::vector<hsize_t>& dims) const;
+                          const std::vector<hsize_t>& dims, bool extendible = false) const;
     std::vector<hsize_t> dataset_dims(std::string_view name) const;
     void read_dataset(std::string_view name, hid_t memory_type, void* data,
                       std::size_t count) const;
@@ -323,7 +353,12 @@ class File {
 public:
     // Creates `path`, replacing a file there. Messages name the file as `shown_as`
     // (default: `path`), e.g. the final name of a file first written under a temporary one.
-    static File create(const std::filesystem::path& path, std::string shown_as = {});
+    // `keep_free_space`: for a file that will be updated in place, HDF5 keeps what its
+    // updates free (rewritten chunks, attributes) across opens and reuses it, instead of
+    // the file growing by it at every update. (Such a file cannot be made in memory:
+    // create_in_memory's image of it does not open.)
+    static File create(const std::filesystem::path& path, std::string shown_as = {},
+                       bool keep_free_space = false);
     // A new file that lives in memory only (HDF5's core driver without a backing store):
     // the caller writes image() out itself. HDF5 then never writes to a disk, so a full
     // disk is an error of the caller's write, not a close that fails half-way (after
@@ -331,6 +366,8 @@ public:
     static File create_in_memory(std::string shown_as);
     // Opens an existing file read-only.
     static File open(const std::filesystem::path& path);
+    // Opens an existing file for reading and writing; messages name it as `shown_as`.
+    static File open_for_update(const std::filesystem::path& path, std::string shown_as);
 
     // The whole file as bytes, as it would be on disk (flushed first).
     std::string image() const;

@@ -12,11 +12,20 @@
 #include "lgp/text_format.hpp"
 
 #include <algorithm>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <optional>
+#include <ranges>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -122,16 +131,6 @@ std::string migration_problem(const MigrationRecord& m) {
         return "the arrival tournament is negative";
     }
     return {};
-}
-
-// Per destination deme: the arrival_tournament of its last migration (0: none yet).
-std::vector<std::int64_t> last_arrivals(const RunContents& c) {
-    std::vector<std::int64_t> last(c.stats.size(), 0);
-    for (const MigrationRecord& m : c.migrations) {
-        auto& l = last[static_cast<std::size_t>(m.destination)];
-        l = std::max(l, m.arrival_tournament);
-    }
-    return last;
 }
 
 std::string out_of_order(const MigrationRecord& m, std::int64_t last) {
@@ -286,49 +285,122 @@ void write_metadata(const hdf5::Group& root, const RunContents& c) {
     root.write_attribute("demes", static_cast<std::int64_t>(c.stats.size()));
 }
 
-void write_instructions(const hdf5::Group& group, const std::string& name,
-                        const std::vector<lgp::Instruction>& instructions) {
+// A program as the bytes of an N×4 dataset: src1, src2, op, dst per instruction.
+std::vector<std::uint8_t> instruction_bytes(const std::vector<lgp::Instruction>& instructions) {
     std::vector<std::uint8_t> values;
     values.reserve(instructions.size() * 4);
     for (const lgp::Instruction& ins : instructions) {
         values.insert(values.end(), {ins.src1, ins.src2, ins.op, ins.dst});
     }
-    group.write_dataset<std::uint8_t>(name, values, {instructions.size(), 4})
+    return values;
+}
+
+// Writes `instructions` as the N×4 dataset `name`; `extendible` for one that grows by appends.
+void write_instructions(const hdf5::Group& group, const std::string& name,
+                        const std::vector<lgp::Instruction>& instructions, bool extendible) {
+    const std::vector<std::uint8_t> values = instruction_bytes(instructions);
+    const std::vector<hsize_t> dims{instructions.size(), 4};
+    (extendible ? group.write_extendible<std::uint8_t>(name, values, dims)
+                : group.write_dataset<std::uint8_t>(name, values, dims))
         .write_attribute("columns", std::vector<std::string>{"src1", "src2", "op", "dst"});
 }
 
-void write_champions(const hdf5::Group& group, const std::vector<ChampionRecord>& champions,
-                     const lgp::RegisterLayout& layout) {
-    std::vector<std::string> texts;
-    texts.reserve(champions.size());
+// The champions row of `record`, its program text at `text` (alive while the row is used).
+ChampionRow champion_row_of(const ChampionRecord& record, const char* text) {
+    const deme::Individual& in = record.individual;
+    const control::EpisodeResult& r = in.result;
+    return {record.tournament,
+            r.fitness,
+            in.id,
+            in.parents[0],
+            in.parents[1],
+            in.birth_tournament,
+            in.origin_deme,
+            r.steps,
+            r.duration_s,
+            r.distance_m,
+            r.mean_speed_mps,
+            r.energy_j,
+            static_cast<std::uint8_t>(r.termination),
+            static_cast<std::uint8_t>(r.fell),
+            static_cast<std::uint8_t>(r.blew_up),
+            r.state_hash,
+            text};
+}
+
+MigrationRow migration_row_of(const MigrationRecord& m) {
+    return {m.tournament,
+            m.source,
+            m.destination,
+            m.id,
+            m.fitness,
+            m.arrival_tournament,
+            static_cast<std::uint8_t>(m.produced_best)};
+}
+
+// The columns of champion rows: the table's rows and the genomes' flat arrays, with the
+// offset where each row's genome ends (counted from `instructions_before` and
+// `reals_before`, where the rows before it end).
+struct ChampionColumns {
+    std::vector<std::string> texts; // the rows' program texts point into these
     std::vector<ChampionRow> rows;
-    rows.reserve(champions.size());
     lgp::Program instructions;
     std::vector<double> reals;
-    std::vector<std::int64_t> instruction_offsets{0};
-    std::vector<std::int64_t> real_offsets{0};
-    for (const ChampionRecord& record : champions) {
-        const deme::Individual& in = record.individual;
-        const control::EpisodeResult& r = in.result;
-        texts.push_back(lgp::format_program_text(in.program, layout));
-        rows.push_back({record.tournament, r.fitness, in.id, in.parents[0], in.parents[1],
-                        in.birth_tournament, in.origin_deme, r.steps, r.duration_s, r.distance_m,
-                        r.mean_speed_mps, r.energy_j, static_cast<std::uint8_t>(r.termination),
-                        static_cast<std::uint8_t>(r.fell), static_cast<std::uint8_t>(r.blew_up),
-                        r.state_hash, texts.back().c_str()});
-        instructions.insert(instructions.end(), in.program.begin(), in.program.end());
-        reals.insert(reals.end(), in.reals.begin(), in.reals.end());
-        instruction_offsets.push_back(static_cast<std::int64_t>(instructions.size()));
-        real_offsets.push_back(static_cast<std::int64_t>(reals.size()));
+    std::vector<std::int64_t> instruction_ends;
+    std::vector<std::int64_t> real_ends;
+};
+
+template <class Records>
+ChampionColumns champion_columns(const Records& records, const lgp::RegisterLayout& layout,
+                                 std::int64_t instructions_before, std::int64_t reals_before) {
+    ChampionColumns c;
+    for (const ChampionRecord& record : records) {
+        c.texts.push_back(lgp::format_program_text(record.individual.program, layout));
     }
+    std::size_t i = 0;
+    for (const ChampionRecord& record : records) {
+        const deme::Individual& in = record.individual;
+        c.rows.push_back(champion_row_of(record, c.texts[i++].c_str()));
+        c.instructions.insert(c.instructions.end(), in.program.begin(), in.program.end());
+        c.reals.insert(c.reals.end(), in.reals.begin(), in.reals.end());
+        c.instruction_ends.push_back(instructions_before +
+                                     static_cast<std::int64_t>(c.instructions.size()));
+        c.real_ends.push_back(reals_before + static_cast<std::int64_t>(c.reals.size()));
+    }
+    return c;
+}
+
+// /demes/<k>'s champion datasets, extendible, holding `champions`.
+void write_champions(const hdf5::Group& group, const std::vector<ChampionRecord>& champions,
+                     const lgp::RegisterLayout& layout) {
+    ChampionColumns c = champion_columns(champions, layout, 0, 0);
+    c.instruction_ends.insert(c.instruction_ends.begin(), 0);
+    c.real_ends.insert(c.real_ends.begin(), 0);
     const hdf5::CompoundType type = champion_type();
-    group.write_table("champions", type, rows.data(), rows.size())
+    group.write_table("champions", type, c.rows.data(), c.rows.size())
         .write_attribute("termination_names", termination_names());
-    write_instructions(group, "champion_instructions", instructions);
-    group.write_dataset<std::int64_t>("champion_instruction_offsets", instruction_offsets,
-                                      {instruction_offsets.size()});
-    group.write_dataset<double>("champion_reals", reals, {reals.size()});
-    group.write_dataset<std::int64_t>("champion_real_offsets", real_offsets, {real_offsets.size()});
+    write_instructions(group, "champion_instructions", c.instructions, true);
+    group.write_extendible<std::int64_t>("champion_instruction_offsets", c.instruction_ends,
+                                         {c.instruction_ends.size()});
+    group.write_extendible<double>("champion_reals", c.reals, {c.reals.size()});
+    group.write_extendible<std::int64_t>("champion_real_offsets", c.real_ends,
+                                         {c.real_ends.size()});
+}
+
+// Appends `champions` to /demes/<k>'s champion datasets (`group`), whose rows before end
+// at `instructions_before` and `reals_before`.
+template <class Records>
+void append_champions(const hdf5::Group& group, const Records& champions,
+                      const lgp::RegisterLayout& layout, std::int64_t instructions_before,
+                      std::int64_t reals_before) {
+    const ChampionColumns c =
+        champion_columns(champions, layout, instructions_before, reals_before);
+    group.open_dataset("champions").append_rows(champion_type(), c.rows.data(), c.rows.size());
+    group.open_dataset("champion_instructions")
+        .append<std::uint8_t>(instruction_bytes(c.instructions));
+    group.open_dataset("champion_instruction_offsets").append<std::int64_t>(c.instruction_ends);
+    group.open_dataset("champion_reals").append<double>(c.reals);
+    group.open_dataset("champion_real_offsets").append<std::int64_t>(c.real_ends);
 }
 
 void write_champion_group(const hdf5::Group& root, const ChampionRecord& record,
@@ -355,7 +427,7 @@ void write_champion_group(const hdf5::Group& root, const ChampionRecord& record,
     g.write_attribute("blew_up", std::int64_t{r.blew_up});
     g.write_attribute("state_hash", r.state_hash);
     g.write_attribute("program", lgp::format_program_text(in.program, layout));
-    write_instructions(g, "instructions", in.program);
+    write_instructions(g, "instructions", in.program, false);
     g.write_dataset<double>("reals", in.reals, {in.reals.size()});
 }
 
@@ -376,8 +448,7 @@ void write_contents(const hdf5::File& file, const RunContents& c,
     std::vector<MigrationRow> migrations;
     migrations.reserve(c.migrations.size());
     for (const MigrationRecord& m : c.migrations) {
-        migrations.push_back({m.tournament, m.source, m.destination, m.id, m.fitness,
-                              m.arrival_tournament, static_cast<std::uint8_t>(m.produced_best)});
+        migrations.push_back(migration_row_of(m));
     }
     root.write_table("migrations", migration_type(), migrations.data(), migrations.size());
     if (c.has_champion) {
@@ -611,9 +682,407 @@ bool better_champion(const ChampionRecord& a, const ChampionRecord& b,
     return a.deme < b.deme;
 }
 
-RunFile::RunFile(fs::path path, RunContents contents, deme::SupportSchedule schedule)
-    : path_(std::move(path)), contents_(std::move(contents)), schedule_(schedule),
-      last_arrival_(last_arrivals(contents_)) {}
+// ---------------------------------------------------------------------------------
+// The writer's state: what the run holds, the rows the spare copy lacks, and what each
+// copy holds.
+
+namespace {
+
+// The rows of a table from index `first` on (those before are in both copies).
+template <class Row>
+struct Tail {
+    std::int64_t first = 0;
+    std::deque<Row> rows;
+
+    std::int64_t end() const { return first + static_cast<std::int64_t>(rows.size()); }
+    // The rows from index `from` (≥ first) on.
+    auto from(std::int64_t from) const {
+        return std::ranges::subrange(rows.begin() + (from - first), rows.end());
+    }
+    void drop_before(std::int64_t index) {
+        while (first < index && !rows.empty()) {
+            rows.pop_front();
+            ++first;
+        }
+    }
+};
+
+// A champion row and where its genome starts in champion_instructions and champion_reals.
+struct ChampionEntry {
+    ChampionRecord record;
+    std::int64_t instructions_before = 0;
+    std::int64_t reals_before = 0;
+};
+
+// One migration to a destination, as mark_produced_best needs it.
+struct Arrival {
+    std::int64_t row = 0; // in /migrations
+    std::uint64_t id = 0;
+    bool produced_best = false;
+};
+
+// What one copy of the file holds: every change stamped up to `edit`, and the rows below
+// these counts.
+struct Snapshot {
+    std::uint64_t edit = 0;
+    std::vector<std::int64_t> stats;
+    std::vector<std::int64_t> champions;
+    std::int64_t migrations = 0;
+};
+
+// The chunk size of the run file's tables (hdf5.cpp's), for the bounds of what a write adds.
+constexpr std::int64_t extendible_chunk_bytes = 16 * 1024;
+
+// What a champion row and its genome take at most, uncompressed, with its program text.
+std::int64_t champion_bytes(const ChampionRecord& c) {
+    const deme::Individual& in = c.individual;
+    return 256 + 64 * static_cast<std::int64_t>(in.program.size()) +
+           8 * static_cast<std::int64_t>(in.reals.size());
+}
+
+// Swaps the names `a` and `b` in one step; false where the file system cannot.
+bool exchange_names(const fs::path& a, const fs::path& b, const fs::path& shown) {
+    if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) {
+        return true;
+    }
+    const int error = errno;
+    if (error == EINVAL || error == ENOSYS || error == ENOTSUP || error == EOPNOTSUPP) {
+        return false;
+    }
+    throw IoError("cannot write " + shown.string() + ": swap with " + a.filename().string() + ": " +
+                  std::strerror(error));
+}
+
+// Reserves `bytes` past the end of `path`, so that HDF5's writes into it cannot meet a
+// full disk (or a file-size limit): the reservation fails instead, before HDF5 opens it.
+// HDF5 cuts the file back to its own end when it closes it.
+void reserve_space(const fs::path& path, std::int64_t bytes, const fs::path& shown) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) {
+        throw IoError("cannot write " + shown.string() + ": open " + path.filename().string() +
+                      ": " + std::strerror(errno));
+    }
+    struct stat st {};
+    int error = ::fstat(fd, &st) == 0 ? 0 : errno;
+    if (error == 0) {
+        error = ::posix_fallocate(fd, st.st_size, bytes);
+    }
+    ::close(fd);
+    if (error != 0) {
+        throw IoError("cannot write " + shown.string() + ": " + std::strerror(error));
+    }
+}
+
+} // namespace
+
+struct RunFile::State {
+    struct Deme {
+        Tail<deme::StatsRecord> stats;
+        Tail<ChampionEntry> champions;
+        std::optional<std::int64_t> last_stats;    // the tournament of the last stats row
+        std::optional<std::int64_t> last_champion; // and of the last champion
+        std::int64_t instructions = 0;             // in champion_instructions, every champion's
+        std::int64_t reals = 0;
+        std::int64_t checkpoint = -1;
+        std::int64_t late = 0;
+        std::int64_t rejected = 0;
+        std::vector<Arrival> arrivals; // every migration to this deme, in order
+        std::int64_t last_arrival = 0;
+        std::uint64_t attributes_edit = 0; // the last change of the three counts
+    };
+    // A changed produced_best flag: deme `destination`'s arrival `index`.
+    struct FlagEdit {
+        std::uint64_t edit;
+        int destination;
+        std::size_t index;
+    };
+
+    fs::path path;
+    fs::path spare;
+    RunMetadata metadata;
+    const lgp::RegisterLayout* layout = nullptr;
+    deme::SupportSchedule schedule; // the champions' order (better_champion)
+    RunStatus status = RunStatus::running;
+    std::vector<Deme> demes;
+    std::vector<std::int64_t> checkpoints; // the demes', for checkpoints()
+    Tail<MigrationRecord> migrations;
+    std::vector<FlagEdit> flag_edits;
+    bool has_champion = false;
+    ChampionRecord champion;
+
+    // Every change gets the next stamp; a copy holding stamp s needs the later ones.
+    std::uint64_t edit = 0;
+    std::uint64_t status_edit = 0;
+    std::uint64_t champion_edit = 0;
+    Snapshot main;                // what the file under the name holds
+    std::optional<Snapshot> kept; // what the spare holds; none: unknown or absent
+
+    Snapshot now() const {
+        Snapshot s;
+        s.edit = edit;
+        for (const Deme& d : demes) {
+            s.stats.push_back(d.stats.end());
+            s.champions.push_back(d.champions.end());
+        }
+        s.migrations = migrations.end();
+        return s;
+    }
+
+    Deme& deme(std::size_t k) { return demes[k]; }
+
+    // The bytes HDF5 may add to a copy holding `s` while it is brought up to date: the new
+    // rows uncompressed, a rewritten last chunk per table, and room for metadata, twice.
+    std::int64_t growth_from(const Snapshot& s) const {
+        constexpr std::int64_t chunk = extendible_chunk_bytes;
+        std::int64_t bytes = 256 * 1024;
+        for (std::size_t k = 0; k < demes.size(); ++k) {
+            const Deme& d = demes[k];
+            const std::int64_t stats = d.stats.end() - s.stats[k];
+            if (stats > 0) {
+                bytes += stats * static_cast<std::int64_t>(sizeof(deme::StatsRecord)) + chunk;
+            }
+            if (d.champions.end() > s.champions[k]) {
+                bytes += 5 * chunk;
+                for (const ChampionEntry& c : d.champions.from(s.champions[k])) {
+                    bytes += champion_bytes(c.record);
+                }
+            }
+            if (d.attributes_edit > s.edit) {
+                bytes += 4096;
+            }
+        }
+        const std::int64_t migrations_added = migrations.end() - s.migrations;
+        bytes += migrations_added * static_cast<std::int64_t>(sizeof(MigrationRow)) + chunk +
+                 static_cast<std::int64_t>(flag_edits.size()) * 64;
+        if (champion_edit > s.edit && has_champion) {
+            bytes += 64 * 1024 + champion_bytes(champion);
+        }
+        return 2 * bytes;
+    }
+
+    void update(const hdf5::Group& root, const Snapshot& s) const;
+    void write_spare();
+    void forget_what_both_copies_hold();
+};
+
+// Writes into `root` (a copy holding `s`) everything it lacks.
+void RunFile::State::update(const hdf5::Group& root, const Snapshot& s) const {
+    if (status_edit > s.edit) {
+        root.write_attribute("status", run_status_name(status));
+    }
+    const hdf5::Group demes_group = root.open_group("demes");
+    const hdf5::CompoundType stats_row = stats_type();
+    for (std::size_t k = 0; k < demes.size(); ++k) {
+        const Deme& d = demes[k];
+        const bool stats = d.stats.end() > s.stats[k];
+        const bool champions = d.champions.end() > s.champions[k];
+        const bool attributes = d.attributes_edit > s.edit;
+        if (!stats && !champions && !attributes) {
+            continue;
+        }
+        const hdf5::Group group = demes_group.open_group(std::to_string(k));
+        if (attributes) {
+            group.write_attribute("checkpoint_tournament", d.checkpoint);
+            group.write_attribute("late_migrants", d.late);
+            group.write_attribute("rejected_messages", d.rejected);
+        }
+        if (stats) {
+            const std::vector<deme::StatsRecord> rows(d.stats.from(s.stats[k]).begin(),
+                                                      d.stats.rows.end());
+            group.open_dataset("stats").append_rows(stats_row, rows.data(), rows.size());
+        }
+        if (champions) {
+            const auto entries = d.champions.from(s.champions[k]);
+            const ChampionEntry& first = *entries.begin();
+            std::vector<ChampionRecord> records;
+            for (const ChampionEntry& c : entries) {
+                records.push_back(c.record);
+            }
+            append_champions(group, records, *layout, first.instructions_before,
+                             first.reals_before);
+        }
+    }
+    const hdf5::CompoundType migration_row = migration_type();
+    if (migrations.end() > s.migrations) {
+        std::vector<MigrationRow> rows;
+        for (const MigrationRecord& m : migrations.from(s.migrations)) {
+            rows.push_back(migration_row_of(m));
+        }
+        root.open_dataset("migrations").append_rows(migration_row, rows.data(), rows.size());
+    }
+    // Flags changed since `s` on rows it already holds (the appended rows carry theirs).
+    std::vector<std::pair<hsize_t, std::uint8_t>> flags;
+    for (const FlagEdit& e : flag_edits) {
+        const Arrival& a = demes[static_cast<std::size_t>(e.destination)].arrivals[e.index];
+        if (e.edit > s.edit && a.row < s.migrations) {
+            flags.emplace_back(static_cast<hsize_t>(a.row),
+                               static_cast<std::uint8_t>(a.produced_best));
+        }
+    }
+    if (!flags.empty()) {
+        std::sort(flags.begin(), flags.end());
+        flags.erase(std::unique(flags.begin(), flags.end(),
+                                [](const auto& a, const auto& b) { return a.first == b.first; }),
+                    flags.end());
+        std::vector<hsize_t> indices;
+        std::vector<std::uint8_t> values;
+        for (const auto& [row, value] : flags) {
+            indices.push_back(row);
+            values.push_back(value);
+        }
+        hdf5::CompoundType flag_only(sizeof(std::uint8_t));
+        flag_only.field<std::uint8_t>("produced_best", 0);
+        root.open_dataset("migrations").write_fields_at(flag_only, indices, values.data());
+    }
+    if (champion_edit > s.edit) {
+        if (root.has("champion")) {
+            root.remove("champion");
+        }
+        if (has_champion) {
+            write_champion_group(root, champion, *layout);
+        }
+    }
+}
+
+// Brings the spare up to date, closed and on disk; first a copy of the file when what
+// the spare holds is unknown (kept is empty).
+void RunFile::State::write_spare() {
+    try {
+        if (!kept) {
+            // A new file, not the old one truncated: a reader may still hold that open.
+            fs::remove(spare);
+            fs::copy_file(path, spare);
+            kept = main;
+        }
+    } catch (const fs::filesystem_error& e) {
+        throw IoError("cannot write " + path.string() + ": copy to " + spare.filename().string() +
+                      ": " + e.code().message());
+    }
+    reserve_space(spare, growth_from(*kept), path);
+    hdf5::File file = hdf5::File::open_for_update(spare, path.string());
+    update(file.root(), *kept);
+    file.close();
+    atomic_file_detail::sync(spare, false, path);
+}
+
+// Drops the rows and flag changes that both copies hold.
+void RunFile::State::forget_what_both_copies_hold() {
+    const Snapshot& older = kept ? *kept : main;
+    for (std::size_t k = 0; k < demes.size(); ++k) {
+        demes[k].stats.drop_before(older.stats[k]);
+        demes[k].champions.drop_before(older.champions[k]);
+    }
+    migrations.drop_before(older.migrations);
+    std::erase_if(flag_edits, [&](const FlagEdit& e) { return e.edit <= older.edit; });
+}
+
+namespace {
+
+// A writer's state for `contents`, all of which the file (written at once) holds.
+std::unique_ptr<RunFile::State> state_of(const fs::path& path, RunContents&& contents,
+                                         const deme::SupportSchedule& schedule);
+
+} // namespace
+
+RunFile::RunFile(std::unique_ptr<State> state) : state_(std::move(state)) {}
+RunFile::RunFile(RunFile&&) noexcept = default;
+RunFile& RunFile::operator=(RunFile&&) noexcept = default;
+RunFile::~RunFile() = default;
+
+fs::path RunFile::spare_of(const fs::path& path) {
+    std::string name = path.filename().string();
+    name.insert(0, 1, '.');
+    name += ".spare";
+    return path.parent_path() / name;
+}
+
+namespace {
+
+// An upper bound of the bytes HDF5 writes for `contents`: rows uncompressed, a chunk
+// per dataset, room for metadata.
+std::int64_t bytes_of(const RunContents& contents) {
+    std::int64_t bytes = 1 << 20;
+    for (std::size_t k = 0; k < contents.stats.size(); ++k) {
+        bytes += 8 * extendible_chunk_bytes +
+                 static_cast<std::int64_t>(contents.stats[k].size() * sizeof(deme::StatsRecord));
+        for (const ChampionRecord& c : contents.champions[k]) {
+            bytes += champion_bytes(c);
+        }
+    }
+    bytes += static_cast<std::int64_t>(contents.migrations.size() * sizeof(MigrationRow));
+    if (contents.has_champion) {
+        bytes += 64 * 1024 + champion_bytes(contents.champion);
+    }
+    return 2 * bytes;
+}
+
+// Writes `contents` as the whole file under `path`, atomically (a new run's file, or a
+// resume's), and removes a spare beside it: it is no copy of this one. HDF5 writes only
+// into space reserved before (reserve_space): the empty file it creates into 64 KiB
+// reserved at once, then the contents into the space they need.
+void write_whole(const fs::path& path, const RunContents& contents,
+                 const lgp::RegisterLayout& layout) {
+    std::error_code ec;
+    fs::remove(RunFile::spare_of(path), ec);
+    // Errors name the run file, not the temporary one.
+    replace_file(path, [&](const fs::path& temporary) {
+        {
+            hdf5::File empty = hdf5::File::create(temporary, path.string(), true);
+            reserve_space(temporary, 64 * 1024, path);
+            empty.close();
+        }
+        reserve_space(temporary, bytes_of(contents), path);
+        hdf5::File file = hdf5::File::open_for_update(temporary, path.string());
+        write_contents(file, contents, layout);
+        file.close();
+    });
+}
+
+std::unique_ptr<RunFile::State> state_of(const fs::path& path, RunContents&& contents,
+                                         const deme::SupportSchedule& schedule) {
+    auto state = std::make_unique<RunFile::State>();
+    RunFile::State& s = *state;
+    s.path = path;
+    s.spare = RunFile::spare_of(path);
+    s.metadata = std::move(contents.metadata);
+    s.layout = &layout_of_mode("write", path, s.metadata);
+    s.schedule = schedule;
+    s.status = contents.status;
+    const std::size_t demes = contents.stats.size();
+    s.demes.resize(demes);
+    s.checkpoints = contents.checkpoints;
+    for (std::size_t k = 0; k < demes; ++k) {
+        RunFile::State::Deme& d = s.demes[k];
+        d.stats.first = static_cast<std::int64_t>(contents.stats[k].size());
+        if (!contents.stats[k].empty()) {
+            d.last_stats = contents.stats[k].back().tournament;
+        }
+        d.champions.first = static_cast<std::int64_t>(contents.champions[k].size());
+        if (!contents.champions[k].empty()) {
+            d.last_champion = contents.champions[k].back().tournament;
+        }
+        for (const ChampionRecord& c : contents.champions[k]) {
+            d.instructions += static_cast<std::int64_t>(c.individual.program.size());
+            d.reals += static_cast<std::int64_t>(c.individual.reals.size());
+        }
+        d.checkpoint = contents.checkpoints[k];
+        d.late = contents.late_migrants[k];
+        d.rejected = contents.rejected_messages[k];
+    }
+    std::int64_t row = 0;
+    for (const MigrationRecord& m : contents.migrations) {
+        RunFile::State::Deme& d = s.demes[static_cast<std::size_t>(m.destination)];
+        d.arrivals.push_back({row++, m.id, m.produced_best});
+        d.last_arrival = std::max(d.last_arrival, m.arrival_tournament);
+    }
+    s.migrations.first = row;
+    s.has_champion = contents.has_champion;
+    s.champion = std::move(contents.champion);
+    s.main = s.now();
+    return state;
+}
+
+} // namespace
 
 RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int demes,
                         bool overwrite, const deme::SupportSchedule& schedule) {
@@ -626,7 +1095,7 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
         throw IoError("cannot create run file " + path.string() +
                       ": it exists (pass --overwrite or --resume)");
     }
-    layout_of_mode("write", path, metadata);
+    const lgp::RegisterLayout& layout = layout_of_mode("write", path, metadata);
     remove_stale_temporaries(path);
     RunContents contents;
     contents.metadata = metadata;
@@ -636,9 +1105,8 @@ RunFile RunFile::create(const fs::path& path, const RunMetadata& metadata, int d
     contents.checkpoints.assign(n, -1);
     contents.late_migrants.assign(n, 0);
     contents.rejected_messages.assign(n, 0);
-    RunFile file(path, std::move(contents), schedule);
-    file.flush();
-    return file;
+    write_whole(path, contents, layout);
+    return RunFile(state_of(path, std::move(contents), schedule));
 }
 
 RunFile RunFile::resume(const fs::path& path, const deme::SupportSchedule& schedule) {
@@ -672,54 +1140,60 @@ RunFile RunFile::resume(const fs::path& path, const deme::SupportSchedule& sched
         contents.champion = ChampionRecord{};
     }
     contents.status = RunStatus::running;
-    // The next flush writes the file anew, in this Strider's schema (older rows read
-    // with the defaults of the columns they lacked).
+    // Written anew, in this Strider's schema (older rows read with the defaults of the
+    // columns they lacked) and with extendible datasets.
     contents.schema_version = run_file_schema_version;
     remove_stale_temporaries(path);
-    RunFile file(path, std::move(contents), schedule);
-    file.flush();
-    return file;
+    write_whole(path, contents, layout_of_mode("write", path, contents.metadata));
+    return RunFile(state_of(path, std::move(contents), schedule));
 }
 
 void RunFile::append_stats(int deme, const deme::StatsRecord& record) {
-    if (deme < 0 || static_cast<std::size_t>(deme) >= contents_.stats.size()) {
+    State& s = *state_;
+    if (deme < 0 || static_cast<std::size_t>(deme) >= s.demes.size()) {
         throw std::out_of_range("RunFile::append_stats: deme " + std::to_string(deme) +
                                 " is not in the run");
     }
     const std::string where = stats_where(deme, record.tournament);
-    check_stats("write", path_, where, record);
-    auto& stats = contents_.stats[static_cast<std::size_t>(deme)];
-    if (!stats.empty() && record.tournament <= stats.back().tournament) {
-        throw IoError("cannot write " + path_.string() + ": " + where + " comes after tournament " +
-                      std::to_string(stats.back().tournament) +
+    check_stats("write", s.path, where, record);
+    State::Deme& d = s.deme(static_cast<std::size_t>(deme));
+    if (d.last_stats && record.tournament <= *d.last_stats) {
+        throw IoError("cannot write " + s.path.string() + ": " + where +
+                      " comes after tournament " + std::to_string(*d.last_stats) +
                       " (a deme's stats tournaments must increase)");
     }
-    stats.push_back(record);
+    d.stats.rows.push_back(record);
+    d.last_stats = record.tournament;
 }
 
 void RunFile::add_champion(const ChampionRecord& record) {
-    if (record.deme < 0 || static_cast<std::size_t>(record.deme) >= contents_.champions.size()) {
+    State& s = *state_;
+    if (record.deme < 0 || static_cast<std::size_t>(record.deme) >= s.demes.size()) {
         throw std::out_of_range("RunFile::add_champion: deme " + std::to_string(record.deme) +
                                 " is not in the run");
     }
     const std::string where = champion_where(record.deme, record.tournament);
-    check_individual("write", path_, where, record.individual,
-                     layout_of_mode("write", path_, contents_.metadata));
-    auto& champions = contents_.champions[static_cast<std::size_t>(record.deme)];
-    if (!champions.empty() && record.tournament < champions.back().tournament) {
-        throw IoError("cannot write " + path_.string() + ": " + where + " comes after tournament " +
-                      std::to_string(champions.back().tournament) +
+    check_individual("write", s.path, where, record.individual, *s.layout);
+    State::Deme& d = s.deme(static_cast<std::size_t>(record.deme));
+    if (d.last_champion && record.tournament < *d.last_champion) {
+        throw IoError("cannot write " + s.path.string() + ": " + where +
+                      " comes after tournament " + std::to_string(*d.last_champion) +
                       " (a deme's champion tournaments must not decrease)");
     }
-    champions.push_back(record);
-    if (!contents_.has_champion || better_champion(record, contents_.champion, schedule_)) {
-        contents_.champion = record;
-        contents_.has_champion = true;
+    d.champions.rows.push_back({record, d.instructions, d.reals});
+    d.instructions += static_cast<std::int64_t>(record.individual.program.size());
+    d.reals += static_cast<std::int64_t>(record.individual.reals.size());
+    d.last_champion = record.tournament;
+    if (!s.has_champion || better_champion(record, s.champion, s.schedule)) {
+        s.champion = record;
+        s.has_champion = true;
+        s.champion_edit = ++s.edit;
     }
 }
 
 void RunFile::append_migration(const MigrationRecord& record) {
-    const auto demes = static_cast<int>(contents_.stats.size());
+    State& s = *state_;
+    const auto demes = static_cast<int>(s.demes.size());
     if (record.source < 0 || record.source >= demes || record.destination < 0 ||
         record.destination >= demes) {
         throw std::out_of_range("RunFile::append_migration: deme " + std::to_string(record.source) +
@@ -727,77 +1201,166 @@ void RunFile::append_migration(const MigrationRecord& record) {
     }
     const std::string where = migration_where(record);
     if (std::string problem = migration_problem(record); !problem.empty()) {
-        throw IoError("cannot write " + path_.string() + ": " + where + ": " + problem);
+        throw IoError("cannot write " + s.path.string() + ": " + where + ": " + problem);
     }
-    require_finite("write", path_, where, "fitness", record.fitness);
-    std::int64_t& last = last_arrival_[static_cast<std::size_t>(record.destination)];
-    if (record.arrival_tournament < last) {
-        throw IoError("cannot write " + path_.string() + ": " + out_of_order(record, last));
+    require_finite("write", s.path, where, "fitness", record.fitness);
+    State::Deme& d = s.deme(static_cast<std::size_t>(record.destination));
+    if (record.arrival_tournament < d.last_arrival) {
+        throw IoError("cannot write " + s.path.string() + ": " +
+                      out_of_order(record, d.last_arrival));
     }
-    contents_.migrations.push_back(record);
-    last = record.arrival_tournament;
+    d.arrivals.push_back({s.migrations.end(), record.id, record.produced_best});
+    s.migrations.rows.push_back(record);
+    d.last_arrival = record.arrival_tournament;
 }
 
+namespace {
+
 // The deme's index after checking that the run has it; `what` names the call.
-std::size_t RunFile::deme_index(int deme, std::string_view what) const {
-    if (deme < 0 || static_cast<std::size_t>(deme) >= contents_.stats.size()) {
-        throw IoError("cannot write " + path_.string() + ": " + std::string(what) + ": deme " +
+std::size_t deme_index(const RunFile::State& s, int deme, std::string_view what) {
+    if (deme < 0 || static_cast<std::size_t>(deme) >= s.demes.size()) {
+        throw IoError("cannot write " + s.path.string() + ": " + std::string(what) + ": deme " +
                       std::to_string(deme) + " is not in the run (0…" +
-                      std::to_string(contents_.stats.size() - 1) + ")");
+                      std::to_string(s.demes.size() - 1) + ")");
     }
     return static_cast<std::size_t>(deme);
 }
 
+} // namespace
+
 void RunFile::commit_checkpoint(int deme, std::int64_t tournament) {
-    const std::size_t k = deme_index(deme, "checkpoint");
+    State& s = *state_;
+    const std::size_t k = deme_index(s, deme, "checkpoint");
     const std::string where = "/demes/" + std::to_string(deme) + ": checkpoint of tournament " +
                               std::to_string(tournament);
     if (tournament < 0) {
-        throw IoError("cannot write " + path_.string() + ": " + where +
+        throw IoError("cannot write " + s.path.string() + ": " + where +
                       ": the tournament is negative");
     }
+    State::Deme& d = s.deme(k);
     // A resume must never go back behind a checkpoint that was already committed.
-    if (tournament < contents_.checkpoints[k]) {
-        throw IoError("cannot write " + path_.string() + ": " + where +
+    if (tournament < d.checkpoint) {
+        throw IoError("cannot write " + s.path.string() + ": " + where +
                       " is older than the committed one of tournament " +
-                      std::to_string(contents_.checkpoints[k]));
+                      std::to_string(d.checkpoint));
     }
-    contents_.checkpoints[k] = tournament;
+    d.checkpoint = tournament;
+    s.checkpoints[k] = tournament;
+    d.attributes_edit = ++s.edit;
 }
 
 void RunFile::set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected) {
-    const std::size_t k = deme_index(deme, "migrant totals");
+    State& s = *state_;
+    const std::size_t k = deme_index(s, deme, "migrant totals");
     if (late < 0 || rejected < 0) {
-        throw IoError("cannot write " + path_.string() + ": /demes/" + std::to_string(deme) +
+        throw IoError("cannot write " + s.path.string() + ": /demes/" + std::to_string(deme) +
                       ": late_migrants = " + std::to_string(late) + ", rejected_messages = " +
                       std::to_string(rejected) + " (totals are not negative)");
     }
-    contents_.late_migrants[k] = late;
-    contents_.rejected_messages[k] = rejected;
+    State::Deme& d = s.deme(k);
+    if (d.late != late || d.rejected != rejected) {
+        d.late = late;
+        d.rejected = rejected;
+        d.attributes_edit = ++s.edit;
+    }
 }
 
 void RunFile::mark_produced_best(int destination, std::span<const std::uint64_t> ancestors) {
-    deme_index(destination, "produced_best");
+    State& s = *state_;
+    const std::size_t k = deme_index(s, destination, "produced_best");
     if (std::adjacent_find(ancestors.begin(), ancestors.end(), std::greater_equal<>()) !=
         ancestors.end()) {
         throw std::invalid_argument(
             "RunFile::mark_produced_best: the ancestor ids are not strictly ascending");
     }
-    for (MigrationRecord& m : contents_.migrations) {
-        if (m.destination == destination) {
-            m.produced_best = std::binary_search(ancestors.begin(), ancestors.end(), m.id);
+    std::vector<Arrival>& arrivals = s.deme(k).arrivals;
+    for (std::size_t i = 0; i < arrivals.size(); ++i) {
+        Arrival& a = arrivals[i];
+        const bool flag = std::binary_search(ancestors.begin(), ancestors.end(), a.id);
+        if (flag == a.produced_best) {
+            continue;
         }
+        a.produced_best = flag;
+        if (a.row >= s.migrations.first) {
+            s.migrations.rows[static_cast<std::size_t>(a.row - s.migrations.first)].produced_best =
+                flag;
+        }
+        s.flag_edits.push_back({++s.edit, destination, i});
+    }
+}
+
+void RunFile::set_status(RunStatus status) {
+    State& s = *state_;
+    if (s.status != status) {
+        s.status = status;
+        s.status_edit = ++s.edit;
     }
 }
 
 void RunFile::flush() {
-    const lgp::RegisterLayout& layout = layout_of_mode("write", path_, contents_.metadata);
-    // Errors name the run file, not the temporary one.
-    replace_file(path_, [&](const fs::path& temporary) {
-        const hdf5::File file = hdf5::File::create_in_memory(path_.string());
-        write_contents(file, contents_, layout);
-        write_bytes(temporary, file.image(), path_);
-    });
+    State& s = *state_;
+    const Snapshot now = s.now();
+    if (now.edit == s.main.edit && now.stats == s.main.stats && now.champions == s.main.champions &&
+        now.migrations == s.main.migrations) {
+        return; // the file holds everything already
+    }
+    try {
+        try {
+            s.write_spare();
+        } catch (const IoError&) {
+            if (!s.kept) {
+                throw;
+            }
+            // The spare was not what this writer left (removed, damaged, or held open by a
+            // reader, whose lock HDF5 respects): once more, from a new copy of the file.
+            s.kept.reset();
+            s.write_spare();
+        }
+        const bool swapped = exchange_names(s.spare, s.path, s.path);
+        if (!swapped) {
+            fs::rename(s.spare, s.path);
+        }
+        // The spare is the file as it was (or gone, where names cannot be swapped).
+        s.kept = swapped ? std::optional<Snapshot>(s.main) : std::nullopt;
+        s.main = now;
+        atomic_file_detail::sync(atomic_file_detail::folder_of(s.path), true, s.path);
+    } catch (...) {
+        // What the spare holds is unknown now: it is made again from the file next time.
+        s.kept.reset();
+        std::error_code ec;
+        fs::remove(s.spare, ec);
+        try {
+            throw;
+        } catch (const fs::filesystem_error& e) {
+            throw IoError("cannot write " + s.path.string() + ": " + e.code().message());
+        }
+    }
+    s.forget_what_both_copies_hold();
+}
+
+int RunFile::demes() const {
+    return static_cast<int>(state_->demes.size());
+}
+const std::vector<std::int64_t>& RunFile::checkpoints() const {
+    return state_->checkpoints;
+}
+bool RunFile::has_champion() const {
+    return state_->has_champion;
+}
+const ChampionRecord& RunFile::champion() const {
+    return state_->champion;
+}
+const fs::path& RunFile::path() const {
+    return state_->path;
+}
+
+std::size_t RunFile::rows_in_memory() const {
+    const State& s = *state_;
+    std::size_t rows = s.migrations.rows.size();
+    for (const State::Deme& d : s.demes) {
+        rows += d.stats.rows.size() + d.champions.rows.size();
+    }
+    return rows;
 }
 
 namespace {

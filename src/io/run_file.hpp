@@ -5,13 +5,20 @@
 // statistics and champions, migrations, the overall champion, and the committed
 // checkpoint of each deme.
 //
-// Crash safety by construction: the writer keeps the (small) records in memory
-// and flush() writes the whole file anew to a temporary file beside it, fsyncs it
-// and renames it over the old one. A kill -9 at any moment leaves the previous
-// complete file (or none, before the first flush) under the name: every record up
-// to the last flush is there and the file always opens. No SWMR is needed.
+// Crash safety by construction, at a cost per flush that does not grow with the run:
+// the file has a spare copy beside it (".NAME.spare"), one flush behind. A flush opens
+// the spare, appends the rows it lacks (those of the last two flushes) and rewrites the
+// attributes that changed, closes and fsyncs it, and swaps the two names in one step
+// (renameat2's RENAME_EXCHANGE). A kill -9 at any moment leaves a complete file under the
+// name, the previous one or the new one: HDF5 never writes to the file under the name, so
+// it always opens, and no SWMR is needed. Only the rows the spare still lacks are kept in
+// memory. Where the file system cannot swap names, the spare is renamed over the file and
+// made again from a copy at the next flush (a cost that grows with the file, as a whole
+// rewrite did). Before HDF5 writes, the space it may need is reserved, so that a full disk
+// fails the flush before HDF5 touches the spare (HDF5 1.10 crashes at exit after a failed
+// write to an open file).
 //
-// The rename is also the commit of checkpoints: the file names each deme's committed
+// The swap is also the commit of checkpoints: the file names each deme's committed
 // checkpoint (commit_checkpoint), and a resume uses exactly those, dropping the
 // records made after them.
 
@@ -21,6 +28,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -118,11 +126,16 @@ public:
     // committed checkpoint's tournament, and each migration that arrived after its
     // destination's (they will be made again); produced_best flags become false (the
     // demes report their ancestry again) and the overall champion is recomputed from
-    // the champions kept. The status becomes "running" and the file is written at
-    // once. Throws IoError, also "cannot resume FILE: deme K has no checkpoint yet
-    // (start again with --overwrite)" when a deme has none.
+    // the champions kept. The status becomes "running" and the file is written anew at
+    // once (the one write whose cost grows with the run). Throws IoError, also "cannot
+    // resume FILE: deme K has no checkpoint yet (start again with --overwrite)" when a
+    // deme has none.
     static RunFile resume(const std::filesystem::path& path,
                           const deme::SupportSchedule& schedule = {});
+
+    RunFile(RunFile&&) noexcept;
+    RunFile& operator=(RunFile&&) noexcept;
+    ~RunFile();
 
     // Each append checks the record and throws IoError, storing nothing, for a number
     // that is not finite (NaN, ±Inf), an invalid program for the run's layout, or
@@ -138,7 +151,7 @@ public:
     void append_migration(const MigrationRecord& record);
 
     // Deme `deme`'s checkpoint of tournament `tournament` becomes the one to resume
-    // from once the next flush has renamed the file into place; until then the file
+    // from once the next flush has put the file into place; until then the file
     // names the previous one. Call it after that checkpoint file is completely written
     // and after every record of the deme up to `tournament` has been appended. Throws
     // IoError for a deme out of range, a negative tournament, or one below the deme's
@@ -153,24 +166,29 @@ public:
     // of range, std::invalid_argument when `ancestors` is not strictly ascending.
     void mark_produced_best(int destination, std::span<const std::uint64_t> ancestors);
 
-    void set_status(RunStatus status) { contents_.status = status; }
+    void set_status(RunStatus status);
 
-    // Writes the file anew, atomically (temporary file, fsync, rename, fsync of the folder).
+    // Brings the file up to date (the spare updated, then swapped in; see above).
     // Throws IoError; the records stay in memory, so a later flush may succeed.
     void flush();
 
-    const RunContents& contents() const { return contents_; }
-    const std::filesystem::path& path() const { return path_; }
+    int demes() const;
+    // Per deme: the tournament of its committed checkpoint (-1: none yet).
+    const std::vector<std::int64_t>& checkpoints() const;
+    bool has_champion() const;
+    const ChampionRecord& champion() const; // the overall best (has_champion)
+    // The rows (stats, champions, migrations) held in memory: those the spare copy
+    // lacks, at most about two flushes' worth whatever the length of the run.
+    std::size_t rows_in_memory() const;
+    const std::filesystem::path& path() const;
+    // The spare copy beside `path`: ".NAME.spare".
+    static std::filesystem::path spare_of(const std::filesystem::path& path);
+
+    struct State; // the writer's (run_file.cpp)
 
 private:
-    RunFile(std::filesystem::path path, RunContents contents, deme::SupportSchedule schedule);
-    std::size_t deme_index(int deme, std::string_view what) const;
-
-    std::filesystem::path path_;
-    RunContents contents_;
-    deme::SupportSchedule schedule_; // the champions' order (better_champion)
-    // Per destination deme: the arrival_tournament of its last migration (the order check).
-    std::vector<std::int64_t> last_arrival_;
+    explicit RunFile(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
 };
 
 // Reads a run file (for resume, replay --from, report). Throws IoError (one line

@@ -582,7 +582,7 @@ double IslandRun::wall_seconds(const Local& d) const {
 void IslandRun::print_summary(const std::string& resume_command) const {
     // The signal rank 0 got, or the one that reached another deme first.
     const int signal = stop_signal() != 0 ? stop_signal() : collector_->stop_signal();
-    const io::RunContents& run = collector_->file().contents();
+    const io::RunFile& run = collector_->file();
     const auto& views = collector_->demes();
     double seconds = 0.0; // the run's wall time: its slowest deme's, at its last row
     for (const DemeView& d : views) {
@@ -638,10 +638,10 @@ void IslandRun::print_summary(const std::string& resume_command) const {
                         static_cast<long long>(n.rejected_messages));
         }
     }
-    const deme::Individual& best = run.champion.individual;
+    const deme::Individual& best = run.champion().individual;
     const control::EpisodeResult& r = best.result;
     std::printf("champion: fitness %.6g (deme %d, id %llu, born in tournament %lld)\n",
-                best.fitness(), run.champion.deme, static_cast<unsigned long long>(best.id),
+                best.fitness(), run.champion().deme, static_cast<unsigned long long>(best.id),
                 static_cast<long long>(best.birth_tournament));
     std::printf("          distance %.4f m, mean speed %.4f m/s, energy %.2f J, %lld steps, "
                 "ended by %s\n",

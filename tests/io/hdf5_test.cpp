@@ -239,13 +239,23 @@ TEST_F(Hdf5Test, ErrorNamesTheObject) {
                                              "already exists");
     }
     try {
-        group.write_attribute("a", 1.0);
-        group.write_attribute("a", 2.0);
+        group.write_attribute("", 1.0); // HDF5 has no attribute without a name
         FAIL() << "no IoError";
     } catch (const IoError& e) {
-        EXPECT_NE(std::string(e.what()).find(": /observables: attribute 'a': "), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find(": /observables: attribute '': "), std::string::npos)
             << e.what();
     }
+}
+
+TEST_F(Hdf5Test, WritingAnAttributeAgainReplacesIt) {
+    File file = File::create(path_);
+    const Group root = file.root();
+    root.write_attribute("status", "running");
+    root.write_attribute("count", std::int64_t{1});
+    root.write_attribute("status", "complete");
+    root.write_attribute("count", 2.5); // of another type, too
+    EXPECT_EQ(root.read_string_attribute("status"), "complete");
+    EXPECT_EQ(root.read_attribute<double>("count"), 2.5);
 }
 
 TEST_F(Hdf5Test, CloseRefusesWhileAnObjectIsOpen) {

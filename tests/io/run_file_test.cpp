@@ -29,6 +29,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #ifndef STRIDER_RUN_FILE_WRITER
@@ -153,6 +154,29 @@ void fill(RunFile& file) {
     file.commit_checkpoint(1, 0);
     file.set_migrant_totals(0, 2, 0);
     file.set_migrant_totals(1, 0, 3);
+}
+
+// What a run file holds after fill(), with status `status`: written out by hand, to
+// compare what is read back with.
+RunContents filled_contents(RunStatus status) {
+    RunContents c;
+    c.metadata = full_metadata();
+    c.status = status;
+    c.stats = {{stats_record(0, 0), stats_record(0, 10), stats_record(0, 20)},
+               {stats_record(1, 0), stats_record(1, 10)}};
+    c.champions = {{champion_record(0, 0, 1.5), champion_record(0, 10, 3.25)},
+                   {champion_record(1, 0, 2.0), champion_record(1, 10, 4.5)}};
+    MigrationRecord a = migration_a; // to deme 1, whose ancestors (76, 78) it is not
+    MigrationRecord b = migration_b; // to deme 0, which descends from it
+    a.produced_best = false;
+    b.produced_best = true;
+    c.migrations = {a, b};
+    c.checkpoints = {10, 0};
+    c.late_migrants = {2, 0};
+    c.rejected_messages = {0, 3};
+    c.has_champion = true;
+    c.champion = champion_record(1, 10, 4.5);
+    return c;
 }
 
 // The error message of the IoError `action` throws, or "" when it throws none.
@@ -360,8 +384,8 @@ TEST_F(RunFileTest, H5pyReadsTheSchemaAndEveryValue) {
     file.set_status(RunStatus::interrupted);
     file.flush();
     expect_python(check_schema, {path_.string()});
-    // Flushing leaves no temporary file behind.
-    EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
+    // Flushing leaves no temporary file behind, only the spare copy the next flush updates.
+    EXPECT_EQ(files(), (std::vector<std::string>{".run.h5.spare", "run.h5"}));
 }
 
 TEST_F(RunFileTest, ReadRunFileRoundTripsEverythingExactly) {
@@ -370,7 +394,7 @@ TEST_F(RunFileTest, ReadRunFileRoundTripsEverythingExactly) {
     file.set_status(RunStatus::complete);
     file.flush();
     const RunContents read = read_run_file(path_);
-    EXPECT_EQ(text(read), text(file.contents()));
+    EXPECT_EQ(text(read), text(filled_contents(RunStatus::complete)));
     EXPECT_EQ(read.metadata, full_metadata());
     EXPECT_EQ(read.migrations, (std::vector<MigrationRecord>{migration_a, migration_b}));
     EXPECT_EQ(read.checkpoints, (std::vector<std::int64_t>{10, 0}));
@@ -406,11 +430,12 @@ print("ok")
 )",
                   {path_.string()});
     const RunContents read = read_run_file(path_);
-    ASSERT_EQ(read.stats.size(), file.contents().stats.size());
+    const RunContents written = filled_contents(RunStatus::running);
+    ASSERT_EQ(read.stats.size(), written.stats.size());
     for (std::size_t k = 0; k < read.stats.size(); ++k) {
-        ASSERT_EQ(read.stats[k].size(), file.contents().stats[k].size());
+        ASSERT_EQ(read.stats[k].size(), written.stats[k].size());
         for (std::size_t i = 0; i < read.stats[k].size(); ++i) {
-            deme::StatsRecord expected = file.contents().stats[k][i];
+            deme::StatsRecord expected = written.stats[k][i];
             for (std::size_t t = 5; t < expected.terminations.size(); ++t) {
                 expected.terminations[t] = 0;
             }
@@ -432,7 +457,9 @@ TEST_F(RunFileTest, EvoDynChampionsKeepTheirRealsExactly) {
     file.add_champion(second);
     file.flush();
     const RunContents read = read_run_file(path_);
-    EXPECT_EQ(text(read), text(file.contents()));
+    ASSERT_EQ(read.champions.size(), 1u);
+    EXPECT_EQ(text(read.champions[0]), text(std::vector{first, second}));
+    EXPECT_EQ(text(read.champion), text(second));
     expect_python(R"(
 import sys, h5py
 with h5py.File(sys.argv[1], "r") as f:
@@ -491,7 +518,8 @@ TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCommittedCheckpoint) {
         file.flush();
     }
     RunFile resumed = RunFile::resume(path_);
-    const RunContents& c = resumed.contents();
+    // Written at once.
+    const RunContents c = read_run_file(path_);
     ASSERT_EQ(c.stats.size(), 2u);
     EXPECT_EQ(text(c.stats[0]), text(std::vector{stats_record(0, 0), stats_record(0, 10)}));
     EXPECT_EQ(text(c.stats[1]), text(std::vector{stats_record(1, 0)}));
@@ -514,9 +542,11 @@ TEST_F(RunFileTest, ResumeDropsRecordsAfterEachDemesCommittedCheckpoint) {
     EXPECT_EQ(c.checkpoints, (std::vector<std::int64_t>{10, 0}));
     EXPECT_EQ(c.late_migrants, (std::vector<std::int64_t>{2, 0}));
     EXPECT_EQ(c.rejected_messages, (std::vector<std::int64_t>{0, 3}));
-    // Written at once, and the resumed run appends after its checkpoints: deme 1's next
-    // arrival may come before the dropped one's (6), as the order check follows what is kept.
-    EXPECT_EQ(text(read_run_file(path_)), text(c));
+    EXPECT_EQ(resumed.checkpoints(), c.checkpoints);
+    ASSERT_TRUE(resumed.has_champion());
+    EXPECT_EQ(text(resumed.champion()), text(c.champion));
+    // The resumed run appends after its checkpoints: deme 1's next arrival may come before
+    // the dropped one's (6), as the order check follows what is kept.
     resumed.append_stats(1, stats_record(1, 10));
     resumed.append_migration({3, 0, 1, 90, 1.0, 2, false});
     resumed.flush();
@@ -545,7 +575,7 @@ TEST_F(RunFileTest, ResumeRefusesADemeWithoutACheckpointAndLeavesTheFile) {
 TEST_F(RunFileTest, CommittedCheckpointIsWrittenAtTheNextFlush) {
     RunFile file = RunFile::create(path_, full_metadata(), 2, false);
     file.commit_checkpoint(1, 1000);
-    EXPECT_EQ(file.contents().checkpoints, (std::vector<std::int64_t>{-1, 1000}));
+    EXPECT_EQ(file.checkpoints(), (std::vector<std::int64_t>{-1, 1000}));
     // Until the flush the file names none: the rename is the commit.
     EXPECT_EQ(read_run_file(path_).checkpoints, (std::vector<std::int64_t>{-1, -1}));
     file.flush();
@@ -570,7 +600,7 @@ TEST_F(RunFileTest, CommitCheckpointRefusesWhatAResumeCouldNotUse) {
     EXPECT_EQ(io_error_of([&] { file.commit_checkpoint(0, 499); }),
               cannot + "/demes/0: checkpoint of tournament 499 is older than the committed one "
                        "of tournament 500");
-    EXPECT_EQ(file.contents().checkpoints, (std::vector<std::int64_t>{500, -1}));
+    EXPECT_EQ(file.checkpoints(), (std::vector<std::int64_t>{500, -1}));
 }
 
 TEST_F(RunFileTest, MigrantTotalsAreStoredAndMustNotBeNegative) {
@@ -603,21 +633,26 @@ TEST_F(RunFileTest, MarkProducedBestFlagsExactlyTheDestinationsAncestors) {
     file.append_migration({5, 0, 1, 50, 1.0, 5, true});  // to 1, not listed: cleared
     const std::uint64_t ancestors[] = {5, 20, 30, 40, 1ULL << 60};
     file.mark_produced_best(1, ancestors);
-    const auto flags = [](const RunContents& c) {
+    // The flags as the file holds them after a flush.
+    const auto flags = [&] {
+        file.flush();
         std::vector<bool> out;
-        for (const MigrationRecord& m : c.migrations) {
+        for (const MigrationRecord& m : read_run_file(path_).migrations) {
             out.push_back(m.produced_best);
         }
         return out;
     };
-    EXPECT_EQ(flags(file.contents()), (std::vector<bool>{false, true, true, false, true, false}));
+    // First appended with the rows; then changed in rows that the file and its spare
+    // hold already (three flushes: each copy gets each change).
+    EXPECT_EQ(flags(), (std::vector<bool>{false, true, true, false, true, false}));
     // An empty list clears the destination's flags; a deme without migrations is fine.
     file.mark_produced_best(0, {});
     file.mark_produced_best(2, ancestors);
-    EXPECT_EQ(flags(file.contents()), (std::vector<bool>{false, true, false, true, true, false}));
+    EXPECT_EQ(flags(), (std::vector<bool>{false, true, false, true, true, false}));
     file.mark_produced_best(2, {});
     const std::vector<bool> expected{false, true, false, false, true, false};
-    EXPECT_EQ(flags(file.contents()), expected);
+    EXPECT_EQ(flags(), expected);
+    EXPECT_EQ(flags(), expected);
     // Refused: ids not strictly ascending, a destination out of range; nothing changes.
     const std::uint64_t unsorted[] = {40, 20};
     const std::uint64_t repeated[] = {10, 10};
@@ -625,10 +660,8 @@ TEST_F(RunFileTest, MarkProducedBestFlagsExactlyTheDestinationsAncestors) {
     EXPECT_THROW(file.mark_produced_best(1, repeated), std::invalid_argument);
     EXPECT_EQ(io_error_of([&] { file.mark_produced_best(3, ancestors); }),
               "cannot write " + path_.string() + ": produced_best: deme 3 is not in the run (0…2)");
-    EXPECT_EQ(flags(file.contents()), expected);
     // Stored as 0/1 in the table.
-    file.flush();
-    EXPECT_EQ(flags(read_run_file(path_)), expected);
+    EXPECT_EQ(flags(), expected);
     expect_python(R"(
 import sys, h5py
 with h5py.File(sys.argv[1], "r") as f:
@@ -674,11 +707,14 @@ TEST_F(RunFileTest, MigrationsAreCheckedAndKeptInArrivalOrderPerDestination) {
                        "negative");
     EXPECT_THROW(file.append_migration({5, 3, 1, 4, 1.0, 60, false}), std::out_of_range);
     EXPECT_THROW(file.append_migration({5, 0, -1, 4, 1.0, 60, false}), std::out_of_range);
-    EXPECT_EQ(file.contents().migrations.size(), 3u);
+    file.flush();
+    std::vector<MigrationRecord> stored = read_run_file(path_).migrations;
+    EXPECT_EQ(stored.size(), 3u);
     // A refused record leaves the order as it was: deme 2 may still get one at 59.
     file.append_migration({5, 0, 2, 5, 1.0, 59, false});
     file.flush();
-    EXPECT_EQ(text(read_run_file(path_).migrations), text(file.contents().migrations));
+    stored.push_back({5, 0, 2, 5, 1.0, 59, false});
+    EXPECT_EQ(text(read_run_file(path_).migrations), text(stored));
 }
 
 TEST_F(RunFileTest, ReaderRefusesBadMigrationsAndPerDemeAttributes) {
@@ -817,7 +853,7 @@ print("ok")
     EXPECT_EQ(text(old.stats[0]), text(expected));
 
     RunFile resumed = RunFile::resume(path_);
-    EXPECT_EQ(resumed.contents().schema_version, run_file_schema_version);
+    EXPECT_EQ(read_run_file(path_).schema_version, run_file_schema_version);
     resumed.append_stats(1, stats_record(1, 10));
     resumed.flush();
     const RunContents again = read_run_file(path_);
@@ -868,7 +904,8 @@ TEST_F(RunFileTest, NonFiniteNumbersAreRefusedAndNotStored) {
               }).find("/migrations: 0 → 1 arriving at tournament 0: fitness is inf"),
               std::string::npos);
 
-    const RunContents& c = file.contents();
+    file.flush();
+    const RunContents c = read_run_file(path_);
     EXPECT_TRUE(c.stats[1].empty());
     EXPECT_TRUE(c.champions[0].empty());
     EXPECT_TRUE(c.migrations.empty());
@@ -883,7 +920,8 @@ TEST_F(RunFileTest, InvalidChampionProgramIsRefused) {
     EXPECT_NE(message.find("/demes/0/champions: tournament 0: program: instruction 4: dst r60"),
               std::string::npos)
         << message;
-    EXPECT_TRUE(file.contents().champions[0].empty());
+    file.flush();
+    EXPECT_TRUE(read_run_file(path_).champions[0].empty());
 }
 
 TEST_F(RunFileTest, RecordsOutOfOrderAreRefused) {
@@ -900,19 +938,21 @@ TEST_F(RunFileTest, RecordsOutOfOrderAreRefused) {
               std::string::npos);
     file.add_champion(champion_record(0, 10, 2.0)); // two champions in one tournament
     EXPECT_THROW(file.append_stats(1, stats_record(1, 0)), std::out_of_range);
-    EXPECT_EQ(file.contents().stats[0].size(), 1u);
-    EXPECT_EQ(file.contents().champions[0].size(), 2u);
+    file.flush();
+    const RunContents c = read_run_file(path_);
+    EXPECT_EQ(c.stats[0].size(), 1u);
+    EXPECT_EQ(c.champions[0].size(), 2u);
 }
 
 TEST_F(RunFileTest, OverallChampionIsTheFittestAndTheEarliestOnTies) {
     RunFile file = RunFile::create(path_, full_metadata(), 3, false);
     file.add_champion(champion_record(2, 5, 7.0));
     file.add_champion(champion_record(1, 5, 7.0)); // same tournament, lower deme: wins
-    EXPECT_EQ(file.contents().champion.deme, 1);
+    EXPECT_EQ(file.champion().deme, 1);
     file.add_champion(champion_record(2, 6, 7.0)); // later: does not
-    EXPECT_EQ(file.contents().champion.deme, 1);
+    EXPECT_EQ(file.champion().deme, 1);
     file.add_champion(champion_record(0, 9, 7.5)); // fitter: wins
-    EXPECT_EQ(file.contents().champion.deme, 0);
+    EXPECT_EQ(file.champion().deme, 0);
     file.flush();
     EXPECT_EQ(text(read_run_file(path_).champion), text(champion_record(0, 9, 7.5)));
     // Resume recomputes it by the same rule from what is kept.
@@ -921,7 +961,7 @@ TEST_F(RunFileTest, OverallChampionIsTheFittestAndTheEarliestOnTies) {
     file.commit_checkpoint(2, 100);
     file.flush();
     const RunFile resumed = RunFile::resume(path_);
-    EXPECT_EQ(text(resumed.contents().champion), text(champion_record(1, 5, 7.0)));
+    EXPECT_EQ(text(resumed.champion()), text(champion_record(1, 5, 7.0)));
 }
 
 TEST_F(RunFileTest, WithTheSupportAnnealedTheOverallChampionIsOfTheLatestStage) {
@@ -930,21 +970,20 @@ TEST_F(RunFileTest, WithTheSupportAnnealedTheOverallChampionIsOfTheLatestStage) 
     RunFile file = RunFile::create(path_, full_metadata(), 2, false, schedule);
     file.add_champion(champion_record(0, 0, 9.0));
     file.add_champion(champion_record(1, 10, 4.0)); // less fit, but under less support: wins
-    EXPECT_EQ(file.contents().champion.deme, 1);
+    EXPECT_EQ(file.champion().deme, 1);
     file.add_champion(champion_record(0, 19, 5.0)); // same stage, fitter: wins
-    EXPECT_EQ(text(file.contents().champion), text(champion_record(0, 19, 5.0)));
+    EXPECT_EQ(text(file.champion()), text(champion_record(0, 19, 5.0)));
     file.add_champion(champion_record(1, 20, 0.5)); // no support: wins
-    EXPECT_EQ(text(file.contents().champion), text(champion_record(1, 20, 0.5)));
+    EXPECT_EQ(text(file.champion()), text(champion_record(1, 20, 0.5)));
     file.flush();
     EXPECT_EQ(text(read_run_file(path_).champion), text(champion_record(1, 20, 0.5)));
     // Resume recomputes it by the same rule from what is kept.
     file.commit_checkpoint(0, 100);
     file.commit_checkpoint(1, 15);
     file.flush();
-    EXPECT_EQ(text(RunFile::resume(path_, schedule).contents().champion),
-              text(champion_record(0, 19, 5.0)));
+    EXPECT_EQ(text(RunFile::resume(path_, schedule).champion()), text(champion_record(0, 19, 5.0)));
     // Without the schedule the fittest would be chosen: the rule above is the schedule's.
-    EXPECT_EQ(text(RunFile::resume(path_).contents().champion), text(champion_record(0, 0, 9.0)));
+    EXPECT_EQ(text(RunFile::resume(path_).champion()), text(champion_record(0, 0, 9.0)));
 }
 
 // A process that exits at once: its PID then belongs to no process (for a while).
@@ -967,7 +1006,144 @@ TEST_F(RunFileTest, LeftoverTemporaryOfAKilledWriterIsRemovedAndDoesNotBreakAFlu
     file.append_stats(0, stats_record(0, 1));
     file.flush();
     EXPECT_EQ(read_run_file(path_).stats[0].size(), 1u);
-    EXPECT_EQ(files(), (std::vector<std::string>{live, "run.h5"}));
+    EXPECT_EQ(files(), (std::vector<std::string>{".run.h5.spare", live, "run.h5"}));
+}
+
+TEST_F(RunFileTest, FlushesAppendInPlaceAndKeepOnlyTheSparesMissingRowsInMemory) {
+    // 4 demes, 120 flushes: each adds a stats row per deme, and now and then a champion,
+    // a migration, a flag change and a checkpoint; what is expected is kept here.
+    constexpr int demes = 4;
+    RunFile file = RunFile::create(path_, full_metadata(), demes, false);
+    RunContents expected;
+    expected.metadata = full_metadata();
+    expected.stats.resize(demes);
+    expected.champions.resize(demes);
+    expected.checkpoints.assign(demes, -1);
+    expected.late_migrants.assign(demes, 0);
+    expected.rejected_messages.assign(demes, 0);
+    std::size_t most_in_memory = 0;
+    for (std::int64_t t = 0; t < 120; ++t) {
+        for (int k = 0; k < demes; ++k) {
+            file.append_stats(k, stats_record(k, t));
+            expected.stats[static_cast<std::size_t>(k)].push_back(stats_record(k, t));
+        }
+        if (t % 7 == 0) {
+            const int k = static_cast<int>(t / 7) % demes;
+            const ChampionRecord c = champion_record(k, t, static_cast<double>(t));
+            file.add_champion(c);
+            expected.champions[static_cast<std::size_t>(k)].push_back(c);
+            expected.champion = c; // each is fitter than the last
+            expected.has_champion = true;
+        }
+        if (t % 3 == 0) {
+            const int destination = static_cast<int>(t / 3) % demes;
+            const MigrationRecord m{t,           (destination + 1) % demes,
+                                    destination, static_cast<std::uint64_t>(1000 + t),
+                                    1.0,         t,
+                                    false};
+            file.append_migration(m);
+            expected.migrations.push_back(m);
+        }
+        if (t % 11 == 10) {
+            // Deme 1's best descends from every third of its migrants: rows already in
+            // both copies change, and rows still in memory.
+            std::vector<std::uint64_t> ancestors;
+            for (MigrationRecord& m : expected.migrations) {
+                if (m.destination == 1) {
+                    m.produced_best = (m.id / 3) % 2 == static_cast<std::uint64_t>(t % 2);
+                    if (m.produced_best) {
+                        ancestors.push_back(m.id);
+                    }
+                }
+            }
+            file.mark_produced_best(1, ancestors);
+        }
+        if (t % 20 == 19) {
+            for (int k = 0; k < demes; ++k) {
+                file.commit_checkpoint(k, t);
+                expected.checkpoints[static_cast<std::size_t>(k)] = t;
+            }
+            file.set_migrant_totals(2, t, 1);
+            expected.late_migrants[2] = t;
+            expected.rejected_messages[2] = 1;
+        }
+        file.flush();
+        most_in_memory = std::max(most_in_memory, file.rows_in_memory());
+        if (t % 40 == 0 || t == 119) {
+            ASSERT_EQ(text(read_run_file(path_)), text(expected)) << "after flush " << t;
+        }
+    }
+    // At most two flushes' rows: 4 stats rows, a champion and a migration each.
+    EXPECT_LE(most_in_memory, 12u);
+    // The file does not grow by what its updates freed: no bigger than the same run
+    // written at once (a resume writes it anew) by more than a little.
+    const auto in_place = fs::file_size(path_);
+    const RunFile resumed = RunFile::resume(path_);
+    const auto at_once = fs::file_size(path_);
+    std::cout << "[ in place ] " << in_place << " bytes; written at once " << at_once << "\n";
+    EXPECT_LE(in_place, 2 * at_once + 64 * 1024);
+}
+
+TEST_F(RunFileTest, AFlushRemakesASpareThatIsGoneOrDamaged) {
+    RunFile file = RunFile::create(path_, full_metadata(), 1, false);
+    const fs::path spare = RunFile::spare_of(path_);
+    EXPECT_EQ(spare.filename(), ".run.h5.spare");
+    std::vector<deme::StatsRecord> expected;
+    const auto add_and_check = [&](std::int64_t t) {
+        file.append_stats(0, stats_record(0, t));
+        expected.push_back(stats_record(0, t));
+        file.flush();
+        EXPECT_EQ(text(read_run_file(path_).stats[0]), text(expected)) << t;
+    };
+    add_and_check(0);
+    add_and_check(1);
+    fs::remove(spare);
+    add_and_check(2);
+    std::ofstream(spare, std::ios::trunc) << "not an HDF5 file";
+    add_and_check(3);
+    fs::resize_file(spare, 100); // a copy cut short
+    add_and_check(4);
+    add_and_check(5);
+}
+
+TEST_F(RunFileTest, AReaderHoldingTheFileOpenKeepsReadingWhatItOpened) {
+    // A notebook that keeps the file open while the run goes on: HDF5's lock on the
+    // copy it holds makes the writer make a new spare instead of writing into it.
+    RunFile file = RunFile::create(path_, full_metadata(), 1, false);
+    for (std::int64_t t = 0; t < 3; ++t) {
+        file.append_stats(0, stats_record(0, t));
+        file.flush();
+    }
+    const fs::path opened = dir_.path() / "opened";
+    const fs::path go = dir_.path() / "go";
+    std::pair<int, std::string> reader;
+    std::thread thread([&] {
+        reader = run_python(dir_.path(), R"(
+import os, sys, time, h5py
+path, opened, go = sys.argv[1:]
+with h5py.File(path, "r") as f:
+    first = list(f["demes/0/stats"]["tournament"])
+    open(opened, "w").close()
+    while not os.path.exists(go):
+        time.sleep(0.01)
+    again = list(f["demes/0/stats"]["tournament"])
+assert first == again == [0, 1, 2], (first, again)
+print("ok")
+)",
+                            {path_.string(), opened.string(), go.string()});
+    });
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(opened) && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    for (std::int64_t t = 3; t < 6; ++t) {
+        file.append_stats(0, stats_record(0, t));
+        file.flush();
+    }
+    std::ofstream(go).close();
+    thread.join();
+    EXPECT_EQ(reader.first, 0) << reader.second;
+    EXPECT_EQ(read_run_file(path_).stats[0].size(), 6u);
 }
 
 // A child process with its stdout in a pipe.
