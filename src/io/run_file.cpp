@@ -12,6 +12,7 @@
 #include "lgp/text_format.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -740,8 +741,13 @@ std::int64_t champion_bytes(const ChampionRecord& c) {
            8 * static_cast<std::int64_t>(in.reals.size());
 }
 
+std::atomic<bool> swap_names{true}; // set_name_swap_for_tests
+
 // Swaps the names `a` and `b` in one step; false where the file system cannot.
 bool exchange_names(const fs::path& a, const fs::path& b, const fs::path& shown) {
+    if (!swap_names) {
+        return false;
+    }
     if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) {
         return true;
     }
@@ -1336,6 +1342,10 @@ void RunFile::flush() {
         }
     }
     s.forget_what_both_copies_hold();
+}
+
+void set_name_swap_for_tests(bool available) {
+    swap_names = available;
 }
 
 int RunFile::demes() const {

@@ -191,6 +191,11 @@ private:
     std::unique_ptr<State> state_;
 };
 
+// Makes flushes act as on a file system without RENAME_EXCHANGE (`available` false:
+// the spare is renamed over the file and copied again), to test that way here, where
+// every file system has it.
+void set_name_swap_for_tests(bool available);
+
 // Reads a run file (for resume, replay --from, report). Throws IoError (one line
 // naming the file) for a missing file, a file that is not HDF5, one without
 // format = "strider-run", one of a newer schema version, and contents that break

@@ -1106,6 +1106,29 @@ TEST_F(RunFileTest, AFlushRemakesASpareThatIsGoneOrDamaged) {
     add_and_check(5);
 }
 
+TEST_F(RunFileTest, WithoutNameSwapsTheSpareIsRenamedOverTheFileAndMadeAgain) {
+    // Every file system here has RENAME_EXCHANGE; the writer is told to act as
+    // without it, as on one that lacks it.
+    set_name_swap_for_tests(false);
+    struct Restore {
+        ~Restore() { set_name_swap_for_tests(true); }
+    } restore;
+    RunFile file = RunFile::create(path_, full_metadata(), 2, false);
+    std::vector<deme::StatsRecord> expected;
+    for (std::int64_t t = 0; t < 5; ++t) {
+        file.append_stats(1, stats_record(1, t));
+        expected.push_back(stats_record(1, t));
+        file.commit_checkpoint(1, t);
+        file.flush();
+        const RunContents read = read_run_file(path_);
+        EXPECT_EQ(text(read.stats[1]), text(expected)) << t;
+        EXPECT_EQ(read.checkpoints[1], t);
+        // Renamed over the file: no spare until the next flush copies it.
+        EXPECT_FALSE(fs::exists(RunFile::spare_of(path_))) << t;
+    }
+    EXPECT_EQ(file.rows_in_memory(), 0u); // the file holds every row, and there is no spare
+}
+
 TEST_F(RunFileTest, AReaderHoldingTheFileOpenKeepsReadingWhatItOpened) {
     // A notebook that keeps the file open while the run goes on: HDF5's lock on the
     // copy it holds makes the writer make a new spare instead of writing into it.
