@@ -19,7 +19,7 @@ constexpr std::size_t compress_from_bytes = 16 * 1024;
 constexpr std::size_t chunk_bytes = 256 * 1024;
 // The chunks of tables and other extendible datasets, which grow by appends: each append
 // reads, inflates, deflates and writes the last chunk again, so they are kept small.
-constexpr std::size_t extendible_chunk_bytes = 16 * 1024;
+constexpr std::size_t extendible_chunk_bytes = 4 * 1024;
 
 // Frees the variable-length data HDF5 allocated while reading `buffer`.
 void vlen_reclaim(hid_t type, hid_t space, void* buffer) {
@@ -358,7 +358,7 @@ Group Group::open_group(std::string_view name) const {
 
 Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t file_type,
                              std::size_t element_size, const void* data, std::size_t count,
-                             const std::vector<hsize_t>& dims, bool extendible) const {
+                             const std::vector<hsize_t>& dims, Growth growth) const {
     // A caller's bug, not a user's: but a wrong count would read past `data`.
     const hsize_t total =
         std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
@@ -366,6 +366,7 @@ Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t fil
         throw std::invalid_argument("hdf5::Group::write_dataset: dims do not match the values");
     }
     Location at = child(name);
+    const bool extendible = growth != Growth::none;
     std::vector<hsize_t> max_dims = dims;
     if (extendible) {
         max_dims[0] = H5S_UNLIMITED;
@@ -381,10 +382,13 @@ Dataset Group::write_dataset(std::string_view name, hid_t memory_type, hid_t fil
         element_size * std::max<hsize_t>(1, std::accumulate(dims.begin() + 1, dims.end(),
                                                             hsize_t{1}, std::multiplies<>()));
     if (extendible) {
+        // Uncompressed chunks take their whole size on disk: smaller ones for those.
+        const std::size_t bytes =
+            growth == Growth::compressed ? extendible_chunk_bytes : extendible_chunk_bytes / 4;
         std::vector<hsize_t> chunk = dims;
-        chunk[0] = std::max<hsize_t>(1, extendible_chunk_bytes / row_bytes);
+        chunk[0] = std::max<hsize_t>(1, bytes / row_bytes);
         if (H5Pset_chunk(create.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
-            (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+            (growth == Growth::compressed && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
              (H5Pset_shuffle(create.get()) < 0 || H5Pset_deflate(create.get(), 4) < 0))) {
             fail("write", at, "set chunking and compression");
         }
@@ -509,6 +513,18 @@ Dataset Group::open_dataset(std::string_view name) const {
 
 namespace {
 
+// A transfer property list whose type-conversion buffers fit `bytes`: HDF5's default is
+// 1 MiB, allocated and zeroed at every write that converts (every table's), which was
+// most of an append of a few rows.
+PropertyListHandle transfer_for(std::size_t bytes, const Location& where) {
+    PropertyListHandle transfer(H5Pcreate(H5P_DATASET_XFER));
+    if (!transfer ||
+        H5Pset_buffer(transfer.get(), std::max<std::size_t>(bytes, 4096), nullptr, nullptr) < 0) {
+        fail("write", where, "transfer properties");
+    }
+    return transfer;
+}
+
 // The shape of `dataset`'s dataspace.
 std::vector<hsize_t> shape_of(hid_t dataset, const Location& where, std::string_view verb) {
     const DataspaceHandle space(H5Dget_space(dataset));
@@ -546,10 +562,15 @@ void Dataset::append(hid_t memory_type, const void* data, std::size_t count) con
     const DataspaceHandle file_space(H5Dget_space(id()));
     const DataspaceHandle memory_space(
         H5Screate_simple(static_cast<int>(rows.size()), rows.data(), nullptr));
-    if (!file_space || !memory_space ||
+    const DatatypeHandle file_type(H5Dget_type(id()));
+    const std::size_t element =
+        file_type ? std::max(H5Tget_size(file_type.get()), H5Tget_size(memory_type)) : 0;
+    const PropertyListHandle transfer = transfer_for(count * element, where_);
+    if (!file_space || !memory_space || !file_type ||
         H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, rows.data(),
                             nullptr) < 0 ||
-        H5Dwrite(id(), memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, data) < 0) {
+        H5Dwrite(id(), memory_type, memory_space.get(), file_space.get(), transfer.get(), data) <
+            0) {
         fail("write", where_, "append");
     }
 }

@@ -235,6 +235,9 @@ private:
 
 class Group : public HasAttributes<Group> {
 public:
+    // Whether a dataset can grow by appends, and then whether its chunks are compressed.
+    enum class Growth { none, compressed, plain };
+
     Group(GroupHandle handle, Location where)
         : handle_(std::move(handle)), where_(std::move(where)) {}
 
@@ -254,13 +257,15 @@ public:
                              values.size(), dims);
     }
 
-    // As write_dataset, but always chunked, compressed and extendible along the first
-    // dimension (Dataset::append), whatever its size.
+    // As write_dataset, but always chunked and extendible along the first dimension
+    // (Dataset::append), whatever its size; compressed unless `compress` is false (an
+    // append recompresses the last chunk: not worth it for a small dataset that grows
+    // often).
     template <class T>
     Dataset write_extendible(std::string_view name, std::span<const T> values,
-                             const std::vector<hsize_t>& dims) const {
+                             const std::vector<hsize_t>& dims, bool compress = true) const {
         return write_dataset(name, TypeOf<T>::memory(), TypeOf<T>::file(), sizeof(T), values.data(),
-                             values.size(), dims, true);
+                             values.size(), dims, compress ? Growth::compressed : Growth::plain);
     }
 
     // Opens dataset `name` for appending or writing; IoError when it is missing.
@@ -335,7 +340,7 @@ private:
 
     Dataset write_dataset(std::string_view name, hid_t memory_type, hid_t file_type,
                           std::size_t element_size, const void* data, std::size_t count,
-                          const std::vector<hsize_t>& dims, bool extendible = false) const;
+                          const std::vector<hsize_t>& dims, Growth growth = Growth::none) const;
     std::vector<hsize_t> dataset_dims(std::string_view name) const;
     void read_dataset(std::string_view name, hid_t memory_type, void* data,
                       std::size_t count) const;

@@ -301,7 +301,7 @@ void write_instructions(const hdf5::Group& group, const std::string& name,
                         const std::vector<lgp::Instruction>& instructions, bool extendible) {
     const std::vector<std::uint8_t> values = instruction_bytes(instructions);
     const std::vector<hsize_t> dims{instructions.size(), 4};
-    (extendible ? group.write_extendible<std::uint8_t>(name, values, dims)
+    (extendible ? group.write_extendible<std::uint8_t>(name, values, dims, false)
                 : group.write_dataset<std::uint8_t>(name, values, dims))
         .write_attribute("columns", std::vector<std::string>{"src1", "src2", "op", "dst"});
 }
@@ -380,12 +380,13 @@ void write_champions(const hdf5::Group& group, const std::vector<ChampionRecord>
     const hdf5::CompoundType type = champion_type();
     group.write_table("champions", type, c.rows.data(), c.rows.size())
         .write_attribute("termination_names", termination_names());
+    // The genomes' arrays grow by a champion at a time: not compressed (the table is).
     write_instructions(group, "champion_instructions", c.instructions, true);
     group.write_extendible<std::int64_t>("champion_instruction_offsets", c.instruction_ends,
-                                         {c.instruction_ends.size()});
-    group.write_extendible<double>("champion_reals", c.reals, {c.reals.size()});
-    group.write_extendible<std::int64_t>("champion_real_offsets", c.real_ends,
-                                         {c.real_ends.size()});
+                                         {c.instruction_ends.size()}, false);
+    group.write_extendible<double>("champion_reals", c.reals, {c.reals.size()}, false);
+    group.write_extendible<std::int64_t>("champion_real_offsets", c.real_ends, {c.real_ends.size()},
+                                         false);
 }
 
 // Appends `champions` to /demes/<k>'s champion datasets (`group`), whose rows before end
@@ -732,7 +733,7 @@ struct Snapshot {
 };
 
 // The chunk size of the run file's tables (hdf5.cpp's), for the bounds of what a write adds.
-constexpr std::int64_t extendible_chunk_bytes = 16 * 1024;
+constexpr std::int64_t extendible_chunk_bytes = 4 * 1024;
 
 // What a champion row and its genome take at most, uncompressed, with its program text.
 std::int64_t champion_bytes(const ChampionRecord& c) {
