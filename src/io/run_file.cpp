@@ -26,7 +26,6 @@
 #include <functional>
 #include <limits>
 #include <optional>
-#include <ranges>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -697,10 +696,14 @@ struct Tail {
     std::deque<Row> rows;
 
     std::int64_t end() const { return first + static_cast<std::int64_t>(rows.size()); }
-    // The rows from index `from` (≥ first) on.
-    auto from(std::int64_t from) const {
-        return std::ranges::subrange(rows.begin() + (from - first), rows.end());
-    }
+    // The rows from index `from` (≥ first) on. (A pair of iterators of its own: clang
+    // with libstdc++ 12, the fuzz build's, cannot instantiate std::ranges::subrange here.)
+    struct Rows {
+        typename std::deque<Row>::const_iterator first, last;
+        auto begin() const { return first; }
+        auto end() const { return last; }
+    };
+    Rows from(std::int64_t from) const { return {rows.begin() + (from - first), rows.end()}; }
     void drop_before(std::int64_t index) {
         while (first < index && !rows.empty()) {
             rows.pop_front();
