@@ -514,8 +514,8 @@ Dataset Group::open_dataset(std::string_view name) const {
 namespace {
 
 // A transfer property list whose type-conversion buffers fit `bytes`: HDF5's default is
-// 1 MiB, allocated and zeroed at every write that converts (every table's), which was
-// most of an append of a few rows.
+// 1 MiB, allocated and zeroed at every write that converts (every table's): a third of
+// a 1,024-deme flush, whose appends are a few rows each.
 PropertyListHandle transfer_for(std::size_t bytes, const Location& where) {
     PropertyListHandle transfer(H5Pcreate(H5P_DATASET_XFER));
     if (!transfer ||
