@@ -17,9 +17,6 @@ namespace {
 constexpr std::size_t compress_from_bytes = 16 * 1024;
 // Chunks of about this size keep deflate effective and fit HDF5's 1 MiB chunk cache.
 constexpr std::size_t chunk_bytes = 256 * 1024;
-// The chunks of tables and other extendible datasets, which grow by appends: each append
-// reads, inflates, deflates and writes the last chunk again, so they are kept small.
-constexpr std::size_t extendible_chunk_bytes = 4 * 1024;
 
 // Frees the variable-length data HDF5 allocated while reading `buffer`.
 void vlen_reclaim(hid_t type, hid_t space, void* buffer) {

@@ -20,6 +20,10 @@
 
 namespace strider::io::hdf5 {
 
+// The chunks of tables and other extendible datasets, which grow by appends: each append
+// reads, inflates, deflates and writes the last chunk again, so they are kept small.
+inline constexpr std::size_t extendible_chunk_bytes = 4 * 1024;
+
 // Owns one HDF5 identifier and closes it once with `Close`; move-only.
 template <herr_t (*Close)(hid_t)>
 class Handle {

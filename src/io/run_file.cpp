@@ -733,10 +733,12 @@ struct Snapshot {
     std::vector<std::int64_t> stats;
     std::vector<std::int64_t> champions;
     std::int64_t migrations = 0;
+
+    friend bool operator==(const Snapshot&, const Snapshot&) = default;
 };
 
-// The chunk size of the run file's tables (hdf5.cpp's), for the bounds of what a write adds.
-constexpr std::int64_t extendible_chunk_bytes = 4 * 1024;
+// The chunk size of the run file's tables, for the bounds of what a write adds.
+constexpr auto chunk_bytes = static_cast<std::int64_t>(hdf5::extendible_chunk_bytes);
 
 // What a champion row and its genome take at most, uncompressed, with its program text.
 std::int64_t champion_bytes(const ChampionRecord& c) {
@@ -793,7 +795,6 @@ struct RunFile::State {
         std::optional<std::int64_t> last_champion; // and of the last champion
         std::int64_t instructions = 0;             // in champion_instructions, every champion's
         std::int64_t reals = 0;
-        std::int64_t checkpoint = -1;
         std::int64_t late = 0;
         std::int64_t rejected = 0;
         std::vector<Arrival> arrivals; // every migration to this deme, in order
@@ -814,7 +815,7 @@ struct RunFile::State {
     deme::SupportSchedule schedule; // the champions' order (better_champion)
     RunStatus status = RunStatus::running;
     std::vector<Deme> demes;
-    std::vector<std::int64_t> checkpoints; // the demes', for checkpoints()
+    std::vector<std::int64_t> checkpoints; // per deme: its committed checkpoint
     Tail<MigrationRecord> migrations;
     std::vector<FlagEdit> flag_edits;
     bool has_champion = false;
@@ -838,12 +839,10 @@ struct RunFile::State {
         return s;
     }
 
-    Deme& deme(std::size_t k) { return demes[k]; }
-
     // The bytes HDF5 may add to a copy holding `s` while it is brought up to date: the new
     // rows uncompressed, a rewritten last chunk per table, and room for metadata, twice.
     std::int64_t growth_from(const Snapshot& s) const {
-        constexpr std::int64_t chunk = extendible_chunk_bytes;
+        constexpr std::int64_t chunk = chunk_bytes;
         std::int64_t bytes = 256 * 1024;
         for (std::size_t k = 0; k < demes.size(); ++k) {
             const Deme& d = demes[k];
@@ -892,7 +891,7 @@ void RunFile::State::update(const hdf5::Group& root, const Snapshot& s) const {
         }
         const hdf5::Group group = demes_group.open_group(std::to_string(k));
         if (attributes) {
-            group.write_attribute("checkpoint_tournament", d.checkpoint);
+            group.write_attribute("checkpoint_tournament", checkpoints[k]);
             group.write_attribute("late_migrants", d.late);
             group.write_attribute("rejected_messages", d.rejected);
         }
@@ -1013,7 +1012,7 @@ namespace {
 std::int64_t bytes_of(const RunContents& contents) {
     std::int64_t bytes = 1 << 20;
     for (std::size_t k = 0; k < contents.stats.size(); ++k) {
-        bytes += 8 * extendible_chunk_bytes +
+        bytes += 8 * chunk_bytes +
                  static_cast<std::int64_t>(contents.stats[k].size() * sizeof(deme::StatsRecord));
         for (const ChampionRecord& c : contents.champions[k]) {
             bytes += champion_bytes(c);
@@ -1075,7 +1074,6 @@ std::unique_ptr<RunFile::State> state_of(const fs::path& path, RunContents&& con
             d.instructions += static_cast<std::int64_t>(c.individual.program.size());
             d.reals += static_cast<std::int64_t>(c.individual.reals.size());
         }
-        d.checkpoint = contents.checkpoints[k];
         d.late = contents.late_migrants[k];
         d.rejected = contents.rejected_messages[k];
     }
@@ -1166,7 +1164,7 @@ void RunFile::append_stats(int deme, const deme::StatsRecord& record) {
     }
     const std::string where = stats_where(deme, record.tournament);
     check_stats("write", s.path, where, record);
-    State::Deme& d = s.deme(static_cast<std::size_t>(deme));
+    State::Deme& d = s.demes[static_cast<std::size_t>(deme)];
     if (d.last_stats && record.tournament <= *d.last_stats) {
         throw IoError("cannot write " + s.path.string() + ": " + where +
                       " comes after tournament " + std::to_string(*d.last_stats) +
@@ -1184,7 +1182,7 @@ void RunFile::add_champion(const ChampionRecord& record) {
     }
     const std::string where = champion_where(record.deme, record.tournament);
     check_individual("write", s.path, where, record.individual, *s.layout);
-    State::Deme& d = s.deme(static_cast<std::size_t>(record.deme));
+    State::Deme& d = s.demes[static_cast<std::size_t>(record.deme)];
     if (d.last_champion && record.tournament < *d.last_champion) {
         throw IoError("cannot write " + s.path.string() + ": " + where +
                       " comes after tournament " + std::to_string(*d.last_champion) +
@@ -1214,7 +1212,7 @@ void RunFile::append_migration(const MigrationRecord& record) {
         throw IoError("cannot write " + s.path.string() + ": " + where + ": " + problem);
     }
     require_finite("write", s.path, where, "fitness", record.fitness);
-    State::Deme& d = s.deme(static_cast<std::size_t>(record.destination));
+    State::Deme& d = s.demes[static_cast<std::size_t>(record.destination)];
     if (record.arrival_tournament < d.last_arrival) {
         throw IoError("cannot write " + s.path.string() + ": " +
                       out_of_order(record, d.last_arrival));
@@ -1247,16 +1245,14 @@ void RunFile::commit_checkpoint(int deme, std::int64_t tournament) {
         throw IoError("cannot write " + s.path.string() + ": " + where +
                       ": the tournament is negative");
     }
-    State::Deme& d = s.deme(k);
     // A resume must never go back behind a checkpoint that was already committed.
-    if (tournament < d.checkpoint) {
+    if (tournament < s.checkpoints[k]) {
         throw IoError("cannot write " + s.path.string() + ": " + where +
                       " is older than the committed one of tournament " +
-                      std::to_string(d.checkpoint));
+                      std::to_string(s.checkpoints[k]));
     }
-    d.checkpoint = tournament;
     s.checkpoints[k] = tournament;
-    d.attributes_edit = ++s.edit;
+    s.demes[k].attributes_edit = ++s.edit;
 }
 
 void RunFile::set_migrant_totals(int deme, std::int64_t late, std::int64_t rejected) {
@@ -1267,7 +1263,7 @@ void RunFile::set_migrant_totals(int deme, std::int64_t late, std::int64_t rejec
                       ": late_migrants = " + std::to_string(late) + ", rejected_messages = " +
                       std::to_string(rejected) + " (totals are not negative)");
     }
-    State::Deme& d = s.deme(k);
+    State::Deme& d = s.demes[k];
     if (d.late != late || d.rejected != rejected) {
         d.late = late;
         d.rejected = rejected;
@@ -1283,7 +1279,7 @@ void RunFile::mark_produced_best(int destination, std::span<const std::uint64_t>
         throw std::invalid_argument(
             "RunFile::mark_produced_best: the ancestor ids are not strictly ascending");
     }
-    std::vector<Arrival>& arrivals = s.deme(k).arrivals;
+    std::vector<Arrival>& arrivals = s.demes[k].arrivals;
     for (std::size_t i = 0; i < arrivals.size(); ++i) {
         Arrival& a = arrivals[i];
         const bool flag = std::binary_search(ancestors.begin(), ancestors.end(), a.id);
@@ -1310,8 +1306,7 @@ void RunFile::set_status(RunStatus status) {
 void RunFile::flush() {
     State& s = *state_;
     const Snapshot now = s.now();
-    if (now.edit == s.main.edit && now.stats == s.main.stats && now.champions == s.main.champions &&
-        now.migrations == s.main.migrations) {
+    if (now == s.main) {
         return; // the file holds everything already
     }
     try {
