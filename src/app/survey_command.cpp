@@ -84,7 +84,8 @@ Survey random_survey(const SurveyOptions& opt) {
     const lgp::RegisterLayout& layout = io::mode_layout(config);
     std::vector<deme::RealGene> genes;
     if (io::evodyn_mode(config)) {
-        const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
+        const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque,
+                                                        config.episode.evodyn.rate_crossing_s);
         genes.assign(ranges.begin(), ranges.end());
     }
     lgp::Rng rng(seed, 0);

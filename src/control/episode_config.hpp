@@ -111,6 +111,12 @@ struct EvoDynConfig {
     // limit, world.motor_erp and world.motor_slack as in ODE mode). The paper does not
     // describe EvoDyn's joints; 0 (the default) leaves them free but for their stops.
     double joint_friction = 0.0;
+    // evodyn.rate_crossing_s: how slowly Eq. 7 lets a parameter vary. The rate constants c
+    // are drawn from, and mutated within, [0, width / this], width being the parameter's
+    // initial range (control/evodyn_genome.hpp): at its fastest a parameter crosses that
+    // range in this many seconds. The paper says only that the parameters "were allowed
+    // to vary slowly" and that c must be "sufficiently small"; 4 s is Strider's default.
+    double rate_crossing_s = 4.0;
     // evodyn.fall_com_height, evodyn.upper_body_below_waist, evodyn.max_lateral_deviation,
     // evodyn.max_first_step (sim/evodyn_termination.hpp)
     sim::EvoDynLimits limits;

@@ -18,9 +18,6 @@ constexpr double pi = std::numbers::pi;
 // A, k and δ of joint-group g (0, 1, 2).
 constexpr std::array<const char*, 3> parameter_names = {"A", "k", "δ"};
 
-// Fastest rate: the parameter crosses its whole initial range in this time.
-constexpr double crossing_s = 4.0;
-
 std::string number_text(double value) {
     char buffer[64];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
@@ -29,14 +26,15 @@ std::string number_text(double value) {
 
 } // namespace
 
-std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque) {
+std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque,
+                                                              double rate_crossing_s) {
     const std::array<RealRange, 3> parameter = {
         RealRange{-0.5 * max_torque, 0.5 * max_torque}, // A_i, N·m
         RealRange{0.0, 2.0 * pi * 2.0},                 // k_i, rad/s: 0–2 Hz
         RealRange{-pi, pi}};                            // δ_i, rad
     std::array<RealRange, evodyn_reals::count> ranges{};
     for (std::size_t g = 0; g < parameter.size(); ++g) {
-        const RealRange rate{0.0, (parameter[g].upper - parameter[g].lower) / crossing_s};
+        const RealRange rate{0.0, (parameter[g].upper - parameter[g].lower) / rate_crossing_s};
         for (std::size_t i = 0; i < evodyn_joints; ++i) {
             ranges[g * evodyn_joints + i] = parameter[g];
             ranges[evodyn_reals::parameters + g * evodyn_joints + i] = rate;
@@ -45,10 +43,10 @@ std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque)
     return ranges;
 }
 
-std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque) {
+std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque, double rate_crossing_s) {
     std::vector<double> reals;
     reals.reserve(evodyn_reals::count);
-    for (const RealRange& range : evodyn_real_ranges(max_torque)) {
+    for (const RealRange& range : evodyn_real_ranges(max_torque, rate_crossing_s)) {
         reals.push_back(range.lower + (range.upper - range.lower) * rng.uniform01());
     }
     return reals;

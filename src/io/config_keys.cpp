@@ -256,6 +256,11 @@ std::vector<ConfigKey> make_keys() {
         "geared joint's friction (0: free joints)",
         [](auto& c) -> auto& { return c.episode.evodyn.joint_friction; }));
     keys.push_back(number(
+        "evodyn.rate_crossing_s", closed(0.01, 10000.0),
+        "EvoDyn mode: the rate constants c of Eq. 7 are drawn and mutated within [0, width / "
+        "this], so a parameter at its fastest crosses its initial range in this time, s",
+        [](auto& c) -> auto& { return c.episode.evodyn.rate_crossing_s; }));
+    keys.push_back(number(
         "evodyn.fall_com_height", closed(0.0, 10.0),
         "EvoDyn mode: a fall when the centre of mass is lower than this, m (standing: 0.844)",
         [](auto& c) -> auto& { return c.episode.evodyn.limits.fall_com_height; }));

@@ -15,7 +15,8 @@ void set_real_genes(io::Config& config) {
     if (config.run.mode != io::RunMode::evodyn) {
         return;
     }
-    const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque);
+    const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque,
+                                                    config.episode.evodyn.rate_crossing_s);
     config.evolution.real_genes.assign(ranges.begin(), ranges.end());
 }
 

@@ -13,7 +13,8 @@
 
 namespace strider::island {
 
-// In EvoDyn mode the 84 real genes' ranges (§3.2.3, from evodyn.max_torque) into
+// In EvoDyn mode the 84 real genes' ranges (§3.2.3, from evodyn.max_torque and
+// evodyn.rate_crossing_s) into
 // config.evolution.real_genes; in ODE mode it leaves them as they are (none).
 void set_real_genes(io::Config& config);
 

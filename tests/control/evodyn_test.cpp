@@ -48,7 +48,7 @@ std::vector<double> zero_reals() {
 
 std::vector<double> random_reals(std::uint64_t seed) {
     lgp::Rng rng(seed);
-    return random_evodyn_reals(rng, 70.0);
+    return random_evodyn_reals(rng, 70.0, 4.0);
 }
 
 lgp::Program random_program(std::uint64_t seed) {
@@ -75,7 +75,7 @@ TEST(EvoDynReals, AreAThenKThenDeltaThenTheirRatesInJointOrder) {
 }
 
 TEST(EvoDynReals, RangesFollowTheTorqueLimit) {
-    const auto ranges = evodyn_real_ranges(70.0);
+    const auto ranges = evodyn_real_ranges(70.0, 4.0);
     for (std::size_t i = 0; i < evodyn_joints; ++i) {
         EXPECT_EQ(ranges[amplitude + i], (RealRange{-35.0, 35.0})) << i;
         EXPECT_EQ(ranges[frequency + i], (RealRange{0.0, 4.0 * pi})) << i; // 0–2 Hz
@@ -85,20 +85,34 @@ TEST(EvoDynReals, RangesFollowTheTorqueLimit) {
         EXPECT_EQ(ranges[frequency_rate + i], (RealRange{0.0, pi})) << i;
         EXPECT_EQ(ranges[phase_rate + i], (RealRange{0.0, pi / 2.0})) << i;
     }
-    EXPECT_EQ(evodyn_real_ranges(10.0)[0], (RealRange{-5.0, 5.0}));
+    EXPECT_EQ(evodyn_real_ranges(10.0, 4.0)[0], (RealRange{-5.0, 5.0}));
+}
+
+TEST(EvoDynReals, RatesFollowTheCrossingTimeAndTheParametersDoNot) {
+    // evodyn.rate_crossing_s = 40: at its fastest a parameter crosses its range in 40 s.
+    const auto slow = evodyn_real_ranges(70.0, 40.0);
+    const auto usual = evodyn_real_ranges(70.0, 4.0);
+    for (std::size_t i = 0; i < evodyn_joints; ++i) {
+        EXPECT_EQ(slow[amplitude + i], usual[amplitude + i]) << i;
+        EXPECT_EQ(slow[frequency + i], usual[frequency + i]) << i;
+        EXPECT_EQ(slow[phase + i], usual[phase + i]) << i;
+        EXPECT_EQ(slow[amplitude_rate + i], (RealRange{0.0, 70.0 / 40.0})) << i;
+        EXPECT_EQ(slow[frequency_rate + i], (RealRange{0.0, 4.0 * pi / 40.0})) << i;
+        EXPECT_EQ(slow[phase_rate + i], (RealRange{0.0, 2.0 * pi / 40.0})) << i;
+    }
 }
 
 TEST(EvoDynReals, RandomOnesLieInTheirRangesAndFollowTheSeed) {
     lgp::Rng rng(9);
-    const std::vector<double> reals = random_evodyn_reals(rng, 70.0);
+    const std::vector<double> reals = random_evodyn_reals(rng, 70.0, 4.0);
     ASSERT_EQ(reals.size(), count);
-    const auto ranges = evodyn_real_ranges(70.0);
+    const auto ranges = evodyn_real_ranges(70.0, 4.0);
     for (std::size_t j = 0; j < count; ++j) {
         EXPECT_GE(reals[j], ranges[j].lower) << evodyn_real_name(j);
         EXPECT_LT(reals[j], ranges[j].upper) << evodyn_real_name(j);
     }
     lgp::Rng same(9);
-    EXPECT_EQ(random_evodyn_reals(same, 70.0), reals);
+    EXPECT_EQ(random_evodyn_reals(same, 70.0, 4.0), reals);
     EXPECT_EQ(rng, same); // one draw per real
     lgp::Rng counted(9);
     for (std::size_t j = 0; j < count; ++j) {

@@ -51,5 +51,17 @@ TEST(DemeSetup, RobustTrialsMakeTheEvaluatorScoreTheWorstWorld) {
     EXPECT_GT(lower, 0); // some perturbed world was worse than the nominal one
 }
 
+TEST(DemeSetup, EvoDynGenesTakeTheRatesCrossingTime) {
+    io::Config ode = io::load_config(std::nullopt);
+    set_real_genes(ode);
+    EXPECT_TRUE(ode.evolution.real_genes.empty());
+    io::Config config =
+        io::load_config(std::nullopt, {"run.mode=evodyn", "evodyn.rate_crossing_s=40"});
+    set_real_genes(config);
+    ASSERT_EQ(config.evolution.real_genes.size(), 84u);
+    EXPECT_EQ(config.evolution.real_genes[0], (deme::RealGene{-35.0, 35.0})); // A_1: ±τ_max/2
+    EXPECT_EQ(config.evolution.real_genes[42], (deme::RealGene{0.0, 70.0 / 40.0})); // c(A_1)
+}
+
 } // namespace
 } // namespace strider::island

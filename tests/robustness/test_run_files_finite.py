@@ -71,6 +71,7 @@ EVODYN_KEYS = {
     "evodyn.fall_com_height": uniform(0.0, 10.0),
     "evodyn.upper_body_below_waist": lambda rng: rng.choice(["true", "false"]),
     "sensors.touch": lambda rng: rng.choice(["true", "false"]),
+    "evodyn.rate_crossing_s": log_uniform(0.01, 10000.0),
 }
 
 
