@@ -111,6 +111,13 @@ struct EvoDynConfig {
     // limit, world.motor_erp and world.motor_slack as in ODE mode). The paper does not
     // describe EvoDyn's joints; 0 (the default) leaves them free but for their stops.
     double joint_friction = 0.0;
+    // evodyn.joint_return_s: joints that come back. Unset (the default), the friction's
+    // motors are held at 0 and keep whatever pose the torques left. Set, at every update
+    // each motor drives its DOF back toward the start pose's angle at (θ₀ − θ)/this rad/s,
+    // still with at most joint_friction N·m, as a position servo whose torque is limited:
+    // a torque above the friction bends the joint, and the joint returns when it is
+    // lifted. Needs joint_friction > 0 (src/io/config.cpp).
+    std::optional<double> joint_return_s;
     // evodyn.rate_crossing_s: how slowly Eq. 7 lets a parameter vary. The rate constants c
     // are drawn from, and mutated within, [0, width / this], width being the parameter's
     // initial range (control/evodyn_genome.hpp): at its fastest a parameter crosses that

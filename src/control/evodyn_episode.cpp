@@ -16,6 +16,7 @@
 #include "sim/state_hash.hpp"
 
 #include <string>
+#include <vector>
 
 namespace strider::control {
 
@@ -31,14 +32,26 @@ void check(const EpisodeConfig& config) {
     sim::validate(config.world);
 }
 
-// evodyn.joint_friction: every DOF held by a velocity motor at 0 whose torque is capped
-// at the friction, so that a torque below it turns nothing.
-void apply_joint_friction(sim::Robot& robot, const EvoDynConfig& evodyn) {
-    if (evodyn.joint_friction > 0.0) {
-        for (std::size_t d = 0; d < robot.dofs.size(); ++d) {
-            robot.set_motor(d, 0.0, evodyn.joint_friction);
-        }
+// evodyn.joint_friction: every DOF held by a velocity motor whose torque is capped at the
+// friction, so that a torque below it turns nothing. The motor is held at 0, or with
+// evodyn.joint_return_s it drives the DOF back toward its start angle; called at every
+// update, with `start` the angles of the first.
+void apply_joint_friction(sim::Robot& robot, const EvoDynConfig& evodyn,
+                          std::span<const double> start) {
+    if (!(evodyn.joint_friction > 0.0)) {
+        return;
     }
+    const std::span<const double> angles = robot.angles();
+    for (std::size_t d = 0; d < robot.dofs.size(); ++d) {
+        const double velocity =
+            evodyn.joint_return_s ? (start[d] - angles[d]) / *evodyn.joint_return_s : 0.0;
+        robot.set_motor(d, velocity, evodyn.joint_friction);
+    }
+}
+
+// The motors held at 0 are set once; motors that return are set again at every update.
+bool friction_every_update(const EvoDynConfig& evodyn) {
+    return evodyn.joint_friction > 0.0 && evodyn.joint_return_s.has_value();
 }
 
 } // namespace
@@ -57,7 +70,8 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     check(config);
     sim::World world(config.world);
     sim::Robot robot = detail::build_robot(world, config, "EvoDyn mode", sim::Model::biped14);
-    apply_joint_friction(robot, config.evodyn);
+    const std::vector<double> start(robot.angles().begin(), robot.angles().end());
+    apply_joint_friction(robot, config.evodyn, start);
     const int interval = control_interval_steps(config);
     EvoDynController controller(program, reals, interval * config.world.dt,
                                 config.evodyn.max_torque);
@@ -74,6 +88,9 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     return detail::run_loop(
         state, settings, options,
         [&](detail::LoopState& s) {
+            if (friction_every_update(config.evodyn)) {
+                apply_joint_friction(s.robot, config.evodyn, start);
+            }
             controller.update(s.robot, s.sensors.filtered(), s.world.time());
             if (options.torques != nullptr) {
                 options.torques->insert(options.torques->end(), s.robot.torques.begin(),
@@ -90,16 +107,20 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
 std::uint64_t drive_open_loop_torques(const std::vector<double>& torques, std::int64_t steps,
                                       const EpisodeConfig& config) {
     constexpr std::size_t dofs = sim::biped14_dofs;
-    return detail::drive_recorded(config, "EvoDyn mode", sim::Model::biped14, torques.size() / dofs,
-                                  steps, [&](sim::Robot& robot, std::size_t update) {
-                                      if (update == 0) {
-                                          apply_joint_friction(robot, config.evodyn);
-                                      }
-                                      for (std::size_t d = 0; d < dofs; ++d) {
-                                          robot.set_torque(d, torques[update * dofs + d],
-                                                           config.evodyn.max_torque);
-                                      }
-                                  });
+    std::vector<double> start;
+    return detail::drive_recorded(
+        config, "EvoDyn mode", sim::Model::biped14, torques.size() / dofs, steps,
+        [&](sim::Robot& robot, std::size_t update) {
+            if (update == 0) {
+                start.assign(robot.angles().begin(), robot.angles().end());
+            }
+            if (update == 0 || friction_every_update(config.evodyn)) {
+                apply_joint_friction(robot, config.evodyn, start);
+            }
+            for (std::size_t d = 0; d < dofs; ++d) {
+                robot.set_torque(d, torques[update * dofs + d], config.evodyn.max_torque);
+            }
+        });
 }
 
 } // namespace strider::control

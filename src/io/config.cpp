@@ -388,6 +388,14 @@ void resolve(Config& config) {
             " with run.mode = \"evodyn\": the evodyn layout has no registers for it "
             "(r63–r70 hold the 8 touch sensors of §3.2.2); ODE mode has them");
     }
+    // Joints return through the friction's motors: without friction there are none.
+    if (evodyn && config.episode.evodyn.joint_return_s &&
+        !(config.episode.evodyn.joint_friction > 0.0)) {
+        throw ConfigError("config: evodyn.joint_return_s = " +
+                          format_value(ConfigValue{*config.episode.evodyn.joint_return_s}) +
+                          " needs evodyn.joint_friction > 0: the joints return through their "
+                          "friction's motors");
+    }
     // The mirrored controller's half-period shift is the clock's: without a clock a
     // standing robot's mirror image is itself, and both legs would do the same.
     if (config.episode.control.symmetry == control::Symmetry::mirrored &&

@@ -255,6 +255,11 @@ std::vector<ConfigKey> make_keys() {
         "EvoDyn mode: each joint resists being turned with up to this torque, N·m, as a "
         "geared joint's friction (0: free joints)",
         [](auto& c) -> auto& { return c.episode.evodyn.joint_friction; }));
+    keys.push_back(optional_number(
+        "evodyn.joint_return_s", left_open(0.0, 1000.0),
+        "EvoDyn mode: the joints' friction motors drive each DOF back toward its start angle "
+        "at (θ₀ − θ)/this rad/s, s (\"none\": held where they are; needs evodyn.joint_friction)",
+        [](auto& c) -> auto& { return c.episode.evodyn.joint_return_s; }));
     keys.push_back(number(
         "evodyn.rate_crossing_s", closed(0.01, 10000.0),
         "EvoDyn mode: the rate constants c of Eq. 7 are drawn and mutated within [0, width / "

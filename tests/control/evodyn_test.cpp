@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -437,6 +438,35 @@ TEST(EvoDynEpisode, JointFrictionYieldsOnlyToATorqueAboveIt) {
     EXPECT_LT(std::fabs(waist_angle_after(-10.0)), 0.06); // within world.motor_slack
     EXPECT_LT(std::fabs(waist_angle_after(10.0)), 0.06);
     EXPECT_GT(waist_angle_after(40.0), 0.9); // leaning forward against the 60° stop
+}
+
+// evodyn.joint_return_s: a push above the friction bends the waist, and once it ends the
+// held joint stays bent where the returning one comes back to the start pose.
+TEST(EvoDynEpisode, ReturningJointsComeBackToTheStartPoseAfterAPush) {
+    EpisodeConfig config = evodyn_config();
+    config.termination.duration_s = 2.0;
+    config.evodyn.joint_friction = 35.0;
+    constexpr std::size_t waist_pitch = 12; // r13; positive leans the upper body forward
+    auto waist_angles = [&](std::optional<double> return_s) {
+        config.evodyn.joint_return_s = return_s;
+        std::vector<double> angles;
+        EpisodeOptions options;
+        options.before_step = [&](std::int64_t step, sim::Robot& robot) {
+            robot.set_torque(waist_pitch, step < 50 ? 60.0 : 0.0, 70.0); // 0.1 s, then none
+            angles.push_back(robot.angle(waist_pitch));
+        };
+        const EpisodeResult r = evaluate_evodyn(lgp::Program{}, zero_reals(), config, options);
+        EXPECT_EQ(r.termination, sim::Termination::time_limit);
+        return angles;
+    };
+    const std::vector<double> held = waist_angles(std::nullopt);
+    const std::vector<double> returned = waist_angles(0.2);
+    ASSERT_EQ(held.size(), 1000u);
+    ASSERT_EQ(returned.size(), 1000u);
+    EXPECT_GT(held[100], 0.1); // bent forward by the push, either way
+    EXPECT_GT(returned[100], 0.1);
+    EXPECT_NEAR(held.back(), held[200], 0.01);   // held where the push left it
+    EXPECT_LT(std::fabs(returned.back()), 0.06); // back within world.motor_slack
 }
 
 TEST(EvoDynEpisode, WithJointFrictionTheRecordedTorquesStillReplayOpenLoop) {
