@@ -2,19 +2,28 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Whether a robot steps or only shuffles: how often each foot leaves the ground and
-// comes down again, and how high a foot rose, measured from the heights of the feet's
-// centres. A shuffle (feet sliding, rattling by millimetres) counts no lift; a step
-// lifts a foot by centimetres (Fig. 5's h(t)).
+// comes down again, how high a foot rose, and where each foot came down against the
+// other, measured from the feet's centres. A shuffle (feet sliding, rattling by
+// millimetres) counts no lift; a step lifts a foot by centimetres (Fig. 5's h(t)), and
+// a step forward (§4.2's "one or a few human-like steps forward") sets it down ahead
+// of the other foot.
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace strider::sim {
 
 struct FootLifts {
     std::int64_t lifts = 0; // lifts completed by a touchdown, both feet together
     double highest_m = 0.0; // the most either foot's centre rose above its start height
+    // Of `lifts`, those set down more than FootLiftMeter::ahead_m in front of the other
+    // foot along x: steps forward.
+    std::int64_t lifts_ahead = 0;
+    // Each lift's step length in order: at its touchdown, the foot's x less the other
+    // foot's x, m (negative: set down behind it).
+    std::vector<double> step_lengths_m;
 };
 
 class FootLiftMeter {
@@ -23,31 +32,40 @@ public:
     // comes back within `landed_m` of it (a touchdown).
     static constexpr double lift_m = 0.02;
     static constexpr double landed_m = 0.005;
+    // A touchdown more than this far in front of the other foot is a step forward: a
+    // whole foot is about 0.23 m long (Winter's 0.152 of a 1.5 m height), so 5 cm is more
+    // than the feet's rattle and less than Fig. 8's short steps, which follow a first
+    // step "roughly equal to the length of the foot".
+    static constexpr double ahead_m = 0.05;
 
     FootLiftMeter(double left_start_z, double right_start_z)
         : start_{left_start_z, right_start_z} {}
 
-    void step(double left_z, double right_z) {
+    // The feet's centres after a step: x along the heading, z the height.
+    void step(double left_x, double left_z, double right_x, double right_z) {
+        const std::array<double, 2> x{left_x, right_x};
         const std::array<double, 2> z{left_z, right_z};
         for (std::size_t side = 0; side < 2; ++side) {
             const double rise = z[side] - start_[side];
-            highest_ = std::max(highest_, rise);
+            feet_.highest_m = std::max(feet_.highest_m, rise);
             if (!up_[side] && rise >= lift_m) {
                 up_[side] = true;
             } else if (up_[side] && rise <= landed_m) {
                 up_[side] = false;
-                ++lifts_;
+                const double length = x[side] - x[1 - side];
+                ++feet_.lifts;
+                feet_.lifts_ahead += length > ahead_m;
+                feet_.step_lengths_m.push_back(length);
             }
         }
     }
 
-    FootLifts summary() const { return {lifts_, highest_}; }
+    const FootLifts& summary() const { return feet_; }
 
 private:
     std::array<double, 2> start_;
     std::array<bool, 2> up_{false, false};
-    std::int64_t lifts_ = 0;
-    double highest_ = 0.0;
+    FootLifts feet_;
 };
 
 } // namespace strider::sim

@@ -138,11 +138,25 @@ void run_replay(const ReplayOptions& opt) {
     }
     JsonObject json = episode_json_object(result)
                           .add("foot_lifts", feet.lifts)
-                          .add("max_foot_lift_m", feet.highest_m);
-    char feet_line[96];
-    std::snprintf(feet_line, sizeof feet_line, "feet         %lld lifts (highest %.4f m)\n",
-                  static_cast<long long>(feet.lifts), feet.highest_m);
+                          .add("max_foot_lift_m", feet.highest_m)
+                          .add("foot_lifts_ahead", feet.lifts_ahead)
+                          .add_raw("step_lengths_m", json_array(feet.step_lengths_m));
+    char feet_line[128];
+    std::snprintf(feet_line, sizeof feet_line,
+                  "feet         %lld lifts (highest %.4f m), %lld set down ahead of the other "
+                  "foot\n",
+                  static_cast<long long>(feet.lifts), feet.highest_m,
+                  static_cast<long long>(feet.lifts_ahead));
     std::string text = episode_text(result) + feet_line;
+    if (!feet.step_lengths_m.empty()) {
+        text += "steps, m    ";
+        for (const double length : feet.step_lengths_m) {
+            char one[32];
+            std::snprintf(one, sizeof one, " %+.3f", length);
+            text += one;
+        }
+        text += "\n";
+    }
     if (subject.recorded_fitness) {
         // A run's champion must come out as the run recorded it, bit for bit.
         const bool same = std::bit_cast<std::uint64_t>(result.fitness) ==
@@ -225,8 +239,10 @@ void add_replay_command(CLI::App& app) {
         ->type_name("N");
     sub->add_flag("--json", opt->json,
                   "print one JSON object: fitness, steps, duration_s, distance_m, "
-                  "mean_speed_mps, energy_j, foot_lifts, max_foot_lift_m, termination, fell, "
-                  "blew_up, state_hash");
+                  "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash, foot_lifts, "
+                  "max_foot_lift_m, foot_lifts_ahead (lifts set down more than 5 cm ahead of "
+                  "the other foot) and step_lengths_m (each lift's touchdown x less the other "
+                  "foot's)");
     sub->callback([opt] { run_replay(*opt); });
 }
 

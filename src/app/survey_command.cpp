@@ -258,6 +258,10 @@ void run_survey_command(const SurveyOptions& opt) {
     std::vector<double> fitness, duration, fall_time, distance, energy, at_ic, lifts, lift_height;
     std::size_t passed_ic = 0;
     std::size_t lifted = 0; // episodes with at least one foot lifted and set down
+    // Episodes with a step forward (a lift set down ahead of the other foot), and those of
+    // them that lasted T: §4.2's robot, upright for 20 s after "one or a few" steps.
+    std::size_t stepped_ahead = 0;
+    std::size_t lasted_stepping_ahead = 0;
     for (const Outcome& o : outcomes) {
         const control::EpisodeResult& r = o.result;
         ++ended[static_cast<std::size_t>(r.termination)];
@@ -274,6 +278,10 @@ void run_survey_command(const SurveyOptions& opt) {
         lifts.push_back(static_cast<double>(o.feet.lifts));
         lift_height.push_back(o.feet.highest_m);
         lifted += o.feet.lifts > 0 ? 1 : 0;
+        if (o.feet.lifts_ahead > 0) {
+            ++stepped_ahead;
+            lasted_stepping_ahead += r.termination == sim::Termination::time_limit ? 1 : 0;
+        }
         if (o.fitness_at_ic) {
             at_ic.push_back(*o.fitness_at_ic);
             passed_ic += *o.fitness_at_ic >= fc ? 1 : 0;
@@ -297,6 +305,7 @@ void run_survey_command(const SurveyOptions& opt) {
                 .add("energy_j", o.result.energy_j)
                 .add("foot_lifts", o.feet.lifts)
                 .add("max_foot_lift_m", o.feet.highest_m)
+                .add("foot_lifts_ahead", o.feet.lifts_ahead)
                 .add("termination", sim::termination_name(o.result.termination));
             if (o.fitness_at_ic) {
                 row.add("fitness_at_ic", *o.fitness_at_ic);
@@ -319,6 +328,9 @@ void run_survey_command(const SurveyOptions& opt) {
                          .add("reached_ic", static_cast<std::int64_t>(at_ic.size()))
                          .add("passed_ic", static_cast<std::int64_t>(passed_ic))
                          .add("lifted", static_cast<std::int64_t>(lifted))
+                         .add("stepped_ahead", static_cast<std::int64_t>(stepped_ahead))
+                         .add("lasted_stepping_ahead",
+                              static_cast<std::int64_t>(lasted_stepping_ahead))
                          .add_raw("fitness", spread_json(spread_of(fitness)))
                          .add_raw("duration", spread_json(spread_of(duration)))
                          .add_raw("fall_time", spread_json(spread_of(fall_time)))
@@ -350,7 +362,9 @@ void run_survey_command(const SurveyOptions& opt) {
                   << passed_ic << " of them with F(i_c) >= F_c = " << fc << "\n";
     }
     std::cout << "feet        " << share_text(lifted, n) << " lifted a foot by "
-              << sim::FootLiftMeter::lift_m * 100 << " cm or more and set it down\n";
+              << sim::FootLiftMeter::lift_m * 100 << " cm or more and set it down; "
+              << stepped_ahead << " set one down more than " << sim::FootLiftMeter::ahead_m * 100
+              << " cm ahead of the other, " << lasted_stepping_ahead << " of them lasting T\n";
     std::cout << "\n                              min        p25     median        p75        max"
                  "       mean\n";
     std::cout << spread_line("fitness F", spread_of(fitness))

@@ -14,8 +14,9 @@ import numpy as np
 STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
-        "termination", "fell", "blew_up", "state_hash", "foot_lifts", "max_foot_lift_m"]
-LIFT_M, LANDED_M = 0.02, 0.005  # sim/foot_lifts.hpp
+        "termination", "fell", "blew_up", "state_hash", "foot_lifts", "max_foot_lift_m",
+        "foot_lifts_ahead", "step_lengths_m"]
+LIFT_M, LANDED_M, AHEAD_M = 0.02, 0.005, 0.05  # sim/foot_lifts.hpp
 
 
 def strider(*args):
@@ -128,18 +129,26 @@ class ReplayTest(unittest.TestCase):
                 f.write(out.stdout)
             r = self.replay("--record", path)
             with h5py.File(path, "r") as f:
-                heights = [f["observables/%s_foot/value" % side][:, 2] for side in ("left", "right")]
-            lifts, highest = 0, 0.0
-            for z in heights:
+                feet = [f["observables/%s_foot/value" % side][:] for side in ("left", "right")]
+            lifts, highest, touchdowns = 0, 0.0, []  # touchdowns: (sample, step length)
+            for side, other in ((0, 1), (1, 0)):
+                z = feet[side][:, 2]
                 up = False
-                for rise in z - z[0]:
+                for i, rise in enumerate(z - z[0]):
                     highest = max(highest, rise)
                     if not up and rise >= LIFT_M:
                         up = True
                     elif up and rise <= LANDED_M:
                         up, lifts = False, lifts + 1
+                        touchdowns.append((i, side, feet[side][i, 0] - feet[other][i, 0]))
             self.assertEqual(r["foot_lifts"], lifts, seed)
             self.assertAlmostEqual(r["max_foot_lift_m"], highest, delta=1e-3)
+            # In the order they happened (the left foot first within one step).
+            lengths = [length for _, _, length in sorted(touchdowns)]
+            self.assertEqual(len(r["step_lengths_m"]), lifts, seed)
+            for got, want in zip(r["step_lengths_m"], lengths):
+                self.assertAlmostEqual(got, want, places=9, msg=seed)
+            self.assertEqual(r["foot_lifts_ahead"], sum(length > AHEAD_M for length in lengths), seed)
             found = found or lifts > 0
         self.assertTrue(found, "no random program of 20 lifted a foot: the test saw only zeros")
 

@@ -63,6 +63,12 @@ class SurveyOfRandomPrograms(unittest.TestCase):
         s = self.s
         kept = [e for e in s["episodes"] if e["termination"] != "blow_up"]
         self.assertEqual(s["lifted"], sum(e["foot_lifts"] > 0 for e in kept))
+        self.assertEqual(s["stepped_ahead"], sum(e["foot_lifts_ahead"] > 0 for e in kept))
+        self.assertEqual(s["lasted_stepping_ahead"],
+                         sum(e["foot_lifts_ahead"] > 0 and e["termination"] == "time_limit"
+                             for e in kept))
+        for e in kept:
+            self.assertLessEqual(e["foot_lifts_ahead"], e["foot_lifts"])
         self.assertEqual(s["foot_lifts"]["max"], max(e["foot_lifts"] for e in kept))
         self.assertEqual(s["max_foot_lift"]["max"], max(e["max_foot_lift_m"] for e in kept))
         self.assertGreaterEqual(s["max_foot_lift"]["min"], 0.0)

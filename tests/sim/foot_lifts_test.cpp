@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 // Foot lifts: a foot that rises 2 cm and comes back within 5 mm counts once; rattling and
-// a foot left in the air do not.
+// a foot left in the air do not. Each lift's step length is where it came down against
+// the other foot.
 
 #include "sim/foot_lifts.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 TEST(FootLifts, ARiseAndATouchdownIsOneLift) {
     FootLiftMeter feet(0.03, 0.03);
     for (const double z : {0.03, 0.04, 0.05, 0.065, 0.05, 0.036, 0.034, 0.03}) {
-        feet.step(z, 0.03);
+        feet.step(0.0, z, 0.0, 0.03);
     }
     EXPECT_EQ(feet.summary().lifts, 1);
     EXPECT_DOUBLE_EQ(feet.summary().highest_m, 0.065 - 0.03);
@@ -22,7 +23,7 @@ TEST(FootLifts, ARiseAndATouchdownIsOneLift) {
 TEST(FootLifts, RattlingBelowTheLiftHeightIsNoLift) {
     FootLiftMeter feet(0.03, 0.03);
     for (int i = 0; i < 100; ++i) {
-        feet.step(i % 2 ? 0.0495 : 0.03, 0.03);
+        feet.step(0.0, i % 2 ? 0.0495 : 0.03, 0.0, 0.03);
     }
     EXPECT_EQ(feet.summary().lifts, 0);
     EXPECT_DOUBLE_EQ(feet.summary().highest_m, 0.0495 - 0.03);
@@ -30,35 +31,55 @@ TEST(FootLifts, RattlingBelowTheLiftHeightIsNoLift) {
 
 TEST(FootLifts, AFootStillInTheAirOrNotYetDownIsNotCounted) {
     FootLiftMeter feet(0.03, 0.02);
-    feet.step(0.06, 0.02);  // left up
-    feet.step(0.036, 0.02); // 6 mm above its start: not down yet
+    feet.step(0.0, 0.06, 0.0, 0.02);  // left up
+    feet.step(0.0, 0.036, 0.0, 0.02); // 6 mm above its start: not down yet
     EXPECT_EQ(feet.summary().lifts, 0);
-    feet.step(0.034, 0.02); // within 5 mm: a touchdown
+    feet.step(0.0, 0.034, 0.0, 0.02); // within 5 mm: a touchdown
     EXPECT_EQ(feet.summary().lifts, 1);
 }
 
 TEST(FootLifts, EachFootCountsFromItsOwnStartHeight) {
     FootLiftMeter feet(0.03, 0.10);
     // The right foot at 0.11 is 1 cm up on its own start; the left at 0.11 is 8 cm up.
-    feet.step(0.11, 0.11);
-    feet.step(0.03, 0.10);
+    feet.step(0.0, 0.11, 0.0, 0.11);
+    feet.step(0.0, 0.03, 0.0, 0.10);
     EXPECT_EQ(feet.summary().lifts, 1);
     EXPECT_DOUBLE_EQ(feet.summary().highest_m, 0.11 - 0.03);
     // Alternate steps, left then right, count both feet.
     for (int step = 0; step < 3; ++step) {
-        feet.step(0.06, 0.10);
-        feet.step(0.03, 0.10);
-        feet.step(0.03, 0.13);
-        feet.step(0.03, 0.10);
+        feet.step(0.0, 0.06, 0.0, 0.10);
+        feet.step(0.0, 0.03, 0.0, 0.10);
+        feet.step(0.0, 0.03, 0.0, 0.13);
+        feet.step(0.0, 0.03, 0.0, 0.10);
     }
     EXPECT_EQ(feet.summary().lifts, 7);
 }
 
 TEST(FootLifts, AFootThatSinksNeverRises) {
     FootLiftMeter feet(0.03, 0.03);
-    feet.step(0.01, 0.02);
+    feet.step(0.0, 0.01, 0.0, 0.02);
     EXPECT_EQ(feet.summary().lifts, 0);
     EXPECT_EQ(feet.summary().highest_m, 0.0);
+}
+
+TEST(FootLifts, EachTouchdownGivesItsStepLengthAgainstTheOtherFoot) {
+    FootLiftMeter feet(0.03, 0.03);
+    // The left foot lifts and comes down 0.30 m ahead of the right, which stands at 0.10.
+    feet.step(0.05, 0.06, 0.10, 0.03);
+    feet.step(0.40, 0.03, 0.10, 0.03);
+    // The right foot lifts and comes down 0.04 m ahead of the left: no step forward.
+    feet.step(0.40, 0.03, 0.30, 0.07);
+    feet.step(0.40, 0.03, 0.44, 0.03);
+    // The left foot lifts and comes down behind the right.
+    feet.step(0.30, 0.08, 0.44, 0.03);
+    feet.step(0.20, 0.03, 0.44, 0.03);
+    const FootLifts& s = feet.summary();
+    EXPECT_EQ(s.lifts, 3);
+    EXPECT_EQ(s.lifts_ahead, 1);
+    ASSERT_EQ(s.step_lengths_m.size(), 3u);
+    EXPECT_NEAR(s.step_lengths_m[0], 0.30, 1e-12);
+    EXPECT_NEAR(s.step_lengths_m[1], 0.04, 1e-12);
+    EXPECT_NEAR(s.step_lengths_m[2], -0.24, 1e-12);
 }
 
 } // namespace
