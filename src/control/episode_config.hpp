@@ -115,8 +115,8 @@ struct EvoDynConfig {
     // motors are held at 0 and keep whatever pose the torques left. Set, at every update
     // each motor drives its DOF back toward the start pose's angle at (θ₀ − θ)/this rad/s,
     // still with at most joint_friction N·m, as a position servo whose torque is limited:
-    // a torque above the friction bends the joint, and the joint returns when it is
-    // lifted. Needs joint_friction > 0 (src/io/config.cpp).
+    // a torque above the friction bends the joint, and the joint returns once the torque
+    // drops below it. Needs joint_friction > 0 (src/io/config.cpp).
     std::optional<double> joint_return_s;
     // evodyn.rate_crossing_s: how slowly Eq. 7 lets a parameter vary. The rate constants c
     // are drawn from, and mutated within, [0, width / this], width being the parameter's

@@ -34,8 +34,8 @@ void check(const EpisodeConfig& config) {
 
 // evodyn.joint_friction: every DOF held by a velocity motor whose torque is capped at the
 // friction, so that a torque below it turns nothing. The motor is held at 0, or with
-// evodyn.joint_return_s it drives the DOF back toward its start angle; called at every
-// update, with `start` the angles of the first.
+// evodyn.joint_return_s it drives the DOF back toward its start angle, `start` being the
+// angles of the start pose (set again at every update then: friction_every_update).
 void apply_joint_friction(sim::Robot& robot, const EvoDynConfig& evodyn,
                           std::span<const double> start) {
     if (!(evodyn.joint_friction > 0.0)) {

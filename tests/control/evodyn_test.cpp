@@ -479,6 +479,13 @@ TEST(EvoDynEpisode, WithJointFrictionTheRecordedTorquesStillReplayOpenLoop) {
     EXPECT_NE(r.state_hash, evaluate_evodyn(random_program(6), random_reals(6), evodyn_config())
                                 .state_hash); // the friction changed the episode
     EXPECT_EQ(drive_open_loop_torques(torques, r.steps, config), r.state_hash);
+    // Joints that return are set again at every update, in the open-loop drive as well.
+    config.evodyn.joint_return_s = 0.5;
+    std::vector<double> returning;
+    options.torques = &returning;
+    const EpisodeResult back = evaluate_evodyn(random_program(6), random_reals(6), config, options);
+    EXPECT_NE(back.state_hash, r.state_hash); // the return changed the episode
+    EXPECT_EQ(drive_open_loop_torques(returning, back.steps, config), back.state_hash);
 }
 
 TEST(EvoDynEpisode, RefusesBadRealsAModelOtherThanBiped14AndTilt) {
