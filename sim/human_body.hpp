@@ -21,6 +21,10 @@ struct HumanBodyConfig {
     // by more than 1.5°. It plays the part of the reflected inertia of ankle and toe
     // actuators ("armature" in MuJoCo's terms).
     double foot_inertia_scale = 20.0;
+    // Every DOF's range (docs/models.md) times this, about the start angle 0: 1 is the
+    // human ranges of motion, less the narrower ranges of a geared or servo robot's
+    // joints. The paper gives no ranges for either robot.
+    double joint_range_scale = 1.0;
     // Where the model stands along x: its feet's centres (x_L, x_R of Eqs. 5 and 8) start
     // at x = start_x, m. The ground is an endless plane, so the physics is the same
     // anywhere; what changes is Eq. 5, which sums the feet's x as printed, and with it

@@ -39,8 +39,18 @@ DofSpec mirror(DofSpec d) {
     return {d.name, -d.upper, -d.lower};
 }
 
-ModelBuilder::ModelBuilder(World& world, Robot& robot, double foot_inertia_scale)
-    : world_(world), robot_(robot), foot_inertia_scale_(foot_inertia_scale) {}
+ModelBuilder::ModelBuilder(World& world, Robot& robot, double foot_inertia_scale,
+                           double joint_range_scale)
+    : world_(world), robot_(robot), foot_inertia_scale_(foot_inertia_scale),
+      joint_range_scale_(joint_range_scale) {}
+
+DofSpec ModelBuilder::scaled(DofSpec spec) const {
+    if (joint_range_scale_ != 1.0) { // (1 leaves every stop's bits as they were)
+        spec.lower *= joint_range_scale_;
+        spec.upper *= joint_range_scale_;
+    }
+    return spec;
+}
 
 std::size_t ModelBuilder::box(const std::string& name, double mass, Vec3 size, Vec3 centre,
                               Role role, bool touches_ground) {
@@ -100,6 +110,7 @@ std::size_t ModelBuilder::compound(const std::string& name, std::span<const Body
 
 void ModelBuilder::hinge(const std::string& name, std::size_t parent, std::size_t child,
                          Vec3 anchor, Vec3 u, const std::string& prefix, DofSpec dof) {
+    dof = scaled(dof);
     const dJointID j = dJointCreateHinge(world_.id(), nullptr);
     connect(j, parent, child);
     dJointSetHingeAnchor(j, anchor[0], anchor[1], anchor[2]);
@@ -114,6 +125,8 @@ void ModelBuilder::hinge(const std::string& name, std::size_t parent, std::size_
 void ModelBuilder::universal(const std::string& name, std::size_t parent, std::size_t child,
                              Vec3 anchor, Vec3 u1, Vec3 u2, const std::string& prefix, DofSpec dof1,
                              DofSpec dof2) {
+    dof1 = scaled(dof1);
+    dof2 = scaled(dof2);
     const dJointID j = dJointCreateUniversal(world_.id(), nullptr);
     connect(j, parent, child);
     dJointSetUniversalAnchor(j, anchor[0], anchor[1], anchor[2]);
@@ -149,7 +162,7 @@ void ModelBuilder::ball(const std::string& name, std::size_t parent, std::size_t
     dJointSetAMotorNumAxes(m, 3);
     dJointSetAMotorAxis(m, 0, 1, -u0[0], -u0[1], -u0[2]);
     dJointSetAMotorAxis(m, 2, 2, -u2[0], -u2[1], -u2[2]);
-    const DofSpec specs[3] = {dof0, dof1, dof2};
+    const DofSpec specs[3] = {scaled(dof0), scaled(dof1), scaled(dof2)};
     for (int k = 0; k < 3; ++k) {
         dJointSetAMotorParam(m, dParamLoStop + dParamGroup * k, specs[k].lower * degree);
         dJointSetAMotorParam(m, dParamHiStop + dParamGroup * k, specs[k].upper * degree);

@@ -40,8 +40,10 @@ struct BodyPart {
 class ModelBuilder {
 public:
     // Bodies that may touch the ground (feet, toes) get `foot_inertia_scale` times the
-    // rotational inertia of their shapes (HumanBodyConfig::foot_inertia_scale).
-    ModelBuilder(World& world, Robot& robot, double foot_inertia_scale);
+    // rotational inertia of their shapes (HumanBodyConfig::foot_inertia_scale); every
+    // DOF's range is its DofSpec's times `joint_range_scale` (HumanBodyConfig).
+    ModelBuilder(World& world, Robot& robot, double foot_inertia_scale,
+                 double joint_range_scale = 1.0);
 
     // A box body centred at `centre`; returns its index in Robot::bodies.
     std::size_t box(const std::string& name, double mass, Vec3 size, Vec3 centre,
@@ -74,10 +76,12 @@ private:
     std::size_t add_joint(const std::string& name, JointType type, dJointID id, dJointID motor,
                           std::size_t parent, std::size_t child);
     void add_dof(const std::string& prefix, DofSpec spec, std::size_t joint, int axis);
+    DofSpec scaled(DofSpec spec) const;
 
     World& world_;
     Robot& robot_;
     double foot_inertia_scale_;
+    double joint_range_scale_;
 };
 
 } // namespace strider::sim

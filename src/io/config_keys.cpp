@@ -240,6 +240,11 @@ std::vector<ConfigKey> make_keys() {
         "rotational inertia of feet and toes as a multiple of their boxes' (steadies stance)",
         [](auto& c) -> auto& { return c.episode.humanoid.foot_inertia_scale; }));
     keys.push_back(number(
+        "model.joint_range_scale", left_open(0.0, 1.0),
+        "every joint's range of motion (docs/models.md) times this, about the start pose's "
+        "angle 0: 1 the human ranges, less a geared robot's narrower ones",
+        [](auto& c) -> auto& { return c.episode.humanoid.joint_range_scale; }));
+    keys.push_back(number(
         "model.start_x", closed(-100.0, 100.0),
         "m, where the feet's centres start along x; Eq. 5 sums the feet's x, so standing "
         "still earns 2·start_x per step (docs/episode.md, Readings of the paper)",

@@ -466,6 +466,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "world.contact.max_points=3",
                                                       "model.height=1.75",
                                                       "model.mass=70",
+                                                      "model.joint_range_scale=0.25",
                                                       "sensors.moving_average=25",
                                                       "sensors.touch=true",
                                                       "sensors.tilt=true",
@@ -507,6 +508,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
     EXPECT_EQ(again.episode.world.contact.spring_kp, 2e5);
     EXPECT_EQ(again.episode.world.contact.damper_kd, 123.456);
     EXPECT_EQ(again.episode.world.random_seed, 4294967295u);
+    EXPECT_EQ(again.episode.humanoid.joint_range_scale, 0.25);
     // And they differ from the defaults, so the round trip tested something.
     EXPECT_NE(format_config(changed), format_config(Config{}));
 }
@@ -676,6 +678,10 @@ TEST_F(ConfigTest, PrefixReuseIsOffUnlessAsked) {
 }
 
 TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
+    EXPECT_EQ(set_error({"model.joint_range_scale=0"}),
+              "--set: model.joint_range_scale = 0: must be in (0, 1]");
+    EXPECT_EQ(set_error({"model.joint_range_scale=1.5"}),
+              "--set: model.joint_range_scale = 1.5: must be in (0, 1]");
     EXPECT_EQ(set_error({"evodyn.max_torque=0"}),
               "--set: evodyn.max_torque = 0: must be in (0, 10000]");
     EXPECT_EQ(set_error({"evodyn.joint_friction=-1"}),

@@ -49,6 +49,7 @@ EPISODE_KEYS = {
     "model.height": uniform(0.5, 2.5),
     "model.mass": uniform(5.0, 500.0),
     "model.foot_inertia_scale": log_uniform(1.0, 1000.0),
+    "model.joint_range_scale": uniform(0.05, 1.0),
     "termination.duration_s": uniform(0.1, 2.0),
     "termination.speed_cap": log_uniform(0.5, 1e6),
     "sensors.moving_average": lambda rng: rng.randint(1, 200),

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <string>
 
 namespace strider::sim {
@@ -154,6 +155,30 @@ TEST(Biped14, HasNoMotorsSoThatEveryDofIsFree) {
     }
     EXPECT_EQ(largest_motor_force(robot), 0.0); // Robot::step left the motors off
     EXPECT_GT(robot.angle(knee), 0.005);
+}
+
+TEST(Biped14, JointRangeScaleNarrowsEveryRangeAboutTheStartPose) {
+    World full_world(evodyn_world());
+    const Robot full = build_biped14(full_world);
+    Biped14Config config;
+    config.joint_range_scale = 0.5;
+    World world(evodyn_world());
+    Robot narrow = build_biped14(world, config);
+    ASSERT_EQ(narrow.dof_count(), full.dof_count());
+    for (std::size_t d = 0; d < full.dof_count(); ++d) {
+        EXPECT_DOUBLE_EQ(narrow.dofs[d].lower, 0.5 * full.dofs[d].lower) << full.dofs[d].name;
+        EXPECT_DOUBLE_EQ(narrow.dofs[d].upper, 0.5 * full.dofs[d].upper) << full.dofs[d].name;
+    }
+    // And ODE's stops are there: a knee driven hard for 1 s stops at half its flexion
+    // (65° instead of 130°).
+    hang(world, narrow);
+    const std::size_t knee = dof_index(narrow, "left_knee_pitch");
+    narrow.set_torque(knee, 30.0, 70.0);
+    for (int i = 0; i < 500; ++i) {
+        narrow.step(world);
+    }
+    EXPECT_NEAR(narrow.angle(knee), narrow.dofs[knee].upper, 0.05);
+    EXPECT_NEAR(narrow.dofs[knee].upper, 65.0 * std::numbers::pi / 180.0, 1e-12);
 }
 
 TEST(Biped14, TorquesAreClampedToTheirMaximum) {

@@ -92,6 +92,22 @@ TEST(Humanoid26, ScalesWithHeightAndMass) {
     EXPECT_NEAR(dBodyGetPosition(robot.body(Role::head).id)[2], (1.0 - 0.5 * 0.182) * 1.8, 1e-9);
 }
 
+TEST(Humanoid26, JointRangeScaleNarrowsEveryRange) {
+    World full_world(WorldConfig{});
+    const Robot full = build_humanoid26(full_world);
+    Humanoid26Config config;
+    config.joint_range_scale = 0.25;
+    World world(WorldConfig{});
+    const Robot narrow = build_humanoid26(world, config);
+    ASSERT_EQ(narrow.dof_count(), full.dof_count());
+    for (std::size_t d = 0; d < full.dof_count(); ++d) {
+        EXPECT_DOUBLE_EQ(narrow.dofs[d].lower, 0.25 * full.dofs[d].lower) << full.dofs[d].name;
+        EXPECT_DOUBLE_EQ(narrow.dofs[d].upper, 0.25 * full.dofs[d].upper) << full.dofs[d].name;
+        EXPECT_LT(narrow.dofs[d].upper - narrow.dofs[d].lower,
+                  full.dofs[d].upper - full.dofs[d].lower); // not a zero range left as it was
+    }
+}
+
 TEST(Humanoid26, StartsUprightWithEveryAngleZero) {
     World world(WorldConfig{});
     const Robot robot = build_humanoid26(world);
