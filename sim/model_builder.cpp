@@ -45,10 +45,8 @@ ModelBuilder::ModelBuilder(World& world, Robot& robot, double foot_inertia_scale
       joint_range_scale_(joint_range_scale) {}
 
 DofSpec ModelBuilder::scaled(DofSpec spec) const {
-    if (joint_range_scale_ != 1.0) { // (1 leaves every stop's bits as they were)
-        spec.lower *= joint_range_scale_;
-        spec.upper *= joint_range_scale_;
-    }
+    spec.lower *= joint_range_scale_; // (× 1 is exact: the default leaves every stop's bits)
+    spec.upper *= joint_range_scale_;
     return spec;
 }
 

@@ -42,8 +42,7 @@ public:
     // Bodies that may touch the ground (feet, toes) get `foot_inertia_scale` times the
     // rotational inertia of their shapes (HumanBodyConfig::foot_inertia_scale); every
     // DOF's range is its DofSpec's times `joint_range_scale` (HumanBodyConfig).
-    ModelBuilder(World& world, Robot& robot, double foot_inertia_scale,
-                 double joint_range_scale = 1.0);
+    ModelBuilder(World& world, Robot& robot, double foot_inertia_scale, double joint_range_scale);
 
     // A box body centred at `centre`; returns its index in Robot::bodies.
     std::size_t box(const std::string& name, double mass, Vec3 size, Vec3 centre,

@@ -677,11 +677,15 @@ TEST_F(ConfigTest, PrefixReuseIsOffUnlessAsked) {
     EXPECT_NE(set_error({"evolution.prefix_reuse=1"}), "");
 }
 
-TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
+TEST_F(ConfigTest, JointRangeScaleIsAShareOfTheModelsRanges) {
+    EXPECT_EQ(load_config(std::nullopt).episode.humanoid.joint_range_scale, 1.0);
     EXPECT_EQ(set_error({"model.joint_range_scale=0"}),
               "--set: model.joint_range_scale = 0: must be in (0, 1]");
     EXPECT_EQ(set_error({"model.joint_range_scale=1.5"}),
               "--set: model.joint_range_scale = 1.5: must be in (0, 1]");
+}
+
+TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
     EXPECT_EQ(set_error({"evodyn.max_torque=0"}),
               "--set: evodyn.max_torque = 0: must be in (0, 10000]");
     EXPECT_EQ(set_error({"evodyn.joint_friction=-1"}),
