@@ -26,8 +26,7 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
       right_y0_(dBodyGetPosition(right_)[1]), max_gain_(gate.target_speed_mps * dt),
       min_up_z_(std::cos(gate.max_tilt_rad)),
       min_head_z_(gate.min_head_share * dBodyGetPosition(head_)[2]),
-      last_com_x_(robot.centre_of_mass()[0]),
-      slide_penalty_(function == FitnessFunction::gated_speed ? gate.slide_penalty : 0.0),
+      last_com_x_(robot.centre_of_mass()[0]), slide_penalty_(gate.slide_penalty),
       bank_steps_(function == FitnessFunction::gated_speed
                       ? static_cast<std::int64_t>(std::llround(gate.bank_after_s / dt))
                       : 0) {
@@ -43,16 +42,37 @@ bool FitnessMeter::upright() const {
     return dBodyGetRotation(torso_)[10] >= min_up_z_ && dBodyGetPosition(head_)[2] >= min_head_z_;
 }
 
+double FitnessMeter::track_slides(const dReal* left, const dReal* right,
+                                  const std::array<bool, 2>& on_ground) {
+    double slid = 0.0;
+    for (std::size_t side = 0; side < 2; ++side) {
+        const dReal* p = side == 0 ? left : right;
+        if (on_ground[side]) {
+            const double dx = p[0] - last_feet_xy_[side][0];
+            slid_x_[side] += dx;
+            slid += std::hypot(dx, p[1] - last_feet_xy_[side][1]);
+        }
+        last_feet_xy_[side] = {p[0], p[1]};
+    }
+    return slid;
+}
+
 void FitnessMeter::step(const Robot& robot, const std::array<bool, 2>& on_ground) {
     const dReal* left = dBodyGetPosition(left_);
     const dReal* right = dBodyGetPosition(right_);
+    if (function_ != FitnessFunction::gated_speed && slide_penalty_ > 0.0) {
+        track_slides(left, right, on_ground);
+    }
+    // The feet's x as Eq. 5 and Eq. 8 count them (their x itself unless w > 0).
+    const double x_left = left[0] - slide_penalty_ * slid_x_[0];
+    const double x_right = right[0] - slide_penalty_ * slid_x_[1];
     switch (function_) {
     case FitnessFunction::eq5:
-        value_ += right[0] + left[0];
+        value_ += x_right + x_left;
         break;
     case FitnessFunction::eq8:
         value_ +=
-            right[0] + left[0] - (std::fabs(right[1] - right_y0_) + std::fabs(left[1] - left_y0_));
+            x_right + x_left - (std::fabs(right[1] - right_y0_) + std::fabs(left[1] - left_y0_));
         break;
     case FitnessFunction::gated_speed: {
         const double com_x = robot.centre_of_mass()[0];
@@ -72,14 +92,7 @@ void FitnessMeter::step(const Robot& robot, const std::array<bool, 2>& on_ground
             }
         }
         if (slide_penalty_ > 0.0) {
-            for (std::size_t side = 0; side < 2; ++side) {
-                const dReal* p = side == 0 ? left : right;
-                if (on_ground[side]) {
-                    value_ -= slide_penalty_ * std::hypot(p[0] - last_feet_xy_[side][0],
-                                                          p[1] - last_feet_xy_[side][1]);
-                }
-                last_feet_xy_[side] = {p[0], p[1]};
-            }
+            value_ -= slide_penalty_ * track_slides(left, right, on_ground);
         }
         break;
     }

@@ -20,6 +20,8 @@ namespace strider::sim {
 enum class FitnessFunction {
     eq5, // F = Σ_t (x_R + x_L)
     eq8, // F = Σ_t (x_R + x_L − |y_R − y_R⁰| − |y_L − y_L⁰|)
+    // (with GatedSpeed::slide_penalty w > 0, Eq. 5 and Eq. 8 read each foot's x less w
+    // times how far along x it has moved while on the ground: see FitnessMeter::step)
     // F = Σ_t clamp(Δx_CoM, −v·dt, v·dt) over the steps in which the robot is upright
     // (see GatedSpeed): metres gained upright, each step's gain capped at the target
     // speed, less w times the feet's sliding on the ground
@@ -34,7 +36,10 @@ struct GatedSpeed {
     double max_tilt_rad = 0.35;    // about 20°
     double min_head_share = 0.85;
     // w: each step, w times the horizontal distance each foot on the ground moved is
-    // taken off, upright or not (shuffling and sliding feet, which a harness makes easy)
+    // taken off, upright or not (shuffling and sliding feet, which a harness makes easy).
+    // Under Eq. 5 and Eq. 8 (which sum positions, not gains) w instead takes w times a
+    // foot's summed slide along x off the x that foot counts with: at w = 1 a foot is
+    // credited only with how far it moved in the air, so a step pays and a slide does not.
     double slide_penalty = 0.0;
     // L: a step's gain is banked only once the robot has stayed upright for L seconds
     // after it, and dropped if it leaves the gate before; gains not yet banked when the
@@ -61,6 +66,10 @@ public:
 
 private:
     bool upright() const;
+    // Adds this step's slides of the feet on the ground to slid_x_ and returns their
+    // summed horizontal length, m; then remembers where the feet are.
+    double track_slides(const dReal* left, const dReal* right,
+                        const std::array<bool, 2>& on_ground);
 
     FitnessFunction function_;
     dBodyID left_;
@@ -73,11 +82,12 @@ private:
     double min_up_z_;         // cos(max_tilt_rad): the torso's up axis's least z component
     double min_head_z_;       // m
     double last_com_x_;       // m
-    double slide_penalty_;    // 0 unless the gated speed's w is
+    double slide_penalty_;    // w (every fitness function)
     std::int64_t bank_steps_; // L / dt, rounded (0: no banking)
     std::int64_t steps_ = 0;
     std::deque<std::pair<std::int64_t, double>> pending_; // (step, gain) not yet banked
     std::array<std::array<double, 2>, 2> last_feet_xy_{}; // left, right; m
+    std::array<double, 2> slid_x_{}; // left, right: summed x moved on the ground, m (Eq. 5/8)
     double value_ = 0.0;
 };
 

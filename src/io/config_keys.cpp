@@ -436,7 +436,8 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.episode.gated_speed.min_head_share; }));
     keys.push_back(number(
         "fitness.slide_penalty", closed(0.0, 100.0),
-        "gated_speed: w, each step less w times how far each foot on the ground slid, per m",
+        "w: gated_speed, each step less w times how far each foot on the ground slid, per m; "
+        "eq5/eq8, each foot's x less w times how far along x it moved on the ground",
         [](auto& c) -> auto& { return c.episode.gated_speed.slide_penalty; }));
     keys.push_back(number(
         "fitness.bank_after_s", closed(0.0, 3600.0),

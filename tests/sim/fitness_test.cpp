@@ -192,10 +192,51 @@ TEST(Fitness, GatedSpeedTakesOffTheSlidingOfFeetOnTheGround) {
     shift(robot, 0.001); // both feet in the air: the gain alone
     meter.step(robot, {false, false});
     EXPECT_NEAR(meter.value(), 0.003 - 4.0 * slid - 2.0 * 0.001, 1e-12);
-    // Eq. 5 and a gated speed without the penalty need no contacts.
+    // A meter without the penalty needs no contacts.
     EXPECT_FALSE(
         FitnessMeter(FitnessFunction::gated_speed, GatedSpeed{}, robot, dt).needs_contacts());
-    EXPECT_FALSE(FitnessMeter(FitnessFunction::eq5, gate, robot, dt).needs_contacts());
+    EXPECT_FALSE(FitnessMeter(FitnessFunction::eq8, GatedSpeed{}, robot, dt).needs_contacts());
+}
+
+// Moves one foot body alone by (dx, dy).
+void shift_foot(Robot& robot, Role foot, double dx, double dy = 0.0) {
+    const dBodyID id = robot.body(foot).id;
+    const dReal* p = dBodyGetPosition(id);
+    dBodySetPosition(id, p[0] + dx, p[1] + dy, p[2]);
+}
+
+TEST(Fitness, Equation8WithASlidePenaltyCreditsAFootOnlyWithWhatItGainedInTheAir) {
+    const WorldConfig config;
+    World world(config);
+    Robot robot = build_biped14(world);
+    const double xl = x_of(robot, Role::left_foot);
+    const double xr = x_of(robot, Role::right_foot);
+    GatedSpeed gate;
+    gate.slide_penalty = 1.0;
+    FitnessMeter meter(FitnessFunction::eq8, gate, robot, dt);
+    FitnessMeter printed(FitnessFunction::eq8, GatedSpeed{}, robot, dt);
+    EXPECT_TRUE(meter.needs_contacts());
+    // Step 1: the left foot steps 0.2 m in the air; step 2: the right foot slides
+    // 0.1 m forward and 0.01 m sideways on the ground; step 3: both stand.
+    shift_foot(robot, Role::left_foot, 0.2);
+    meter.step(robot, {false, true});
+    printed.step(robot, {false, true});
+    shift_foot(robot, Role::right_foot, 0.1, 0.01);
+    meter.step(robot, {true, true});
+    printed.step(robot, {true, true});
+    meter.step(robot, {true, true});
+    printed.step(robot, {true, true});
+    // The step counts in all three sums, the slide in none; the sideways drift is
+    // Eq. 8's own term either way.
+    const double expected = 3.0 * (xl + 0.2) + 3.0 * xr - 2.0 * 0.01;
+    EXPECT_NEAR(meter.value(), expected, 1e-12);
+    EXPECT_NEAR(printed.value(), expected + 2.0 * 0.1, 1e-12);
+    // Half the penalty credits half the slide.
+    gate.slide_penalty = 0.5;
+    FitnessMeter half(FitnessFunction::eq5, gate, robot, dt);
+    shift_foot(robot, Role::right_foot, 0.1);
+    half.step(robot, {true, true});
+    EXPECT_NEAR(half.value(), xl + 0.2 + xr + 0.2 - 0.05, 1e-12);
 }
 
 } // namespace
