@@ -29,10 +29,13 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
       last_com_x_(robot.centre_of_mass()[0]), slide_penalty_(gate.slide_penalty),
       bank_steps_(function == FitnessFunction::gated_speed
                       ? static_cast<std::int64_t>(std::llround(gate.bank_after_s / dt))
-                      : 0) {
+                      : 0),
+      min_foot_lift_m_(gate.min_foot_lift_m) {
     for (std::size_t side = 0; side < 2; ++side) {
         const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
         last_feet_xy_[side] = {p[0], p[1]};
+        start_z_[side] = p[2];
+        flight_cleared_[side] = min_foot_lift_m_ <= 0.0;
     }
 }
 
@@ -47,10 +50,22 @@ double FitnessMeter::track_slides(const dReal* left, const dReal* right,
     double slid = 0.0;
     for (std::size_t side = 0; side < 2; ++side) {
         const dReal* p = side == 0 ? left : right;
+        const double dx = p[0] - last_feet_xy_[side][0];
+        const double length = std::hypot(dx, p[1] - last_feet_xy_[side][1]);
         if (on_ground[side]) {
-            const double dx = p[0] - last_feet_xy_[side][0];
+            if (!flight_cleared_[side]) { // a flight too low to be a step ends: a skim
+                slid_x_[side] += flight_[side].x;
+                slid += flight_[side].length;
+            }
+            flight_[side] = {};
+            flight_cleared_[side] = min_foot_lift_m_ <= 0.0;
             slid_x_[side] += dx;
-            slid += std::hypot(dx, p[1] - last_feet_xy_[side][1]);
+            slid += length;
+        } else {
+            flight_[side].x += dx;
+            flight_[side].length += length;
+            flight_cleared_[side] =
+                flight_cleared_[side] || p[2] - start_z_[side] >= min_foot_lift_m_;
         }
         last_feet_xy_[side] = {p[0], p[1]};
     }
@@ -64,8 +79,8 @@ void FitnessMeter::step(const Robot& robot, const std::array<bool, 2>& on_ground
         track_slides(left, right, on_ground);
     }
     // The feet's x as Eq. 5 and Eq. 8 count them (their x itself unless w > 0).
-    const double x_left = left[0] - slide_penalty_ * slid_x_[0];
-    const double x_right = right[0] - slide_penalty_ * slid_x_[1];
+    const double x_left = left[0] - slide_penalty_ * charged_x(0);
+    const double x_right = right[0] - slide_penalty_ * charged_x(1);
     switch (function_) {
     case FitnessFunction::eq5:
         value_ += x_right + x_left;

@@ -21,7 +21,8 @@ enum class FitnessFunction {
     eq5, // F = Σ_t (x_R + x_L)
     eq8, // F = Σ_t (x_R + x_L − |y_R − y_R⁰| − |y_L − y_L⁰|)
     // (with GatedSpeed::slide_penalty w > 0, Eq. 5 and Eq. 8 read each foot's x less w
-    // times how far along x it has moved while on the ground: see FitnessMeter::step)
+    // times how far along x it has moved while on the ground, or in a flight that has
+    // not risen GatedSpeed::min_foot_lift_m: see FitnessMeter::step)
     // F = Σ_t clamp(Δx_CoM, −v·dt, v·dt) over the steps in which the robot is upright
     // (see GatedSpeed): metres gained upright, each step's gain capped at the target
     // speed, less w times the feet's sliding on the ground
@@ -41,6 +42,12 @@ struct GatedSpeed {
     // foot's summed slide along x off the x that foot counts with: at w = 1 a foot is
     // credited only with how far it moved in the air, so a step pays and a slide does not.
     double slide_penalty = 0.0;
+    // h: with w > 0, a foot's flight (from leaving the ground to touching it again) is
+    // credited only once the foot's centre has risen at least h above its start height;
+    // a lower flight is charged at its touchdown as a slide (a skim, which contacts alone
+    // would take for a step). 0: every flight is credited. FootLiftMeter::lift_m (2 cm)
+    // is the height at which a lift counts as a step.
+    double min_foot_lift_m = 0.0;
     // L: a step's gain is banked only once the robot has stayed upright for L seconds
     // after it, and dropped if it leaves the gate before; gains not yet banked when the
     // episode ends never count (0: every gain at once). A lunge, and one begun just
@@ -66,10 +73,16 @@ public:
 
 private:
     bool upright() const;
-    // Adds this step's slides of the feet on the ground to slid_x_ and returns their
-    // summed horizontal length, m; then remembers where the feet are.
+    // Adds this step's slides of the feet on the ground (and of a flight that touched
+    // down without rising h) to slid_x_ and returns their summed horizontal length, m;
+    // then remembers where the feet are.
     double track_slides(const dReal* left, const dReal* right,
                         const std::array<bool, 2>& on_ground);
+    // The x a foot is charged for under Eq. 5 and Eq. 8: its slides and, until it has
+    // risen h, its flight's.
+    double charged_x(std::size_t side) const {
+        return slid_x_[side] + (flight_cleared_[side] ? 0.0 : flight_[side].x);
+    }
 
     FitnessFunction function_;
     dBodyID left_;
@@ -88,6 +101,15 @@ private:
     std::deque<std::pair<std::int64_t, double>> pending_; // (step, gain) not yet banked
     std::array<std::array<double, 2>, 2> last_feet_xy_{}; // left, right; m
     std::array<double, 2> slid_x_{}; // left, right: summed x moved on the ground, m (Eq. 5/8)
+    // A foot's flight so far: x moved and horizontal length, m; and whether it rose h.
+    struct Flight {
+        double x = 0.0;
+        double length = 0.0;
+    };
+    double min_foot_lift_m_;               // h
+    std::array<double, 2> start_z_{};      // left, right: the feet's start heights, m
+    std::array<Flight, 2> flight_{};       // left, right
+    std::array<bool, 2> flight_cleared_{}; // left, right
     double value_ = 0.0;
 };
 

@@ -440,6 +440,11 @@ std::vector<ConfigKey> make_keys() {
         "eq5/eq8, each foot's x less w times how far along x it moved on the ground",
         [](auto& c) -> auto& { return c.episode.gated_speed.slide_penalty; }));
     keys.push_back(number(
+        "fitness.min_foot_lift_m", closed(0.0, 1.0),
+        "h, m: with w > 0, a foot's flight counts as a step only once the foot has risen h "
+        "above its start height; a lower flight (a skim) is charged as a slide; 0: every flight",
+        [](auto& c) -> auto& { return c.episode.gated_speed.min_foot_lift_m; }));
+    keys.push_back(number(
         "fitness.bank_after_s", closed(0.0, 3600.0),
         "gated speed: L, s; a step's gain counts only once the robot has stayed upright L s "
         "after it (leaving the gate drops the gains not yet counted, and so does the end of "

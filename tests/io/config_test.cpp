@@ -490,6 +490,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.max_tilt_rad=0.3",
                                                       "fitness.min_head_share=0.8",
                                                       "fitness.slide_penalty=1.5",
+                                                      "fitness.min_foot_lift_m=0.02",
                                                       "shaping.torso_stiffness=300",
                                                       "shaping.torso_damping=12.5",
                                                       "shaping.weight_share=0.5",

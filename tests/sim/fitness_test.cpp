@@ -199,20 +199,37 @@ TEST(Fitness, GatedSpeedTakesOffTheSlidingOfFeetOnTheGround) {
 }
 
 // Moves one foot body alone by (dx, dy).
-void shift_foot(Robot& robot, Role foot, double dx, double dy = 0.0) {
+void shift_foot(Robot& robot, Role foot, double dx, double dy = 0.0, double dz = 0.0) {
     const dBodyID id = robot.body(foot).id;
     const dReal* p = dBodyGetPosition(id);
-    dBodySetPosition(id, p[0] + dx, p[1] + dy, p[2]);
+    dBodySetPosition(id, p[0] + dx, p[1] + dy, p[2] + dz);
+}
+
+// A standing biped14 and its feet's start x, for the slide tests.
+struct StandingBiped {
+    StandingBiped()
+        : world(config), robot(build_biped14(world)), xl(x_of(robot, Role::left_foot)),
+          xr(x_of(robot, Role::right_foot)) {}
+    WorldConfig config;
+    World world;
+    Robot robot;
+    double xl;
+    double xr;
+};
+
+GatedSpeed slide_charge(double w, double h = 0.0) {
+    GatedSpeed gate;
+    gate.slide_penalty = w;
+    gate.min_foot_lift_m = h;
+    return gate;
 }
 
 TEST(Fitness, Equation8WithASlidePenaltyCreditsAFootOnlyWithWhatItGainedInTheAir) {
-    const WorldConfig config;
-    World world(config);
-    Robot robot = build_biped14(world);
-    const double xl = x_of(robot, Role::left_foot);
-    const double xr = x_of(robot, Role::right_foot);
-    GatedSpeed gate;
-    gate.slide_penalty = 1.0;
+    StandingBiped b;
+    Robot& robot = b.robot;
+    const double xl = b.xl;
+    const double xr = b.xr;
+    GatedSpeed gate = slide_charge(1.0);
     FitnessMeter meter(FitnessFunction::eq8, gate, robot, dt);
     FitnessMeter printed(FitnessFunction::eq8, GatedSpeed{}, robot, dt);
     EXPECT_TRUE(meter.needs_contacts());
@@ -237,6 +254,55 @@ TEST(Fitness, Equation8WithASlidePenaltyCreditsAFootOnlyWithWhatItGainedInTheAir
     shift_foot(robot, Role::right_foot, 0.1);
     half.step(robot, {true, true});
     EXPECT_NEAR(half.value(), xl + 0.2 + xr + 0.2 - 0.05, 1e-12);
+}
+
+TEST(Fitness, AMinimumFootLiftChargesAFlightThatNeverRoseItAsASlide) {
+    StandingBiped b;
+    Robot& robot = b.robot;
+    const double xl = b.xl;
+    const double xr = b.xr;
+    FitnessMeter meter(FitnessFunction::eq5, slide_charge(1.0, 0.02), robot, dt);
+    // A skim: the left foot leaves the ground 1 cm up and moves 0.1 m, then lands. Until
+    // it lands it is not credited; on landing it is charged as a slide.
+    shift_foot(robot, Role::left_foot, 0.05, 0.0, 0.01);
+    meter.step(robot, {false, true});
+    EXPECT_NEAR(meter.value(), xl + xr, 1e-12);
+    shift_foot(robot, Role::left_foot, 0.05, 0.0, -0.01);
+    meter.step(robot, {true, true});
+    EXPECT_NEAR(meter.value(), 2.0 * (xl + xr), 1e-12);
+    // A step: the right foot rises 3 cm and moves 0.15 m in the air, then 0.05 m more in
+    // the step it lands (on the ground, so a slide). Below h its gain is held back; once
+    // it has cleared h the whole flight counts.
+    shift_foot(robot, Role::right_foot, 0.05, 0.0, 0.01);
+    meter.step(robot, {true, false});
+    EXPECT_NEAR(meter.value(), 3.0 * (xl + xr), 1e-12);
+    shift_foot(robot, Role::right_foot, 0.1, 0.0, 0.02);
+    meter.step(robot, {true, false});
+    EXPECT_NEAR(meter.value(), 4.0 * (xl + xr) + 0.15, 1e-12);
+    shift_foot(robot, Role::right_foot, 0.05, 0.0, -0.03);
+    meter.step(robot, {true, true});
+    EXPECT_NEAR(meter.value(), 5.0 * (xl + xr) + 2.0 * 0.15, 1e-12);
+    // Without h the skim would have paid: the same moves, each flight credited.
+    StandingBiped again;
+    FitnessMeter any_flight(FitnessFunction::eq5, slide_charge(1.0), again.robot, dt);
+    shift_foot(again.robot, Role::left_foot, 0.05, 0.0, 0.01);
+    any_flight.step(again.robot, {false, true});
+    EXPECT_NEAR(any_flight.value(), xl + xr + 0.05, 1e-12);
+}
+
+TEST(Fitness, GatedSpeedChargesASkimsLengthAtItsTouchdown) {
+    StandingBiped b;
+    Robot& robot = b.robot;
+    FitnessMeter meter(FitnessFunction::gated_speed, slide_charge(1.0, 0.02), robot, dt);
+    // The left foot skims 3 mm forward and 4 mm sideways, 1 cm up; the centre of mass
+    // moves with it a little, within v·dt.
+    shift_foot(robot, Role::left_foot, 0.003, 0.004, 0.01);
+    meter.step(robot, {false, true});
+    const double gain = meter.value(); // nothing charged in the air
+    EXPECT_GT(gain, 0.0);
+    shift_foot(robot, Role::left_foot, 0.0, 0.0, -0.01);
+    meter.step(robot, {true, true});
+    EXPECT_NEAR(meter.value(), gain - 0.005, 1e-12);
 }
 
 } // namespace
