@@ -64,7 +64,10 @@ struct ControlConfig {
     double motor_speed = 1.0;                          // control.motor_speed: rad/s of a signal ±1
     MotorDirection motor_direction = MotorDirection::with_angle; // control.motor_direction
     double max_torque = 10.0;                                    // control.max_torque: τ_max, N·m
-    Symmetry symmetry = Symmetry::none;                          // control.symmetry
+    // control.hold_torque: the most a holding motor (signal 0) resists with, N·m; unset:
+    // τ_max, as the paper's motors hold. Less makes standing itself a control problem.
+    std::optional<double> hold_torque;
+    Symmetry symmetry = Symmetry::none; // control.symmetry
 };
 
 struct TerminationConfig {

@@ -98,8 +98,9 @@ void drive_motors(sim::Robot& robot, std::span<const std::int8_t> signals,
                   const ControlConfig& config) {
     const double speed = config.motor_direction == MotorDirection::restoring ? -config.motor_speed
                                                                              : config.motor_speed;
+    const double hold = config.hold_torque.value_or(config.max_torque);
     for (std::size_t d = 0; d < signals.size(); ++d) {
-        robot.set_motor(d, signals[d] * speed, config.max_torque);
+        robot.set_motor(d, signals[d] * speed, signals[d] == 0 ? hold : config.max_torque);
     }
 }
 

@@ -345,6 +345,11 @@ std::vector<ConfigKey> make_keys() {
         "control.max_torque", left_open(0.0, 10000.0),
         "τ_max, maximum torque of each joint motor, N·m (Table 2: 10)",
         [](auto& c) -> auto& { return c.episode.control.max_torque; }));
+    keys.push_back(optional_number(
+        "control.hold_torque", closed(0.0, 10000.0),
+        "the most torque a holding motor (signal 0) resists with, N·m; 0 leaves it free "
+        "(\"none\": τ_max, as the paper's motors hold)",
+        [](auto& c) -> auto& { return c.episode.control.hold_torque; }));
     keys.push_back(choice<Symmetry>(
         "control.symmetry", {{"none", Symmetry::none}, {"mirrored", Symmetry::mirrored}},
         "ODE mode: \"none\" (the paper: 26 outputs, 26 DOFs) or \"mirrored\" (one program "

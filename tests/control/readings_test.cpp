@@ -107,6 +107,22 @@ TEST(MotorDirection, RestoringTurnsAJointTheOtherWay) {
     EXPECT_LT(first_angle(MotorDirection::restoring), -0.1);
 }
 
+TEST(HoldTorque, AWeakHoldLetsTheIdleRobotFallWhereTheFullHoldStands) {
+    EpisodeConfig config = starting_at(0.7); // so that Eq. 2 lets a stander go on
+    EpisodeOptions options;
+    options.seconds = 5.0;
+    const EpisodeResult held = evaluate(idle, config, options);
+    EXPECT_EQ(held.termination, sim::Termination::time_limit);
+    // τ_max given as the hold is the paper's motor, bit for bit.
+    config.control.hold_torque = config.control.max_torque;
+    EXPECT_EQ(evaluate(idle, config, options).state_hash, held.state_hash);
+    // No hold: every joint gives, and the robot falls within a second or two.
+    config.control.hold_torque = 0.0;
+    const EpisodeResult free = evaluate(idle, config, options);
+    EXPECT_EQ(free.termination, sim::Termination::fall);
+    EXPECT_LT(free.duration_s, 2.0);
+}
+
 TEST(EnergyMeasure, TheSignedSumOfEquation4IsSmallerThanTheAbsoluteSum) {
     EpisodeConfig config;
     config.termination.energy_limit = false;

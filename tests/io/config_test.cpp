@@ -491,6 +491,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.min_head_share=0.8",
                                                       "fitness.slide_penalty=1.5",
                                                       "fitness.min_foot_lift_m=0.02",
+                                                      "control.hold_torque=2.5",
                                                       "shaping.torso_stiffness=300",
                                                       "shaping.torso_damping=12.5",
                                                       "shaping.weight_share=0.5",
