@@ -347,8 +347,8 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.episode.control.max_torque; }));
     keys.push_back(optional_number(
         "control.hold_torque", closed(0.0, 10000.0),
-        "the most torque a holding motor (signal 0) resists with, N·m; 0 leaves it free "
-        "(\"none\": τ_max, as the paper's motors hold)",
+        "ODE mode: the most torque a holding motor (signal 0) resists with, N·m; 0 leaves it "
+        "free (\"none\": τ_max, as the paper's motors hold)",
         [](auto& c) -> auto& { return c.episode.control.hold_torque; }));
     keys.push_back(choice<Symmetry>(
         "control.symmetry", {{"none", Symmetry::none}, {"mirrored", Symmetry::mirrored}},
