@@ -35,7 +35,7 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
         const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
         last_feet_xy_[side] = {p[0], p[1]};
         start_z_[side] = p[2];
-        flight_cleared_[side] = min_foot_lift_m_ <= 0.0;
+        flight_[side] = next_flight();
     }
 }
 
@@ -53,19 +53,18 @@ double FitnessMeter::track_slides(const dReal* left, const dReal* right,
         const double dx = p[0] - last_feet_xy_[side][0];
         const double length = std::hypot(dx, p[1] - last_feet_xy_[side][1]);
         if (on_ground[side]) {
-            if (!flight_cleared_[side]) { // a flight too low to be a step ends: a skim
+            if (!flight_[side].cleared) { // a flight too low to be a step ends: a skim
                 slid_x_[side] += flight_[side].x;
                 slid += flight_[side].length;
             }
-            flight_[side] = {};
-            flight_cleared_[side] = min_foot_lift_m_ <= 0.0;
+            flight_[side] = next_flight();
             slid_x_[side] += dx;
             slid += length;
         } else {
-            flight_[side].x += dx;
-            flight_[side].length += length;
-            flight_cleared_[side] =
-                flight_cleared_[side] || p[2] - start_z_[side] >= min_foot_lift_m_;
+            Flight& flight = flight_[side];
+            flight.x += dx;
+            flight.length += length;
+            flight.cleared = flight.cleared || p[2] - start_z_[side] >= min_foot_lift_m_;
         }
         last_feet_xy_[side] = {p[0], p[1]};
     }

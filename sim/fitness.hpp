@@ -81,7 +81,7 @@ private:
     // The x a foot is charged for under Eq. 5 and Eq. 8: its slides and, until it has
     // risen h, its flight's.
     double charged_x(std::size_t side) const {
-        return slid_x_[side] + (flight_cleared_[side] ? 0.0 : flight_[side].x);
+        return slid_x_[side] + (flight_[side].cleared ? 0.0 : flight_[side].x);
     }
 
     FitnessFunction function_;
@@ -101,15 +101,17 @@ private:
     std::deque<std::pair<std::int64_t, double>> pending_; // (step, gain) not yet banked
     std::array<std::array<double, 2>, 2> last_feet_xy_{}; // left, right; m
     std::array<double, 2> slid_x_{}; // left, right: summed x moved on the ground, m (Eq. 5/8)
-    // A foot's flight so far: x moved and horizontal length, m; and whether it rose h.
+    // A foot's flight so far (or the next one, while it is on the ground): x moved and
+    // horizontal length, m, and whether it has risen h (from the start when h = 0).
     struct Flight {
         double x = 0.0;
         double length = 0.0;
+        bool cleared = false;
     };
-    double min_foot_lift_m_;               // h
-    std::array<double, 2> start_z_{};      // left, right: the feet's start heights, m
-    std::array<Flight, 2> flight_{};       // left, right
-    std::array<bool, 2> flight_cleared_{}; // left, right
+    Flight next_flight() const { return {0.0, 0.0, min_foot_lift_m_ <= 0.0}; }
+    double min_foot_lift_m_;          // h
+    std::array<double, 2> start_z_{}; // left, right: the feet's start heights, m
+    std::array<Flight, 2> flight_{};  // left, right
     double value_ = 0.0;
 };
 
