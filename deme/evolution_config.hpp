@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace strider::deme {
@@ -57,9 +58,12 @@ enum class RobustScore {
 // perturbed ones, in this order: mass × (1 + m), mass × (1 − m), friction × (1 − f),
 // friction × (1 + f), a push forward, one backward, one to the left, the other ODE
 // stepper, the step halved (the control interval and the contact's spring and damper
-// kept, as `strider replay --dt`). Not in the paper; off (0 trials) by default.
+// kept, as `strider replay --dt`). `first_trial` picks where in that order the trials
+// start, so that e.g. the last two (the integrators alone) can be asked for. Not in the
+// paper; off (0 trials) by default.
 struct RobustConfig {
     int trials = 0;                         // robust.trials: 0 … 9 perturbed trials
+    int first_trial = 1;                    // robust.first_trial: 1 … 9, where they start
     RobustScore score = RobustScore::worst; // robust.score
     double mass_share = 0.05;               // robust.mass_share: m
     double friction_share = 0.3;            // robust.friction_share: f
@@ -67,6 +71,19 @@ struct RobustConfig {
     double push_at_s = 5.0;                 // robust.push_at_s: when they come, s
 };
 inline constexpr int max_robust_trials = 9;
+
+// Whether robust.first_trial and robust.trials stay within the trials there are, and
+// the one line that says how they do not (the config's check and robust_trials' share it).
+inline bool robust_trials_in_range(const RobustConfig& robust) {
+    return robust.first_trial >= 1 && robust.first_trial + robust.trials - 1 <= max_robust_trials;
+}
+inline std::string robust_range_error(const RobustConfig& robust) {
+    return "robust.first_trial = " + std::to_string(robust.first_trial) +
+           " with robust.trials = " + std::to_string(robust.trials) + " asks for trials " +
+           std::to_string(robust.first_trial) + " … " +
+           std::to_string(robust.first_trial + robust.trials - 1) + ": there are 1 … " +
+           std::to_string(max_robust_trials);
+}
 
 struct EvolutionConfig {
     int population_size = 128; // population.size: P (per deme)

@@ -19,6 +19,9 @@ std::vector<control::EpisodeConfig> robust_trials(const control::EpisodeConfig& 
         fail("robust.trials = " + std::to_string(robust.trials) + ": must be in 0 … " +
              std::to_string(max_robust_trials));
     }
+    if (!robust_trials_in_range(robust)) {
+        fail(robust_range_error(robust));
+    }
     for (const double share : {robust.mass_share, robust.friction_share}) {
         if (!(share >= 0.0 && share < 1.0)) {
             fail("robust.mass_share and robust.friction_share must be in [0, 1), not " +
@@ -30,7 +33,7 @@ std::vector<control::EpisodeConfig> robust_trials(const control::EpisodeConfig& 
         fail("robust.push_n and robust.push_at_s must be finite and not negative");
     }
     std::vector<control::EpisodeConfig> trials(1, nominal);
-    for (int k = 1; k <= robust.trials; ++k) {
+    for (int k = robust.first_trial; k < robust.first_trial + robust.trials; ++k) {
         control::EpisodeConfig c = nominal;
         const double push = robust.push_n;
         switch (k) {

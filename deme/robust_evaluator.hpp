@@ -17,8 +17,9 @@
 namespace strider::deme {
 
 // The trials' worlds: `nominal` first, then robust.trials perturbed copies of it in the
-// order of RobustConfig. Throws std::invalid_argument for trials outside 0 … 9, a
-// share outside [0, 1), or a push force or time negative or not finite.
+// order of RobustConfig, from robust.first_trial on. Throws std::invalid_argument for
+// trials outside 0 … 9 or running past the last, a share outside [0, 1), or a push
+// force or time negative or not finite.
 std::vector<control::EpisodeConfig> robust_trials(const control::EpisodeConfig& nominal,
                                                   const RobustConfig& robust);
 

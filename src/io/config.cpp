@@ -415,6 +415,9 @@ void resolve(Config& config) {
                           "termination.early_stop = true: Eq. 2 is written for Eq. 5's sums; "
                           "set termination.early_stop = false");
     }
+    if (!deme::robust_trials_in_range(evolution.robust)) {
+        throw ConfigError("config: " + deme::robust_range_error(evolution.robust));
+    }
     // Novelty search compares the episodes' behaviours: they are recorded only then.
     if (deme::uses_novelty(evolution.objectives)) {
         const double sample_s = evolution.novelty.sample_s;

@@ -598,6 +598,12 @@ std::vector<ConfigKey> make_keys() {
         "to the left, the other ODE stepper, the step halved (as replay --dt); 0: none "
         "(each trial costs one more episode, and evolution.prefix_reuse is off)",
         [](auto& c) -> auto& { return c.evolution.robust.trials; }));
+    keys.push_back(integer(
+        "robust.first_trial", 1, deme::max_robust_trials,
+        "where in robust.trials' order the trials start: 1 (the mass trials) unless set; "
+        "8 with robust.trials = 2 asks for the other ODE stepper and the step halved "
+        "alone, the integrators' check",
+        [](auto& c) -> auto& { return c.evolution.robust.first_trial; }));
     keys.push_back(choice<deme::RobustScore>(
         "robust.score", {{"worst", deme::RobustScore::worst}, {"mean", deme::RobustScore::mean}},
         "an individual's result over its trials: \"worst\" (the trial of lowest F) or "

@@ -63,6 +63,28 @@ TEST(RobustEvaluator, TrialsAreTheNominalWorldThenThePerturbedOnesInOrder) {
     EXPECT_EQ(robust_trials(nominal, three).size(), 4u);
 }
 
+TEST(RobustEvaluator, FirstTrialStartsTheTrialsLaterInTheOrder) {
+    const control::EpisodeConfig nominal = test_support::short_episodes();
+    RobustConfig integrators = all_trials();
+    integrators.first_trial = 8;
+    integrators.trials = 2;
+    const std::vector<control::EpisodeConfig> t = robust_trials(nominal, integrators);
+    ASSERT_EQ(t.size(), 3u);
+    EXPECT_EQ(t[0].world.stepper, sim::Stepper::quick);
+    EXPECT_EQ(t[1].world.stepper, sim::Stepper::world);
+    EXPECT_EQ(t[1].humanoid.mass, nominal.humanoid.mass);
+    EXPECT_EQ(t[1].world.dt, nominal.world.dt);
+    EXPECT_DOUBLE_EQ(t[2].world.dt, 0.5 * nominal.world.dt);
+    EXPECT_EQ(t[2].world.stepper, sim::Stepper::quick);
+    RobustConfig push = all_trials();
+    push.first_trial = 6;
+    push.trials = 1;
+    const std::vector<control::EpisodeConfig> back = robust_trials(nominal, push);
+    ASSERT_EQ(back.size(), 2u);
+    ASSERT_EQ(back[1].pushes.size(), 1u);
+    EXPECT_EQ(back[1].pushes.front().fx, -50.0);
+}
+
 TEST(RobustEvaluator, RefusesTrialsItCannotMake) {
     const control::EpisodeConfig nominal = test_support::short_episodes();
     RobustConfig bad = all_trials();
@@ -73,6 +95,10 @@ TEST(RobustEvaluator, RefusesTrialsItCannotMake) {
     EXPECT_THROW(robust_trials(nominal, bad), std::invalid_argument);
     bad = all_trials();
     bad.push_n = -1.0;
+    EXPECT_THROW(robust_trials(nominal, bad), std::invalid_argument);
+    bad = all_trials();
+    bad.first_trial = 9;
+    bad.trials = 2; // trials 9 and 10: there is no tenth
     EXPECT_THROW(robust_trials(nominal, bad), std::invalid_argument);
 }
 

@@ -641,12 +641,15 @@ TEST_F(ConfigTest, NoveltyObjectivesMakeTheEpisodesRecordTheirBehaviour) {
 
 TEST_F(ConfigTest, RobustEvaluationIsOffUnlessTrialsAreAsked) {
     EXPECT_EQ(load_config(std::nullopt).evolution.robust.trials, 0);
-    const Config on = load_config(
-        std::nullopt, {"robust.trials=4", "robust.score=mean", "robust.mass_share=0.1",
-                       "robust.friction_share=0.2", "robust.push_n=80", "robust.push_at_s=3"});
+    EXPECT_EQ(load_config(std::nullopt).evolution.robust.first_trial, 1);
+    const Config on =
+        load_config(std::nullopt, {"robust.trials=4", "robust.first_trial=3", "robust.score=mean",
+                                   "robust.mass_share=0.1", "robust.friction_share=0.2",
+                                   "robust.push_n=80", "robust.push_at_s=3"});
     const Config again = load_config(file(format_config(on)));
     const deme::RobustConfig& r = again.evolution.robust;
     EXPECT_EQ(r.trials, 4);
+    EXPECT_EQ(r.first_trial, 3);
     EXPECT_EQ(r.score, deme::RobustScore::mean);
     EXPECT_EQ(r.mass_share, 0.1);
     EXPECT_EQ(r.friction_share, 0.2);
@@ -655,6 +658,10 @@ TEST_F(ConfigTest, RobustEvaluationIsOffUnlessTrialsAreAsked) {
     EXPECT_NE(set_error({"robust.trials=10"}), "");
     EXPECT_NE(set_error({"robust.score=best"}), "");
     EXPECT_NE(set_error({"robust.mass_share=1"}), "");
+    EXPECT_EQ(set_error({"robust.first_trial=8", "robust.trials=3"}),
+              "config: robust.first_trial = 8 with robust.trials = 3 asks for trials 8 … 10: "
+              "there are 1 … 9");
+    EXPECT_NE(set_error({"robust.first_trial=0"}), "");
 }
 
 TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockAndOdeMode) {

@@ -5,6 +5,7 @@
 
 #include "island/deme_setup.hpp"
 
+#include "deme/real_variation.hpp"
 #include "deme/robust_evaluator.hpp"
 #include "lgp/effective.hpp"
 #include "lgp/random.hpp"
@@ -49,6 +50,38 @@ TEST(DemeSetup, RobustTrialsMakeTheEvaluatorScoreTheWorstWorld) {
         lower += r.fitness < nominal.fitness;
     }
     EXPECT_GT(lower, 0); // some perturbed world was worse than the nominal one
+}
+
+// The integrators' check as evolution's score (robust.first_trial = 8, trials = 2): an
+// EvoDyn individual is worth its worst episode of QuickStep, dWorldStep and dt/2.
+TEST(DemeSetup, TheIntegratorsTrialsScoreAnEvoDynIndividualByItsWorstStepper) {
+    io::Config robust =
+        io::load_config(std::nullopt, {"run.mode=evodyn", "termination.duration_s=3",
+                                       "robust.first_trial=8", "robust.trials=2"});
+    const std::unique_ptr<deme::Evaluator> evaluator = make_evaluator(robust);
+    const std::vector<control::EpisodeConfig> worlds =
+        deme::robust_trials(robust.episode, robust.evolution.robust);
+    ASSERT_EQ(worlds.size(), 3u);
+    EXPECT_EQ(worlds[0].world.stepper, sim::Stepper::quick);
+    EXPECT_EQ(worlds[1].world.stepper, sim::Stepper::world);
+    EXPECT_EQ(worlds[1].world.dt, robust.episode.world.dt);
+    EXPECT_EQ(worlds[2].world.stepper, sim::Stepper::quick);
+    EXPECT_EQ(worlds[2].world.dt, 0.5 * robust.episode.world.dt);
+    int lower = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        lgp::Rng rng(seed);
+        const lgp::Program program = lgp::effective_program(
+            lgp::random_program(lgp::evodyn_layout(), 64, rng), lgp::evodyn_layout());
+        const std::vector<double> reals = deme::random_reals(robust.evolution.real_genes, rng);
+        std::vector<double> alone;
+        for (const control::EpisodeConfig& world : worlds) {
+            alone.push_back(deme::EvoDynEvaluator(world).evaluate(program, reals).fitness);
+        }
+        const control::EpisodeResult r = evaluator->evaluate(program, reals);
+        EXPECT_EQ(r.fitness, *std::ranges::min_element(alone)) << seed;
+        lower += r.fitness < alone.front();
+    }
+    EXPECT_GT(lower, 0); // some integrator gave another, lower, episode
 }
 
 TEST(DemeSetup, EvoDynGenesTakeTheRatesCrossingTime) {
