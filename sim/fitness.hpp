@@ -53,6 +53,11 @@ struct GatedSpeed {
     // episode ends never count (0: every gain at once). A lunge, and one begun just
     // before T, then earns nothing of its forward fall.
     double bank_after_s = 0.0;
+    // s: the share of a positive F that an episode ended by a fall forfeits (0: none, 1:
+    // a fall scores at most 0). Read once, when the episode ends (FitnessMeter::
+    // final_value), so Eq. 2 and the recorded F(t) see the sum as it grows. A lunge
+    // then keeps only (1 − s) of what it earned before it fell; negative sums stand.
+    double fall_forfeit = 0.0;
 };
 
 // Accumulates F from the robot's state after each step (world frame; the robot starts
@@ -70,6 +75,11 @@ public:
 
     // F(i): the sum over the steps so far (Eq. 2 reads it at every step).
     double value() const { return value_; }
+    // F as the episode's result: value(), less the share GatedSpeed::fall_forfeit of it
+    // when the episode ended by a fall and F > 0.
+    double final_value(bool fell) const {
+        return fell && value_ > 0.0 ? (1.0 - fall_forfeit_) * value_ : value_;
+    }
 
 private:
     bool upright() const;
@@ -110,6 +120,7 @@ private:
     };
     Flight next_flight() const { return {0.0, 0.0, min_foot_lift_m_ <= 0.0}; }
     double min_foot_lift_m_;          // h
+    double fall_forfeit_;             // s
     std::array<double, 2> start_z_{}; // left, right: the feet's start heights, m
     std::array<Flight, 2> flight_{};  // left, right
     double value_ = 0.0;

@@ -34,6 +34,12 @@ inline constexpr std::array<std::string_view, termination_count> termination_nam
     "early_stop",        "blow_up",        "upper_body_below_waist",
     "lateral_deviation", "long_first_step"};
 
+// Whether the robot fell: the centre of mass, pelvis or head too low or a body on the
+// ground (fall), or the upper body below the waist (§3.2.3's criterion 3).
+constexpr bool is_fall(Termination t) {
+    return t == Termination::fall || t == Termination::upper_body_below_waist;
+}
+
 constexpr std::string_view termination_name(Termination t) {
     const auto code = static_cast<std::size_t>(t);
     return code < termination_names.size() ? termination_names[code] : "unknown";

@@ -455,6 +455,11 @@ std::vector<ConfigKey> make_keys() {
         "after it (leaving the gate drops the gains not yet counted, and so does the end of "
         "the episode); 0: every gain at once",
         [](auto& c) -> auto& { return c.episode.gated_speed.bank_after_s; }));
+    keys.push_back(number(
+        "fitness.fall_forfeit", closed(0.0, 1.0),
+        "s: the share of a positive F that an episode ended by a fall (or the upper body "
+        "below the waist) forfeits; 1: a fall scores at most 0; 0: none",
+        [](auto& c) -> auto& { return c.episode.gated_speed.fall_forfeit; }));
 
     // [shaping]: help that is not in the paper.
     keys.push_back(number(

@@ -338,6 +338,54 @@ TEST(EvoDynEpisode, EveryTerminationRuleEndsItsEpisodeWithItsCode) {
     EXPECT_LT(lunge.steps, 455);
 }
 
+// fitness.fall_forfeit: a fall keeps only (1 − s) of a positive F; the episode itself,
+// a negative F and an episode that reaches its end are as without it.
+TEST(EvoDynEpisode, AFallForfeitsItsShareOfAPositiveFitness) {
+    EpisodeConfig config = evodyn_config();
+    // The left foot dragged forward (or back) for the first 0.2 s of a torque-free
+    // collapse: the feet's x, and so F, end up ahead (or behind), and the robot falls.
+    const auto drag = [](double fx) {
+        return [fx](std::int64_t step, sim::Robot& robot) {
+            if (step < 100) {
+                dBodyAddForce(body_named(robot, "left_foot").id, fx, 0.0, 0.0);
+            }
+        };
+    };
+    const EpisodeResult ahead = pushed(config, drag(200.0));
+    const EpisodeResult behind = pushed(config, drag(-200.0));
+    ASSERT_EQ(ahead.termination, sim::Termination::fall);
+    ASSERT_EQ(behind.termination, sim::Termination::fall);
+    ASSERT_GT(ahead.fitness, 0.0);
+    ASSERT_LT(behind.fitness, 0.0);
+
+    config.gated_speed.fall_forfeit = 0.25;
+    const EpisodeResult quarter = pushed(config, drag(200.0));
+    EXPECT_EQ(quarter.state_hash, ahead.state_hash);
+    EXPECT_EQ(quarter.steps, ahead.steps);
+    EXPECT_DOUBLE_EQ(quarter.fitness, 0.75 * ahead.fitness);
+
+    config.gated_speed.fall_forfeit = 1.0;
+    EXPECT_EQ(pushed(config, drag(200.0)).fitness, 0.0);
+    EXPECT_EQ(pushed(config, drag(-200.0)).fitness, behind.fitness);
+
+    // Stopped by T before the fall: nothing is forfeited.
+    config.termination.duration_s = 0.3;
+    const EpisodeResult in_time = pushed(config, drag(200.0));
+    config.gated_speed.fall_forfeit = 0.0;
+    const EpisodeResult in_time_kept = pushed(config, drag(200.0));
+    ASSERT_EQ(in_time.termination, sim::Termination::time_limit);
+    ASSERT_GT(in_time_kept.fitness, 0.0);
+    EXPECT_EQ(in_time.fitness, in_time_kept.fitness);
+
+    // What counts as a fall: §3.2.3's criteria 2 and 3 (and ODE mode's fall), nothing else.
+    for (int code = 0; code < sim::termination_count; ++code) {
+        const auto t = static_cast<sim::Termination>(code);
+        EXPECT_EQ(sim::is_fall(t),
+                  t == sim::Termination::fall || t == sim::Termination::upper_body_below_waist)
+            << sim::termination_name(t);
+    }
+}
+
 TEST(EvoDynEpisode, ABlowUpGetsTheWorstFitnessAndItsFlag) {
     EpisodeConfig config = evodyn_config();
     config.evodyn.max_torque = 1e7;
