@@ -13,7 +13,10 @@ after every fault and at the end:
 - no record is lost up to the committed checkpoint: every multiple of S up to each
   deme's checkpoint_tournament is a statistics row (records beyond it may be dropped
   on resume, by design, and are made again);
-- the overall champion's fitness never goes down across a resume;
+- the overall champion's fitness never goes below what the committed checkpoints hold:
+  the best champion row up to each deme's checkpoint_tournament is kept by every resume
+  (rows past it are dropped with the statistics and may not be found again before the
+  next fault, so a champion reported after the checkpoint may be lower next time);
 - at the end: status complete, every deme at exactly the configured tournaments and
   P + 2T evaluations, and a statistics row at each of 0, S, 2S, …, T (and one where a
   session stopped cleanly).
@@ -65,10 +68,14 @@ def inspect(path):
         check(f.attrs.get("format") == "strider-run", f"{path} is not a run file")
         demes = int(f.attrs["demes"])
         state = {"status": f.attrs["status"], "checkpoints": [], "lost": 0, "tournaments": [],
-                 "evaluations": [], "rows": [],
-                 "champion": float(max(f[f"demes/{k}/champions"]["fitness"][-1]
-                                       for k in range(demes)
-                                       if len(f[f"demes/{k}/champions"])) if demes else 0.0)}
+                 "evaluations": [], "rows": [], "champion": None, "committed_champion": None}
+        for k in range(demes):
+            champions = f[f"demes/{k}/champions"]
+            committed = int(f[f"demes/{k}"].attrs["checkpoint_tournament"])
+            for tournament, fitness in zip(champions["tournament"], champions["fitness"]):
+                keys = ["champion"] + (["committed_champion"] if tournament <= committed else [])
+                for key in keys:
+                    state[key] = fitness if state[key] is None else max(state[key], fitness)
         for k in range(demes):
             stats = f[f"demes/{k}/stats"]
             t = [int(x) for x in stats["tournament"]]
@@ -149,8 +156,9 @@ def repetition(strider, folder, index, rng, figures):
         figures["records_lost"] += state["lost"]
         check(state["lost"] == 0, f"{fault}: records lost up to the checkpoints: {state}")
         if champion is not None:
-            check(state["champion"] >= champion, f"{fault}: champion fell to {state['champion']}")
-        champion = state["champion"]
+            check(state["champion"] is not None and state["champion"] >= champion,
+                  f"{fault}: champion fell to {state['champion']}, below the committed {champion}")
+        champion = state["committed_champion"]
         resume = all(c >= 0 for c in state["checkpoints"]) and state["status"] != "complete"
         if state["status"] == "complete":
             break
@@ -170,7 +178,7 @@ def repetition(strider, folder, index, rng, figures):
         # Every S tournaments a row, and one where a session stopped cleanly.
         check(set(range(0, T + 1, S)) <= set(rows) and rows[-1] == T, f"rows {rows}")
     if champion is not None:
-        check(state["champion"] >= champion, "the champion fell on the last resume")
+        check(state["champion"] >= champion, "the champion fell below the committed one")
     figures["runs_completed"] += 1
 
 
