@@ -30,7 +30,8 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
       bank_steps_(function == FitnessFunction::gated_speed
                       ? static_cast<std::int64_t>(std::llround(gate.bank_after_s / dt))
                       : 0),
-      min_foot_lift_m_(gate.min_foot_lift_m), fall_forfeit_(gate.fall_forfeit) {
+      min_foot_lift_m_(gate.min_foot_lift_m), fall_forfeit_(gate.fall_forfeit),
+      credit_on_touchdown_(gate.credit_on_touchdown) {
     for (std::size_t side = 0; side < 2; ++side) {
         const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
         last_feet_xy_[side] = {p[0], p[1]};

@@ -48,6 +48,10 @@ struct GatedSpeed {
     // would take for a step). 0: every flight is credited. FootLiftMeter::lift_m (2 cm)
     // is the height at which a lift counts as a step.
     double min_foot_lift_m = 0.0;
+    // With w > 0 under Eq. 5 and Eq. 8: a flight's gain is credited only at its touchdown
+    // (once it has risen h), so a foot in the air counts where it left the ground and each
+    // foot is read where it last stood. A kick still in the air at T earns nothing of it.
+    bool credit_on_touchdown = false;
     // L: a step's gain is banked only once the robot has stayed upright for L seconds
     // after it, and dropped if it leaves the gate before; gains not yet banked when the
     // episode ends never count (0: every gain at once). A lunge, and one begun just
@@ -89,9 +93,10 @@ private:
     double track_slides(const dReal* left, const dReal* right,
                         const std::array<bool, 2>& on_ground);
     // The x a foot is charged for under Eq. 5 and Eq. 8: its slides and, until it has
-    // risen h, its flight's.
+    // risen h (or, crediting on touchdown, until it has landed), its flight's.
     double charged_x(std::size_t side) const {
-        return slid_x_[side] + (flight_[side].cleared ? 0.0 : flight_[side].x);
+        const bool credited = flight_[side].cleared && !credit_on_touchdown_;
+        return slid_x_[side] + (credited ? 0.0 : flight_[side].x);
     }
 
     FitnessFunction function_;
@@ -119,8 +124,9 @@ private:
         bool cleared = false;
     };
     Flight next_flight() const { return {0.0, 0.0, min_foot_lift_m_ <= 0.0}; }
-    double min_foot_lift_m_;          // h
-    double fall_forfeit_;             // s
+    double min_foot_lift_m_; // h
+    double fall_forfeit_;    // s
+    bool credit_on_touchdown_;
     std::array<double, 2> start_z_{}; // left, right: the feet's start heights, m
     std::array<Flight, 2> flight_{};  // left, right
     double value_ = 0.0;

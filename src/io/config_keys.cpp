@@ -455,6 +455,11 @@ std::vector<ConfigKey> make_keys() {
         "after it (leaving the gate drops the gains not yet counted, and so does the end of "
         "the episode); 0: every gain at once",
         [](auto& c) -> auto& { return c.episode.gated_speed.bank_after_s; }));
+    keys.push_back(boolean(
+        "fitness.credit_on_touchdown",
+        "with w > 0 under eq5/eq8, a flight's gain counts only once the foot has touched down: "
+        "each foot is read where it last stood, so a kick still in the air at T earns nothing",
+        [](auto& c) -> auto& { return c.episode.gated_speed.credit_on_touchdown; }));
     keys.push_back(number(
         "fitness.fall_forfeit", closed(0.0, 1.0),
         "s: the share of a positive F that an episode ended by a fall (or the upper body "

@@ -340,8 +340,9 @@ TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
         load_config(std::nullopt, {"fitness.bank_after_s=2"}).episode.gated_speed.bank_after_s,
         2.0);
     EXPECT_NE(set_error({"fitness.bank_after_s=-1"}), "");
-    EXPECT_EQ(c.episode.gated_speed.fall_forfeit, 0.0);     // a fall keeps its F unless asked
-    EXPECT_NE(set_error({"fitness.fall_forfeit=1.5"}), ""); // a share: 0 … 1
+    EXPECT_EQ(c.episode.gated_speed.fall_forfeit, 0.0);      // a fall keeps its F unless asked
+    EXPECT_NE(set_error({"fitness.fall_forfeit=1.5"}), "");  // a share: 0 … 1
+    EXPECT_FALSE(c.episode.gated_speed.credit_on_touchdown); // a flight pays in the air
     // EvoDyn mode has no Eq. 2 to refuse.
     EXPECT_EQ(set_error({"run.mode=evodyn", "fitness.function=gated_speed"}), "");
     EXPECT_NE(set_error({"fitness.max_tilt_rad=1.6"}), ""); // past π/2
@@ -494,6 +495,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.slide_penalty=1.5",
                                                       "fitness.min_foot_lift_m=0.02",
                                                       "fitness.fall_forfeit=0.5",
+                                                      "fitness.credit_on_touchdown=true",
                                                       "control.hold_torque=2.5",
                                                       "shaping.torso_stiffness=300",
                                                       "shaping.torso_damping=12.5",

@@ -256,6 +256,42 @@ TEST(Fitness, Equation8WithASlidePenaltyCreditsAFootOnlyWithWhatItGainedInTheAir
     EXPECT_NEAR(half.value(), xl + 0.2 + xr + 0.2 - 0.05, 1e-12);
 }
 
+// fitness.credit_on_touchdown: a flight pays from its touchdown on, so each foot is
+// read where it last stood; a kick still in the air at the end earns nothing.
+TEST(Fitness, CreditOnTouchdownHoldsAFlightsGainUntilTheFootLands) {
+    StandingBiped b;
+    Robot& robot = b.robot;
+    const double xl = b.xl;
+    const double xr = b.xr;
+    GatedSpeed gate = slide_charge(1.0, 0.02);
+    gate.credit_on_touchdown = true;
+    FitnessMeter meter(FitnessFunction::eq5, gate, robot, dt);
+    FitnessMeter in_the_air(FitnessFunction::eq5, slide_charge(1.0, 0.02), robot, dt);
+    const auto step = [&](const std::array<bool, 2>& on_ground) {
+        meter.step(robot, on_ground);
+        in_the_air.step(robot, on_ground);
+    };
+    // A step: the right foot rises 3 cm and moves 0.15 m in the air, then lands, moving
+    // 0.05 m more on the ground (a slide). Once it has cleared h the flight is credited
+    // without the key; with it, only from the touchdown.
+    shift_foot(robot, Role::right_foot, 0.05, 0.0, 0.01);
+    step({true, false});
+    shift_foot(robot, Role::right_foot, 0.1, 0.0, 0.02);
+    step({true, false});
+    EXPECT_NEAR(meter.value(), 2.0 * (xl + xr), 1e-12);
+    EXPECT_NEAR(in_the_air.value(), 2.0 * (xl + xr) + 0.15, 1e-12);
+    shift_foot(robot, Role::right_foot, 0.05, 0.0, -0.03);
+    step({true, true});
+    EXPECT_NEAR(meter.value(), 3.0 * (xl + xr) + 0.15, 1e-12);
+    EXPECT_NEAR(in_the_air.value(), 3.0 * (xl + xr) + 2.0 * 0.15, 1e-12);
+    // A kick at the end: the left foot rises 5 cm and swings 0.3 m forward, still in the
+    // air when the episode ends.
+    shift_foot(robot, Role::left_foot, 0.3, 0.0, 0.05);
+    step({false, true});
+    EXPECT_NEAR(meter.value(), 4.0 * (xl + xr) + 2.0 * 0.15, 1e-12);
+    EXPECT_NEAR(in_the_air.value(), 4.0 * (xl + xr) + 3.0 * 0.15 + 0.3, 1e-12);
+}
+
 TEST(Fitness, AMinimumFootLiftChargesAFlightThatNeverRoseItAsASlide) {
     StandingBiped b;
     Robot& robot = b.robot;
