@@ -68,14 +68,8 @@ def inspect(path):
         check(f.attrs.get("format") == "strider-run", f"{path} is not a run file")
         demes = int(f.attrs["demes"])
         state = {"status": f.attrs["status"], "checkpoints": [], "lost": 0, "tournaments": [],
-                 "evaluations": [], "rows": [], "champion": None, "committed_champion": None}
-        for k in range(demes):
-            champions = f[f"demes/{k}/champions"]
-            committed = int(f[f"demes/{k}"].attrs["checkpoint_tournament"])
-            for tournament, fitness in zip(champions["tournament"], champions["fitness"]):
-                keys = ["champion"] + (["committed_champion"] if tournament <= committed else [])
-                for key in keys:
-                    state[key] = fitness if state[key] is None else max(state[key], fitness)
+                 "evaluations": [], "rows": []}
+        champions, committed_champions = [], []
         for k in range(demes):
             stats = f[f"demes/{k}/stats"]
             t = [int(x) for x in stats["tournament"]]
@@ -87,6 +81,13 @@ def inspect(path):
             state["tournaments"].append(t[-1] if t else -1)
             state["evaluations"].append(int(stats["evaluations"][-1]) if t else 0)
             state["rows"].append(t)
+            rows = f[f"demes/{k}/champions"]
+            for tournament, fitness in zip(rows["tournament"], rows["fitness"]):
+                champions.append(float(fitness))
+                if tournament <= committed:
+                    committed_champions.append(float(fitness))
+        state["champion"] = max(champions, default=None)
+        state["committed_champion"] = max(committed_champions, default=None)
         return state
 
 
