@@ -62,6 +62,11 @@ struct GatedSpeed {
     // final_value), so Eq. 2 and the recorded F(t) see the sum as it grows. A lunge
     // then keeps only (1 − s) of what it earned before it fell; negative sums stand.
     double fall_forfeit = 0.0;
+    // g: an episode that reaches T runs g seconds more, unscored, with its controller on;
+    // a fall then (sim::is_fall, or a blow-up) forfeits as a fall before T does. A move
+    // begun just before T (a kick, a step that cannot be held) must then stand g seconds
+    // as any other, since a fall after T is otherwise never seen. 0: none.
+    double fall_watch_s = 0.0;
 };
 
 // Accumulates F from the robot's state after each step (world frame; the robot starts

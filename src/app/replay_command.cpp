@@ -127,6 +127,8 @@ void run_replay(const ReplayOptions& opt) {
     options.no_budget = opt.no_budget;
     sim::FootLifts feet;
     options.foot_lifts = &feet;
+    std::optional<double> fell_after_t;
+    options.fell_after_t_s = &fell_after_t;
     sim::Trajectory trajectory;
     if (!opt.record.empty()) {
         options.record = &trajectory;
@@ -136,11 +138,13 @@ void run_replay(const ReplayOptions& opt) {
     if (!opt.record.empty()) {
         io::write_trajectory(opt.record, trajectory, trajectory_attributes(subject, result));
     }
-    JsonObject json = episode_json_object(result)
-                          .add("foot_lifts", feet.lifts)
-                          .add("max_foot_lift_m", feet.highest_m)
-                          .add("foot_lifts_ahead", feet.lifts_ahead)
-                          .add_raw("step_lengths_m", json_array(feet.step_lengths_m));
+    JsonObject json =
+        episode_json_object(result)
+            .add("foot_lifts", feet.lifts)
+            .add("max_foot_lift_m", feet.highest_m)
+            .add("foot_lifts_ahead", feet.lifts_ahead)
+            .add_raw("step_lengths_m", json_array(feet.step_lengths_m))
+            .add_raw("fell_after_t_s", fell_after_t ? json_number(*fell_after_t) : "null");
     char feet_line[128];
     std::snprintf(feet_line, sizeof feet_line,
                   "feet         %lld lifts (highest %.4f m), %lld set down ahead of the other "
@@ -156,6 +160,13 @@ void run_replay(const ReplayOptions& opt) {
             text += one;
         }
         text += "\n";
+    }
+    if (fell_after_t) {
+        char line[96];
+        std::snprintf(line, sizeof line,
+                      "after T      fell at %.3f s (fitness.fall_watch_s: F as for a fall)\n",
+                      *fell_after_t);
+        text += line;
     }
     if (subject.recorded_fitness) {
         // A run's champion must come out as the run recorded it, bit for bit.
@@ -241,8 +252,9 @@ void add_replay_command(CLI::App& app) {
                   "print one JSON object: fitness, steps, duration_s, distance_m, "
                   "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash, foot_lifts, "
                   "max_foot_lift_m, foot_lifts_ahead (lifts set down more than 5 cm ahead of "
-                  "the other foot) and step_lengths_m (each lift's touchdown x less the other "
-                  "foot's)");
+                  "the other foot), step_lengths_m (each lift's touchdown x less the other "
+                  "foot's) and fell_after_t_s (with fitness.fall_watch_s, when the robot fell "
+                  "in the seconds watched after T; else null)");
     sub->callback([opt] { run_replay(*opt); });
 }
 

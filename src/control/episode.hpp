@@ -64,6 +64,10 @@ struct EpisodeOptions {
     std::vector<double>* torques = nullptr; // EvoDyn mode: every update's held torques appended
     std::vector<double>* fitness_trace = nullptr; // when set, F(i) after every step i appended
     sim::FootLifts* foot_lifts = nullptr;         // when set, how often and how high the feet rose
+    // When set, fitness.fall_watch_s's finding: the time of a fall (or blow-up) in the
+    // seconds watched after T, s, or nothing (no fall, no watch, or the episode ended
+    // before T). The result is the episode's at T, its F less fitness.fall_forfeit.
+    std::optional<double>* fell_after_t_s = nullptr;
     // Called before each step with the step number; tests push the robot with it.
     std::function<void(std::int64_t step, sim::Robot& robot)> before_step;
 };

@@ -159,6 +159,9 @@ void set_common(LoopSettings& settings, const EpisodeConfig& config,
     settings.behaviour = config.behaviour;
     settings.pushes = config.pushes;
     settings.dt = config.world.dt;
+    settings.watch_steps = config.gated_speed.fall_watch_s > 0.0
+                               ? steps_for(config.gated_speed.fall_watch_s, config)
+                               : 0;
 }
 
 void push(sim::Robot& robot, const LoopSettings& settings, std::int64_t step) {

@@ -46,6 +46,9 @@ struct LoopSettings {
     Behaviour behaviour = Behaviour::centre_of_mass; // what each sample holds
     std::vector<Push> pushes;                        // EpisodeConfig::pushes
     double dt = 0.0;                                 // the step length, for the pushes' times
+    // fitness.fall_watch_s in steps: how long an episode that reached max_steps is
+    // watched for a fall after it (0: not at all).
+    std::int64_t watch_steps = 0;
 };
 
 // The settings that do not depend on the mode, from the config: the torso support,
@@ -98,6 +101,53 @@ std::uint64_t final_hash(const sim::Robot& robot);
 // blow-up's).
 EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t steps);
 
+// One step of the loop: `update(LoopState&)` when `step` is a multiple of K, the
+// support, the pushes and the world step; `step` is then the steps taken. Whether the
+// physics blew up, before the step (non-finite torques) or in it.
+template <class Update>
+bool advance(LoopState& s, const LoopSettings& settings, const EpisodeOptions& options,
+             Update& update, std::int64_t& step) {
+    if (step % settings.interval == 0) {
+        update(s);
+        // Eq. 6 of overflowed parameters (∞ − ∞, sin ∞) is a blow-up before the step.
+        if (!torques_finite(s.robot)) {
+            return true;
+        }
+    }
+    if (settings.support.active()) {
+        sim::apply_torso_support(s.robot, settings.support, s.world.config().gravity);
+    }
+    push(s.robot, settings, step);
+    if (options.before_step) {
+        options.before_step(step, s.robot);
+    }
+    s.robot.step(s.world);
+    ++step;
+    return blown_up(s.robot, settings.speed_cap);
+}
+
+// fitness.fall_watch_s: the watch_steps after an episode that reached its end, the
+// controller still on and nothing scored (only the sensors it reads are stepped). The
+// time of the first fall (sim::is_fall) or blow-up, s, or nothing when it stood.
+template <class Update, class Check>
+std::optional<double> watch_for_fall(LoopState& s, const LoopSettings& settings,
+                                     const EpisodeOptions& options, Update& update, Check& check,
+                                     std::int64_t step) {
+    const std::int64_t end = step + settings.watch_steps;
+    while (step < end) {
+        if (advance(s, settings, options, update, step)) {
+            return s.world.time();
+        }
+        s.sensors.step(s.robot, s.world);
+        // Falls come first in both modes' checks, so a budget or limit cannot hide one.
+        if (const std::optional<sim::Termination> reason = check(s, step);
+            reason && sim::is_fall(*reason)) {
+            return s.world.time();
+        }
+    }
+    return std::nullopt;
+}
+
 // `update(LoopState&)` runs when (step − 1) is a multiple of K, before that step;
 // `check(LoopState&, step) -> std::optional<sim::Termination>` after each one (it may
 // read the filtered sensors, which computes their means).
@@ -107,41 +157,39 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
     start_recording(options, s);
     EpisodeResult result;
     std::int64_t step = 0;
+    bool ended_early = false;
     while (step < settings.max_steps) {
-        if (step % settings.interval == 0) {
-            update(s);
-            // Eq. 6 of overflowed parameters (∞ − ∞, sin ∞) is a blow-up before the step.
-            if (!torques_finite(s.robot)) {
-                result.termination = sim::Termination::blow_up;
-                result.blew_up = true;
-                break;
-            }
-        }
-        if (settings.support.active()) {
-            sim::apply_torso_support(s.robot, settings.support, s.world.config().gravity);
-        }
-        push(s.robot, settings, step);
-        if (options.before_step) {
-            options.before_step(step, s.robot);
-        }
-        s.robot.step(s.world);
-        ++step;
-        if (blown_up(s.robot, settings.speed_cap)) {
+        if (advance(s, settings, options, update, step)) {
             result.termination = sim::Termination::blow_up;
             result.blew_up = true;
+            ended_early = true;
             break;
         }
         measure(s, options, step);
         if (const std::optional<sim::Termination> reason = check(s, step)) {
             result.termination = *reason;
             result.fell = *reason == sim::Termination::fall;
+            ended_early = true;
             break;
         }
     }
     if (options.foot_lifts != nullptr) {
         *options.foot_lifts = s.feet.summary();
     }
-    return finish(s, result, step);
+    result = finish(s, result, step);
+    if (options.fell_after_t_s != nullptr) {
+        options.fell_after_t_s->reset();
+    }
+    if (!ended_early && settings.watch_steps > 0) {
+        if (const std::optional<double> fell_at =
+                watch_for_fall(s, settings, options, update, check, step)) {
+            result.fitness = s.fitness.final_value(true);
+            if (options.fell_after_t_s != nullptr) {
+                *options.fell_after_t_s = fell_at;
+            }
+        }
+    }
+    return result;
 }
 
 // Open loop: a fresh world and robot of the mode, `apply(robot, update)` before the

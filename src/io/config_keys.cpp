@@ -465,6 +465,12 @@ std::vector<ConfigKey> make_keys() {
         "s: the share of a positive F that an episode ended by a fall (or the upper body "
         "below the waist) forfeits; 1: a fall scores at most 0; 0: none",
         [](auto& c) -> auto& { return c.episode.gated_speed.fall_forfeit; }));
+    keys.push_back(number(
+        "fitness.fall_watch_s", closed(0.0, 3600.0),
+        "g, s: an episode that reaches T runs g s more, unscored; a fall in them forfeits "
+        "fitness.fall_forfeit of F as a fall before T does (a kick or step begun just before "
+        "T must stand g s); 0: none",
+        [](auto& c) -> auto& { return c.episode.gated_speed.fall_watch_s; }));
 
     // [shaping]: help that is not in the paper.
     keys.push_back(number(

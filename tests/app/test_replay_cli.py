@@ -15,7 +15,7 @@ STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
         "termination", "fell", "blew_up", "state_hash", "foot_lifts", "max_foot_lift_m",
-        "foot_lifts_ahead", "step_lengths_m"]
+        "foot_lifts_ahead", "step_lengths_m", "fell_after_t_s"]
 LIFT_M, LANDED_M, AHEAD_M = 0.02, 0.005, 0.05  # sim/foot_lifts.hpp
 
 
@@ -302,6 +302,22 @@ class EvoDynReplayTest(unittest.TestCase):
         self.assertEqual(r["steps"], 455)
         self.assertAlmostEqual(r["duration_s"], 455 * 0.002, places=9)
         self.assertEqual(r["energy_j"], 0.0)
+
+    def test_a_fall_in_the_watch_after_t_is_reported_and_forfeits(self):
+        # The torque-free collapse (a fall at 0.91 s) stopped by T = 0.5 s, then watched;
+        # the feet start 0.5 m ahead so that Eq. 8 is positive.
+        t = ("--set", "termination.duration_s=0.5", "--set", "model.start_x=0.5")
+        at_t = self.replay(self.zeros, *t)
+        self.assertEqual(at_t["termination"], "time_limit")
+        self.assertIsNone(at_t["fell_after_t_s"])
+        self.assertGreater(at_t["fitness"], 0.0)
+        watched = self.replay(self.zeros, *t, "--set", "fitness.fall_watch_s=1", "--set",
+                              "fitness.fall_forfeit=0.5")
+        self.assertAlmostEqual(watched["fell_after_t_s"], 455 * 0.002, places=9)
+        self.assertEqual(watched["termination"], "time_limit")
+        self.assertEqual(watched["steps"], 250)
+        self.assertEqual(watched["state_hash"], at_t["state_hash"])
+        self.assertAlmostEqual(watched["fitness"], 0.5 * at_t["fitness"], places=12)
 
     def test_torques_use_energy_and_the_episode_repeats_exactly(self):
         r = self.replay(self.some)

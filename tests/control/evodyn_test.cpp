@@ -386,6 +386,58 @@ TEST(EvoDynEpisode, AFallForfeitsItsShareOfAPositiveFitness) {
     }
 }
 
+// fitness.fall_watch_s: an episode that reaches T runs g seconds more, unscored; a fall
+// in them forfeits as one before T does, and the result is otherwise the episode's at T.
+TEST(EvoDynEpisode, AFallJustAfterTForfeitsAsAFallBeforeIt) {
+    EpisodeConfig config = evodyn_config();
+    // AFallForfeitsItsShareOfAPositiveFitness's dragged collapse, stopped by T at 0.3 s.
+    const auto drag = [](std::int64_t step, sim::Robot& robot) {
+        if (step < 100) {
+            dBodyAddForce(body_named(robot, "left_foot").id, 200.0, 0.0, 0.0);
+        }
+    };
+    const auto run = [&](const EpisodeConfig& c, std::optional<double>* fell_after_t) {
+        EpisodeOptions options;
+        options.before_step = drag;
+        options.fell_after_t_s = fell_after_t;
+        return evaluate_evodyn(lgp::Program{}, zero_reals(), c, options);
+    };
+    const EpisodeResult whole = run(config, nullptr); // the fall, T = 20 s
+    ASSERT_EQ(whole.termination, sim::Termination::fall);
+    config.termination.duration_s = 0.3;
+    const EpisodeResult at_t = run(config, nullptr);
+    ASSERT_EQ(at_t.termination, sim::Termination::time_limit);
+    ASSERT_GT(at_t.fitness, 0.0);
+    ASSERT_GT(whole.duration_s, 0.5); // the fall comes within 0.3 s + g, not before T
+
+    config.gated_speed.fall_forfeit = 0.25;
+    config.gated_speed.fall_watch_s = 2.0;
+    std::optional<double> fell_after_t = -1.0; // the episode must reset it
+    const EpisodeResult watched = run(config, &fell_after_t);
+    EXPECT_EQ(watched.termination, sim::Termination::time_limit);
+    EXPECT_EQ(watched.steps, at_t.steps);
+    EXPECT_EQ(watched.state_hash, at_t.state_hash); // the state at T, not after the watch
+    EXPECT_EQ(watched.distance_m, at_t.distance_m);
+    EXPECT_DOUBLE_EQ(watched.fitness, 0.75 * at_t.fitness);
+    // The watch goes on with the same physics: the fall is the uninterrupted episode's.
+    ASSERT_TRUE(fell_after_t.has_value());
+    EXPECT_NEAR(*fell_after_t, whole.duration_s, 1e-9);
+
+    // A watch that ends before the fall: nothing seen, nothing forfeited.
+    config.gated_speed.fall_watch_s = whole.duration_s - 0.3 - 0.01;
+    const EpisodeResult short_watch = run(config, &fell_after_t);
+    EXPECT_FALSE(fell_after_t.has_value());
+    EXPECT_EQ(short_watch.fitness, at_t.fitness);
+
+    // An episode that falls before T is not watched: its fall forfeits as before.
+    config.termination.duration_s = 20.0;
+    config.gated_speed.fall_watch_s = 2.0;
+    const EpisodeResult fell_first = run(config, &fell_after_t);
+    EXPECT_FALSE(fell_after_t.has_value());
+    EXPECT_EQ(fell_first.steps, whole.steps);
+    EXPECT_DOUBLE_EQ(fell_first.fitness, 0.75 * whole.fitness);
+}
+
 TEST(EvoDynEpisode, ABlowUpGetsTheWorstFitnessAndItsFlag) {
     EpisodeConfig config = evodyn_config();
     config.evodyn.max_torque = 1e7;
