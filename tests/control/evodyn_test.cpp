@@ -438,6 +438,31 @@ TEST(EvoDynEpisode, AFallJustAfterTForfeitsAsAFallBeforeIt) {
     EXPECT_DOUBLE_EQ(fell_first.fitness, 0.75 * whole.fitness);
 }
 
+// In the watch only a fall counts: a limit that would have ended the episode (here the
+// lateral deviation, checked after the fall rules) neither ends the watch nor hides the
+// fall that follows.
+TEST(EvoDynEpisode, TheWatchAfterTLooksOnlyForAFall) {
+    EpisodeConfig config = evodyn_config();
+    config.pushes = {{0.5, 0.0, 300.0}}; // sideways at T = 0.5 s, then the collapse
+    const EpisodeResult unlimited = evaluate_evodyn(lgp::Program{}, zero_reals(), config);
+    ASSERT_EQ(unlimited.termination, sim::Termination::fall);
+    config.evodyn.limits.max_lateral_deviation = 0.05;
+    const EpisodeResult limited = evaluate_evodyn(lgp::Program{}, zero_reals(), config);
+    ASSERT_EQ(limited.termination, sim::Termination::lateral_deviation);
+    ASSERT_LT(limited.steps, unlimited.steps);
+    ASSERT_GT(limited.duration_s, 0.5);
+
+    config.termination.duration_s = 0.5;
+    config.gated_speed.fall_watch_s = 1.0;
+    std::optional<double> fell_after_t;
+    EpisodeOptions options;
+    options.fell_after_t_s = &fell_after_t;
+    const EpisodeResult watched = evaluate_evodyn(lgp::Program{}, zero_reals(), config, options);
+    EXPECT_EQ(watched.termination, sim::Termination::time_limit);
+    ASSERT_TRUE(fell_after_t.has_value());
+    EXPECT_NEAR(*fell_after_t, unlimited.duration_s, 1e-9);
+}
+
 TEST(EvoDynEpisode, ABlowUpGetsTheWorstFitnessAndItsFlag) {
     EpisodeConfig config = evodyn_config();
     config.evodyn.max_torque = 1e7;
