@@ -173,7 +173,8 @@ ConfigValue draw_value(const ConfigKey& key, const std::string& mode, Rng& rng) 
     case KeyType::number: {
         double hi = key.num_max;
         bool hi_open = key.num_max_open;
-        if (key.name == "termination.duration_s" || key.name == "control.interval_s") {
+        if (key.name == "termination.duration_s" || key.name == "control.interval_s" ||
+            key.name == "fitness.fall_watch_s") {
             hi = std::min(hi, max_seconds);
             hi_open = false;
         }
@@ -232,6 +233,9 @@ Drawn draw_config(const std::string& mode, Rng& rng) {
         const double steps = max_work_steps * 20.0 / iterations;
         episode.termination.duration_s =
             std::min({episode.termination.duration_s, max_seconds, steps * episode.world.dt});
+        // The watch after T (fitness.fall_watch_s) is more of the same work: at most T again.
+        episode.gated_speed.fall_watch_s =
+            std::min(episode.gated_speed.fall_watch_s, episode.termination.duration_s);
         return d;
     }
 }
@@ -280,6 +284,9 @@ void describe(const Drawn& drawn, const std::vector<double>& reals) {
     }
     std::cerr << "\n(then termination.duration_s capped to "
               << strider::io::format_value(ConfigValue{drawn.config.episode.termination.duration_s})
+              << ", fitness.fall_watch_s to "
+              << strider::io::format_value(
+                     ConfigValue{drawn.config.episode.gated_speed.fall_watch_s})
               << ")\n";
     if (!reals.empty()) {
         std::cerr << "reals:";
