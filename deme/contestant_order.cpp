@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// Tournament ranking by fitness, by novelty, or by Pareto dominance on fitness and a
-// second objective.
+// Tournament ranking by fitness, by novelty, or by Pareto dominance on fitness and one
+// or two more objectives.
 
 #include "deme/contestant_order.hpp"
 
@@ -13,26 +13,44 @@
 namespace strider::deme {
 namespace {
 
-bool dominates(const Standing& a, const Standing& b) {
-    return a.fitness >= b.fitness && a.second >= b.second &&
-           (a.fitness > b.fitness || a.second > b.second);
+// How many objectives a Pareto ranking compares (0: not a Pareto ranking).
+int pareto_objectives(Objectives objectives) {
+    switch (objectives) {
+    case Objectives::fitness_and_time:
+    case Objectives::fitness_and_novelty:
+        return 2;
+    case Objectives::fitness_time_and_novelty:
+        return 3;
+    case Objectives::fitness:
+    case Objectives::novelty:
+        return 0;
+    }
+    return 0;
 }
 
-bool pareto(Objectives objectives) {
-    return objectives == Objectives::fitness_and_time ||
-           objectives == Objectives::fitness_and_novelty;
-}
-
-// Contestant k's value of objective `which` (0: fitness, 1: the second).
+// Contestant k's value of objective `which` (0: fitness, 1: the second, 2: the third).
 double objective(const Standing& s, int which) {
-    return which == 0 ? s.fitness : s.second;
+    return which == 0 ? s.fitness : which == 1 ? s.second : s.third;
+}
+
+// Whether `a` dominates `b` on the first `objectives` objectives: at least as good on
+// each, better on one.
+bool dominates(const Standing& a, const Standing& b, int objectives) {
+    bool better = false;
+    for (int which = 0; which < objectives; ++which) {
+        if (!(objective(a, which) >= objective(b, which))) {
+            return false;
+        }
+        better = better || objective(a, which) > objective(b, which);
+    }
+    return better;
 }
 
 // Each contestant's crowding distance within its front (NSGA-II's, over these few): a
-// front's extremes on either objective are infinitely crowded-free, so a stander among
-// lunges (or a lunge among standers) is kept.
+// front's extremes on any of the `objectives` are infinitely crowded-free, so a stander
+// among lunges (or a lunge among standers) is kept.
 std::vector<double> crowding(std::span<const Standing> standings,
-                             const std::vector<int>& dominated_by) {
+                             const std::vector<int>& dominated_by, int objectives) {
     const std::size_t n = standings.size();
     std::vector<double> crowding(n, 0.0);
     std::vector<bool> done(n, false);
@@ -48,7 +66,7 @@ std::vector<double> crowding(std::span<const Standing> standings,
                 done[j] = true;
             }
         }
-        for (int which = 0; which < 2; ++which) {
+        for (int which = 0; which < objectives; ++which) {
             std::vector<std::size_t> sorted = front;
             std::ranges::stable_sort(sorted, [&](std::size_t x, std::size_t y) {
                 return objective(standings[x], which) < objective(standings[y], which);
@@ -92,6 +110,8 @@ Standing standing(Objectives objectives, const Individual& individual, double no
     case Objectives::novelty:
     case Objectives::fitness_and_novelty:
         return {individual.fitness(), novelty};
+    case Objectives::fitness_time_and_novelty:
+        return {individual.fitness(), time_upright(individual), novelty};
     }
     return {individual.fitness(), 0.0};
 }
@@ -111,13 +131,14 @@ void order_contestants(Objectives objectives, std::span<const Standing> standing
             return ranks_before(objectives, standings[a], standings[b]);
         });
     } else {
+        const int compared = pareto_objectives(objectives);
         std::vector<int> dominated_by(n, 0);
         for (std::size_t a = 0; a < n; ++a) {
             for (std::size_t b = 0; b < n; ++b) {
-                dominated_by[a] += dominates(standings[b], standings[a]);
+                dominated_by[a] += dominates(standings[b], standings[a], compared);
             }
         }
-        const std::vector<double> crowded = crowding(standings, dominated_by);
+        const std::vector<double> crowded = crowding(standings, dominated_by, compared);
         std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
             if (dominated_by[a] != dominated_by[b]) {
                 return dominated_by[a] < dominated_by[b];
@@ -150,8 +171,9 @@ bool ranks_before(Objectives objectives, const Standing& a, const Standing& b) {
     if (objectives == Objectives::novelty && a.second != b.second) {
         return a.second > b.second;
     }
-    if (pareto(objectives) && (dominates(a, b) || dominates(b, a))) {
-        return dominates(a, b);
+    const int compared = pareto_objectives(objectives);
+    if (compared > 0 && (dominates(a, b, compared) || dominates(b, a, compared))) {
+        return dominates(a, b, compared);
     }
     return a.fitness > b.fitness;
 }

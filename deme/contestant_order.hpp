@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // How a tournament ranks its contestants: by fitness (the paper, §3.1.4), by novelty,
-// or by two objectives at once, fitness and either the time the episode lasted or
-// novelty (evolution.objectives).
+// or by two or three objectives at once: fitness and the time the episode lasted,
+// fitness and novelty, or all three (evolution.objectives).
 
 #include "deme/evolution_config.hpp"
 #include "deme/individual.hpp"
@@ -18,11 +18,13 @@ namespace strider::deme {
 // for a blow-up (whose duration says nothing about standing).
 double time_upright(const Individual& individual);
 
-// What a contestant is ranked on: its fitness, and the other objective's value (time
-// upright, or novelty; 0 under fitness alone).
+// What a contestant is ranked on: its fitness, the second objective's value (time
+// upright, or novelty; 0 under fitness alone) and the third's (novelty beside time
+// upright; otherwise 0).
 struct Standing {
     double fitness = 0.0;
     double second = 0.0;
+    double third = 0.0;
 };
 
 // An individual's standing under `objectives`. Novelty needs the deme's population and
@@ -31,12 +33,12 @@ Standing standing(Objectives objectives, const Individual& individual, double no
 
 // Orders `contestants` (indices into a population) best first; standings[k] is
 // contestants[k]'s. With Objectives::fitness by fitness; with novelty by novelty, then
-// fitness; with fitness_and_time and fitness_and_novelty by the number of other
-// contestants that dominate each one on (F, second) — at least as good on both, better
-// on one — fewest first, then, within a front, by crowding distance (NSGA-II's, over
-// the contestants: a front's extremes on either objective first, the first drawn of
-// equal extremes only), then by fitness. All are stable: equal contestants keep their
-// order.
+// fitness; with fitness_and_time, fitness_and_novelty and fitness_time_and_novelty by
+// the number of other contestants that dominate each one on (F, second[, third]) — at
+// least as good on all, better on one — fewest first, then, within a front, by crowding
+// distance (NSGA-II's, over the contestants: a front's extremes on any objective first,
+// the first drawn of equal extremes only), then by fitness. All are stable: equal
+// contestants keep their order.
 void order_contestants(Objectives objectives, std::span<const Standing> standings,
                        std::span<std::size_t> contestants);
 // The same, the standings taken from `population`: for objectives without novelty.

@@ -27,15 +27,18 @@ enum class ReplacementScheme {
 
 // What a tournament ranks its contestants by (deme/contestant_order.hpp).
 enum class Objectives {
-    fitness,             // higher F first (the paper, §3.1.4)
-    fitness_and_time,    // Pareto ranking on (F, time upright), then F (not in the paper)
-    novelty,             // the more novel behaviour first (deme/novelty.hpp; not in the paper)
-    fitness_and_novelty, // Pareto ranking on (F, novelty), then F (not in the paper)
+    fitness,                  // higher F first (the paper, §3.1.4)
+    fitness_and_time,         // Pareto ranking on (F, time upright), then F (not in the paper)
+    novelty,                  // the more novel behaviour first (deme/novelty.hpp; not in the paper)
+    fitness_and_novelty,      // Pareto ranking on (F, novelty), then F (not in the paper)
+    fitness_time_and_novelty, // Pareto ranking on (F, time upright, novelty), then F (not in the
+                              // paper)
 };
 
 // Whether a tournament needs its contestants' novelty (and episodes their behaviour).
 constexpr bool uses_novelty(Objectives objectives) {
-    return objectives == Objectives::novelty || objectives == Objectives::fitness_and_novelty;
+    return objectives == Objectives::novelty || objectives == Objectives::fitness_and_novelty ||
+           objectives == Objectives::fitness_time_and_novelty;
 }
 
 // Novelty search's settings (deme/novelty.hpp), used only when evolution.objectives

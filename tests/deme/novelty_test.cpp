@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -99,6 +101,44 @@ TEST(Novelty, FitnessAndNoveltyKeepsTheFittestAndTheMostNovel) {
     EXPECT_TRUE(ranks_before(Objectives::fitness_and_novelty, standings[1], standings[0]));
 }
 
+TEST(Novelty, FitnessTimeAndNoveltyKeepsAMoverThatTimeAloneWouldReplace) {
+    // (F, time upright, novelty): a lunge, an idle stander with the population's one
+    // behaviour, a stander that stepped ahead, and a mover that fell a second earlier
+    // but went where no one else did.
+    const std::array<Standing, 4> standings{
+        {{10.0, 5.0, 0.1}, {1.0, 20.0, 0.1}, {5.0, 20.0, 0.5}, {0.5, 19.0, 0.9}}};
+    std::array<std::size_t, 4> c{0, 1, 2, 3};
+    order_contestants(Objectives::fitness_time_and_novelty, standings, c);
+    // The idle stander is dominated by the stepper on all three; the mover by no one.
+    EXPECT_EQ(c[3], 1u);
+    EXPECT_EQ(std::ranges::count(std::span(c).first(3), 3u), 1);
+    // On (F, time) alone (the third not read) both standers dominate the mover: it
+    // makes way.
+    c = {0, 1, 2, 3};
+    order_contestants(Objectives::fitness_and_time, standings, c);
+    EXPECT_EQ(c[3], 3u);
+    // Two children: dominance on all three first, then F; on two, the third is not read.
+    const Standing novel{2.0, 20.0, 0.9};
+    const Standing dull{2.0, 20.0, 0.1};
+    EXPECT_TRUE(ranks_before(Objectives::fitness_time_and_novelty, novel, dull));
+    EXPECT_FALSE(ranks_before(Objectives::fitness_and_time, novel, dull));
+    EXPECT_TRUE(ranks_before(Objectives::fitness_time_and_novelty, standings[0], standings[3]));
+}
+
+TEST(Novelty, FitnessTimeAndNoveltyCrowdsOnAllThree) {
+    // One front of four: the fittest, the longest up, and two between them on F and
+    // time. On (F, time) the one at 5 is the less crowded; the third objective makes
+    // both extremes (the least and the most novel), and F decides between them.
+    const std::array<Standing, 4> standings{
+        {{10.0, 1.0, 0.2}, {0.0, 20.0, 0.3}, {5.0, 10.0, 0.1}, {6.0, 8.0, 0.9}}};
+    std::array<std::size_t, 4> c{0, 1, 2, 3};
+    order_contestants(Objectives::fitness_time_and_novelty, standings, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 4>{0, 3, 2, 1}));
+    c = {0, 1, 2, 3};
+    order_contestants(Objectives::fitness_and_time, standings, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 4>{0, 1, 2, 3}));
+}
+
 EvolutionConfig novelty_config(Objectives objectives) {
     EvolutionConfig config;
     config.population_size = 8;
@@ -152,6 +192,9 @@ TEST(Novelty, ARunUnderNoveltyIsOneRunPerSeed) {
     EXPECT_EQ(again.archive, first.archive);
     EXPECT_NE(run(Objectives::fitness, 5).evolution, first.evolution);
     EXPECT_NE(run(Objectives::fitness_and_novelty, 5).evolution, first.evolution);
+    const NoveltyRun three = run(Objectives::fitness_time_and_novelty, 5);
+    EXPECT_EQ(run(Objectives::fitness_time_and_novelty, 5).evolution, three.evolution);
+    EXPECT_NE(three.evolution, first.evolution);
     // About half of the 60 children were archived, the last 10 kept; each is a path of
     // 4 samples (x, y), at steps 50, 100, 150 and 200, and so is every individual's.
     EXPECT_GT(first.state.novelty.added, 10u);

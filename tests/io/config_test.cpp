@@ -631,6 +631,12 @@ TEST_F(ConfigTest, NoveltyObjectivesMakeTheEpisodesRecordTheirBehaviour) {
     EXPECT_EQ(again.evolution.objectives, deme::Objectives::fitness_and_novelty);
     EXPECT_EQ(again.episode.behaviour_sample_s, 0.5);
     EXPECT_EQ(again.episode.behaviour, control::Behaviour::centre_of_mass);
+    EXPECT_EQ(load_config(file(format_config(load_config(
+                              std::nullopt, {"evolution.objectives=fitness_time_and_novelty"}))))
+                  .evolution.objectives,
+              deme::Objectives::fitness_time_and_novelty);
+    EXPECT_TRUE(load_config(std::nullopt, {"evolution.objectives=fitness_time_and_novelty"})
+                    .episode.behaviour_sample_s);
     EXPECT_EQ(load_config(std::nullopt, {"evolution.objectives=novelty", "novelty.behaviour=feet"})
                   .episode.behaviour,
               control::Behaviour::feet);
