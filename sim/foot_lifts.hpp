@@ -6,7 +6,11 @@
 // other, measured from the feet's centres. A shuffle (feet sliding, rattling by
 // millimetres) counts no lift; a step lifts a foot by centimetres (Fig. 5's h(t)), and
 // a step forward (§4.2's "one or a few human-like steps forward") sets it down ahead
-// of the other foot.
+// of the other foot. A lift that does not topple the robot needs its weight over the
+// other foot first: how far the centre of mass had moved toward that foot when the
+// lift began says whether it was (docs/results.md, "What the steps lack").
+
+#include "sim/vec3.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,6 +28,11 @@ struct FootLifts {
     // Each lift's step length in order: at its touchdown, the foot's x less the other
     // foot's x, m (negative: set down behind it).
     std::vector<double> step_lengths_m;
+    // Each lift's weight shift, in the same order: when the foot rose past lift_m, how
+    // far the centre of mass was from the feet's midpoint along y toward the other (the
+    // stance) foot, m. 0: between the feet; half the feet's spacing: over the stance
+    // foot; negative: toward the lifted foot's side.
+    std::vector<double> weight_shifts_m;
 };
 
 class FootLiftMeter {
@@ -41,21 +50,27 @@ public:
     FootLiftMeter(double left_start_z, double right_start_z)
         : start_{left_start_z, right_start_z} {}
 
-    // The feet's centres after a step: x along the heading, z the height.
-    void step(double left_x, double left_z, double right_x, double right_z) {
-        const std::array<double, 2> x{left_x, right_x};
-        const std::array<double, 2> z{left_z, right_z};
+    // The feet's centres after a step (x along the heading, y to the left, z the
+    // height) and the centre of mass's y.
+    void step(const Vec3& left, const Vec3& right, double com_y) {
+        const std::array<const Vec3*, 2> foot{&left, &right};
         for (std::size_t side = 0; side < 2; ++side) {
-            const double rise = z[side] - start_[side];
+            const double rise = (*foot[side])[2] - start_[side];
             feet_.highest_m = std::max(feet_.highest_m, rise);
             if (!up_[side] && rise >= lift_m) {
                 up_[side] = true;
+                const double mid_y = 0.5 * (left[1] + right[1]);
+                const double toward = (*foot[1 - side])[1] - mid_y;
+                shift_at_lift_[side] = toward > 0.0   ? com_y - mid_y
+                                       : toward < 0.0 ? mid_y - com_y
+                                                      : 0.0;
             } else if (up_[side] && rise <= landed_m) {
                 up_[side] = false;
-                const double length = x[side] - x[1 - side];
+                const double length = (*foot[side])[0] - (*foot[1 - side])[0];
                 ++feet_.lifts;
                 feet_.lifts_ahead += length > ahead_m;
                 feet_.step_lengths_m.push_back(length);
+                feet_.weight_shifts_m.push_back(shift_at_lift_[side]);
             }
         }
     }
@@ -65,6 +80,7 @@ public:
 private:
     std::array<double, 2> start_;
     std::array<bool, 2> up_{false, false};
+    std::array<double, 2> shift_at_lift_{0.0, 0.0}; // each foot's lift in progress
     FootLifts feet_;
 };
 

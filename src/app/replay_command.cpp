@@ -144,6 +144,7 @@ void run_replay(const ReplayOptions& opt) {
             .add("max_foot_lift_m", feet.highest_m)
             .add("foot_lifts_ahead", feet.lifts_ahead)
             .add_raw("step_lengths_m", json_array(feet.step_lengths_m))
+            .add_raw("weight_shifts_m", json_array(feet.weight_shifts_m))
             .add_raw("fell_after_t_s", fell_after_t ? json_number(*fell_after_t) : "null");
     char feet_line[128];
     std::snprintf(feet_line, sizeof feet_line,
@@ -159,7 +160,13 @@ void run_replay(const ReplayOptions& opt) {
             std::snprintf(one, sizeof one, " %+.3f", length);
             text += one;
         }
-        text += "\n";
+        text += "\nweight, m    ";
+        for (const double shift : feet.weight_shifts_m) {
+            char one[32];
+            std::snprintf(one, sizeof one, " %+.3f", shift);
+            text += one;
+        }
+        text += " (toward the stance foot, at each lift)\n";
     }
     if (fell_after_t) {
         char line[96];
@@ -253,7 +260,9 @@ void add_replay_command(CLI::App& app) {
                   "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash, foot_lifts, "
                   "max_foot_lift_m, foot_lifts_ahead (lifts set down more than 5 cm ahead of "
                   "the other foot), step_lengths_m (each lift's touchdown x less the other "
-                  "foot's) and fell_after_t_s (with fitness.fall_watch_s, when the robot fell "
+                  "foot's), weight_shifts_m (each lift's centre of mass, when the foot rose, "
+                  "along y from the feet's midpoint toward the other foot) and fell_after_t_s "
+                  "(with fitness.fall_watch_s, when the robot fell "
                   "in the seconds watched after T; else null)");
     sub->callback([opt] { run_replay(*opt); });
 }

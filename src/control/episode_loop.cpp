@@ -234,9 +234,7 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     s.energy.step(s.robot);
     s.fitness.step(s.robot, s.fitness.needs_contacts() ? feet_on_ground(s) : std::array<bool, 2>{});
     if (options.foot_lifts != nullptr) {
-        const sim::Vec3 left = position(s.left);
-        const sim::Vec3 right = position(s.right);
-        s.feet.step(left[0], left[2], right[0], right[2]);
+        s.feet.step(position(s.left), position(s.right), s.robot.centre_of_mass()[1]);
     }
     if (options.fitness_trace != nullptr) {
         options.fitness_trace->push_back(s.fitness.value());

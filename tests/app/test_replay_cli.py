@@ -15,7 +15,7 @@ STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
         "termination", "fell", "blew_up", "state_hash", "foot_lifts", "max_foot_lift_m",
-        "foot_lifts_ahead", "step_lengths_m", "fell_after_t_s"]
+        "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s"]
 LIFT_M, LANDED_M, AHEAD_M = 0.02, 0.005, 0.05  # sim/foot_lifts.hpp
 
 
@@ -130,23 +130,33 @@ class ReplayTest(unittest.TestCase):
             r = self.replay("--record", path)
             with h5py.File(path, "r") as f:
                 feet = [f["observables/%s_foot/value" % side][:] for side in ("left", "right")]
-            lifts, highest, touchdowns = 0, 0.0, []  # touchdowns: (sample, step length)
+                com_y = f["observables/centre_of_mass/value"][:, 1]
+            # touchdowns: (sample, side, step length, weight shift when the foot rose)
+            lifts, highest, touchdowns = 0, 0.0, []
             for side, other in ((0, 1), (1, 0)):
                 z = feet[side][:, 2]
-                up = False
+                up, shift = False, None
                 for i, rise in enumerate(z - z[0]):
                     highest = max(highest, rise)
                     if not up and rise >= LIFT_M:
                         up = True
+                        mid = (feet[0][i, 1] + feet[1][i, 1]) / 2
+                        toward = feet[other][i, 1] - mid
+                        shift = (com_y[i] - mid) if toward > 0 else (mid - com_y[i]) if toward < 0 else 0.0
                     elif up and rise <= LANDED_M:
                         up, lifts = False, lifts + 1
-                        touchdowns.append((i, side, feet[side][i, 0] - feet[other][i, 0]))
+                        touchdowns.append((i, side, feet[side][i, 0] - feet[other][i, 0], shift))
             self.assertEqual(r["foot_lifts"], lifts, seed)
             self.assertAlmostEqual(r["max_foot_lift_m"], highest, delta=1e-3)
             # In the order they happened (the left foot first within one step).
-            lengths = [length for _, _, length in sorted(touchdowns)]
+            lengths = [length for _, _, length, _ in sorted(touchdowns)]
             self.assertEqual(len(r["step_lengths_m"]), lifts, seed)
             for got, want in zip(r["step_lengths_m"], lengths):
+                self.assertAlmostEqual(got, want, places=9, msg=seed)
+            # Each lift's weight shift, where the centre of mass was when the foot rose.
+            shifts = [shift for _, _, _, shift in sorted(touchdowns)]
+            self.assertEqual(len(r["weight_shifts_m"]), lifts, seed)
+            for got, want in zip(r["weight_shifts_m"], shifts):
                 self.assertAlmostEqual(got, want, places=9, msg=seed)
             self.assertEqual(r["foot_lifts_ahead"], sum(length > AHEAD_M for length in lengths), seed)
             found = found or lifts > 0

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 // Foot lifts: a foot that rises 2 cm and comes back within 5 mm counts once; rattling and
 // a foot left in the air do not. Each lift's step length is where it came down against
-// the other foot.
+// the other foot, and its weight shift where the centre of mass was when it rose.
 
 #include "sim/foot_lifts.hpp"
 
@@ -11,10 +11,15 @@
 namespace strider::sim {
 namespace {
 
+// A foot's centre at x and height z, on the robot's centre line (y = 0).
+Vec3 at(double x, double z) {
+    return {x, 0.0, z};
+}
+
 TEST(FootLifts, ARiseAndATouchdownIsOneLift) {
     FootLiftMeter feet(0.03, 0.03);
     for (const double z : {0.03, 0.04, 0.05, 0.065, 0.05, 0.036, 0.034, 0.03}) {
-        feet.step(0.0, z, 0.0, 0.03);
+        feet.step(at(0.0, z), at(0.0, 0.03), 0.0);
     }
     EXPECT_EQ(feet.summary().lifts, 1);
     EXPECT_DOUBLE_EQ(feet.summary().highest_m, 0.065 - 0.03);
@@ -23,7 +28,7 @@ TEST(FootLifts, ARiseAndATouchdownIsOneLift) {
 TEST(FootLifts, RattlingBelowTheLiftHeightIsNoLift) {
     FootLiftMeter feet(0.03, 0.03);
     for (int i = 0; i < 100; ++i) {
-        feet.step(0.0, i % 2 ? 0.0495 : 0.03, 0.0, 0.03);
+        feet.step(at(0.0, i % 2 ? 0.0495 : 0.03), at(0.0, 0.03), 0.0);
     }
     EXPECT_EQ(feet.summary().lifts, 0);
     EXPECT_DOUBLE_EQ(feet.summary().highest_m, 0.0495 - 0.03);
@@ -31,33 +36,33 @@ TEST(FootLifts, RattlingBelowTheLiftHeightIsNoLift) {
 
 TEST(FootLifts, AFootStillInTheAirOrNotYetDownIsNotCounted) {
     FootLiftMeter feet(0.03, 0.02);
-    feet.step(0.0, 0.06, 0.0, 0.02);  // left up
-    feet.step(0.0, 0.036, 0.0, 0.02); // 6 mm above its start: not down yet
+    feet.step(at(0.0, 0.06), at(0.0, 0.02), 0.0);  // left up
+    feet.step(at(0.0, 0.036), at(0.0, 0.02), 0.0); // 6 mm above its start: not down yet
     EXPECT_EQ(feet.summary().lifts, 0);
-    feet.step(0.0, 0.034, 0.0, 0.02); // within 5 mm: a touchdown
+    feet.step(at(0.0, 0.034), at(0.0, 0.02), 0.0); // within 5 mm: a touchdown
     EXPECT_EQ(feet.summary().lifts, 1);
 }
 
 TEST(FootLifts, EachFootCountsFromItsOwnStartHeight) {
     FootLiftMeter feet(0.03, 0.10);
     // The right foot at 0.11 is 1 cm up on its own start; the left at 0.11 is 8 cm up.
-    feet.step(0.0, 0.11, 0.0, 0.11);
-    feet.step(0.0, 0.03, 0.0, 0.10);
+    feet.step(at(0.0, 0.11), at(0.0, 0.11), 0.0);
+    feet.step(at(0.0, 0.03), at(0.0, 0.10), 0.0);
     EXPECT_EQ(feet.summary().lifts, 1);
     EXPECT_DOUBLE_EQ(feet.summary().highest_m, 0.11 - 0.03);
     // Alternate steps, left then right, count both feet.
     for (int step = 0; step < 3; ++step) {
-        feet.step(0.0, 0.06, 0.0, 0.10);
-        feet.step(0.0, 0.03, 0.0, 0.10);
-        feet.step(0.0, 0.03, 0.0, 0.13);
-        feet.step(0.0, 0.03, 0.0, 0.10);
+        feet.step(at(0.0, 0.06), at(0.0, 0.10), 0.0);
+        feet.step(at(0.0, 0.03), at(0.0, 0.10), 0.0);
+        feet.step(at(0.0, 0.03), at(0.0, 0.13), 0.0);
+        feet.step(at(0.0, 0.03), at(0.0, 0.10), 0.0);
     }
     EXPECT_EQ(feet.summary().lifts, 7);
 }
 
 TEST(FootLifts, AFootThatSinksNeverRises) {
     FootLiftMeter feet(0.03, 0.03);
-    feet.step(0.0, 0.01, 0.0, 0.02);
+    feet.step(at(0.0, 0.01), at(0.0, 0.02), 0.0);
     EXPECT_EQ(feet.summary().lifts, 0);
     EXPECT_EQ(feet.summary().highest_m, 0.0);
 }
@@ -65,14 +70,14 @@ TEST(FootLifts, AFootThatSinksNeverRises) {
 TEST(FootLifts, EachTouchdownGivesItsStepLengthAgainstTheOtherFoot) {
     FootLiftMeter feet(0.03, 0.03);
     // The left foot lifts and comes down 0.30 m ahead of the right, which stands at 0.10.
-    feet.step(0.05, 0.06, 0.10, 0.03);
-    feet.step(0.40, 0.03, 0.10, 0.03);
+    feet.step(at(0.05, 0.06), at(0.10, 0.03), 0.0);
+    feet.step(at(0.40, 0.03), at(0.10, 0.03), 0.0);
     // The right foot lifts and comes down 0.04 m ahead of the left: no step forward.
-    feet.step(0.40, 0.03, 0.30, 0.07);
-    feet.step(0.40, 0.03, 0.44, 0.03);
+    feet.step(at(0.40, 0.03), at(0.30, 0.07), 0.0);
+    feet.step(at(0.40, 0.03), at(0.44, 0.03), 0.0);
     // The left foot lifts and comes down behind the right.
-    feet.step(0.30, 0.08, 0.44, 0.03);
-    feet.step(0.20, 0.03, 0.44, 0.03);
+    feet.step(at(0.30, 0.08), at(0.44, 0.03), 0.0);
+    feet.step(at(0.20, 0.03), at(0.44, 0.03), 0.0);
     const FootLifts& s = feet.summary();
     EXPECT_EQ(s.lifts, 3);
     EXPECT_EQ(s.lifts_ahead, 1);
@@ -80,6 +85,35 @@ TEST(FootLifts, EachTouchdownGivesItsStepLengthAgainstTheOtherFoot) {
     EXPECT_NEAR(s.step_lengths_m[0], 0.30, 1e-12);
     EXPECT_NEAR(s.step_lengths_m[1], 0.04, 1e-12);
     EXPECT_NEAR(s.step_lengths_m[2], -0.24, 1e-12);
+}
+
+TEST(FootLifts, EachLiftGivesTheWeightShiftTowardTheStanceFootWhenItRose) {
+    FootLiftMeter feet(0.03, 0.03);
+    const double y = 0.083; // the left foot at +y, the right at −y
+    // The left foot rises with the centre of mass 5 cm toward the right (stance) foot;
+    // where the centre of mass goes in the air and at the touchdown does not count.
+    feet.step({0.0, y, 0.03}, {0.0, -y, 0.03}, -0.05);
+    feet.step({0.0, y, 0.06}, {0.0, -y, 0.03}, -0.05);
+    feet.step({0.1, y, 0.07}, {0.0, -y, 0.03}, 0.02);
+    feet.step({0.2, y, 0.03}, {0.0, -y, 0.03}, 0.03);
+    // The right foot rises with the centre of mass 1 cm toward its own side: −0.01.
+    feet.step({0.2, y, 0.03}, {0.0, -y, 0.05}, -0.01);
+    feet.step({0.2, y, 0.03}, {0.3, -y, 0.03}, 0.0);
+    // The feet 4 cm left of the origin: the midpoint moves with them.
+    feet.step({0.3, y + 0.04, 0.055}, {0.3, -y + 0.04, 0.03}, 0.04);
+    feet.step({0.4, y + 0.04, 0.03}, {0.3, -y + 0.04, 0.03}, 0.0);
+    const FootLifts& s = feet.summary();
+    ASSERT_EQ(s.lifts, 3);
+    ASSERT_EQ(s.weight_shifts_m.size(), 3u);
+    EXPECT_NEAR(s.weight_shifts_m[0], 0.05, 1e-12);
+    EXPECT_NEAR(s.weight_shifts_m[1], -0.01, 1e-12);
+    EXPECT_NEAR(s.weight_shifts_m[2], 0.0, 1e-12);
+    // Feet side by side on one line (no stance side): 0.
+    FootLiftMeter line(0.03, 0.03);
+    line.step(at(0.0, 0.06), at(0.0, 0.03), 0.2);
+    line.step(at(0.0, 0.03), at(0.0, 0.03), 0.2);
+    ASSERT_EQ(line.summary().weight_shifts_m.size(), 1u);
+    EXPECT_EQ(line.summary().weight_shifts_m[0], 0.0);
 }
 
 } // namespace
