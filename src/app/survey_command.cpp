@@ -256,6 +256,8 @@ void run_survey_command(const SurveyOptions& opt) {
     // The distributions; blow-ups (worst fitness, no metrics) are counted, not spread.
     std::array<std::size_t, sim::termination_count> ended{};
     std::vector<double> fitness, duration, fall_time, distance, energy, at_ic, lifts, lift_height;
+    // Each lifting episode's first lift: where its weight was (sim::FootLifts).
+    std::vector<double> first_shift;
     std::size_t passed_ic = 0;
     std::size_t lifted = 0; // episodes with at least one foot lifted and set down
     // Episodes with a step forward (a lift set down ahead of the other foot), and those of
@@ -278,6 +280,9 @@ void run_survey_command(const SurveyOptions& opt) {
         lifts.push_back(static_cast<double>(o.feet.lifts));
         lift_height.push_back(o.feet.highest_m);
         lifted += o.feet.lifts > 0 ? 1 : 0;
+        if (!o.feet.weight_shifts_m.empty()) {
+            first_shift.push_back(o.feet.weight_shifts_m.front());
+        }
         if (o.feet.lifts_ahead > 0) {
             ++stepped_ahead;
             lasted_stepping_ahead += r.termination == sim::Termination::time_limit ? 1 : 0;
@@ -306,6 +311,7 @@ void run_survey_command(const SurveyOptions& opt) {
                 .add("foot_lifts", o.feet.lifts)
                 .add("max_foot_lift_m", o.feet.highest_m)
                 .add("foot_lifts_ahead", o.feet.lifts_ahead)
+                .add_raw("weight_shifts_m", json_array(o.feet.weight_shifts_m))
                 .add("termination", sim::termination_name(o.result.termination));
             if (o.fitness_at_ic) {
                 row.add("fitness_at_ic", *o.fitness_at_ic);
@@ -339,6 +345,7 @@ void run_survey_command(const SurveyOptions& opt) {
                          .add_raw("fitness_at_ic", spread_json(spread_of(at_ic)))
                          .add_raw("foot_lifts", spread_json(spread_of(lifts)))
                          .add_raw("max_foot_lift", spread_json(spread_of(lift_height)))
+                         .add_raw("first_weight_shift", spread_json(spread_of(first_shift)))
                          .add_raw("episodes", json_array_of(std::span<const std::string>(rows),
                                                             [](const std::string& s) { return s; }))
                          .str()
@@ -373,7 +380,8 @@ void run_survey_command(const SurveyOptions& opt) {
               << spread_line("distance, m", spread_of(distance))
               << spread_line("energy at the end, J", spread_of(energy))
               << spread_line("foot lifts", spread_of(lifts))
-              << spread_line("highest foot lift, m", spread_of(lift_height));
+              << spread_line("highest foot lift, m", spread_of(lift_height))
+              << spread_line("first lift's weight, m", spread_of(first_shift));
     if (!evodyn) {
         std::cout << spread_line("F(i_c)", spread_of(at_ic));
     }

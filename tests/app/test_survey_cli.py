@@ -72,6 +72,14 @@ class SurveyOfRandomPrograms(unittest.TestCase):
         self.assertEqual(s["foot_lifts"]["max"], max(e["foot_lifts"] for e in kept))
         self.assertEqual(s["max_foot_lift"]["max"], max(e["max_foot_lift_m"] for e in kept))
         self.assertGreaterEqual(s["max_foot_lift"]["min"], 0.0)
+        # One weight shift per lift, and the spread is over each lifting episode's first.
+        for e in s["episodes"]:
+            self.assertEqual(len(e["weight_shifts_m"]), e["foot_lifts"])
+        first = [e["weight_shifts_m"][0] for e in kept if e["foot_lifts"] > 0]
+        self.assertEqual(s["first_weight_shift"]["count"], len(first))
+        if first:
+            self.assertEqual(s["first_weight_shift"]["min"], min(first))
+            self.assertEqual(s["first_weight_shift"]["max"], max(first))
 
     def test_eq2_counts_f_at_step_ic_against_fc(self):
         s = self.s
