@@ -154,19 +154,18 @@ void run_replay(const ReplayOptions& opt) {
                   static_cast<long long>(feet.lifts_ahead));
     std::string text = episode_text(result) + feet_line;
     if (!feet.step_lengths_m.empty()) {
-        text += "steps, m    ";
-        for (const double length : feet.step_lengths_m) {
-            char one[32];
-            std::snprintf(one, sizeof one, " %+.3f", length);
-            text += one;
-        }
-        text += "\nweight, m    ";
-        for (const double shift : feet.weight_shifts_m) {
-            char one[32];
-            std::snprintf(one, sizeof one, " %+.3f", shift);
-            text += one;
-        }
-        text += " (toward the stance foot, at each lift)\n";
+        const auto signed_list = [](const std::vector<double>& values) {
+            std::string list;
+            for (const double v : values) {
+                char one[32];
+                std::snprintf(one, sizeof one, " %+.3f", v);
+                list += one;
+            }
+            return list;
+        };
+        text += "steps, m    " + signed_list(feet.step_lengths_m) + "\n";
+        text += "weight, m   " + signed_list(feet.weight_shifts_m) +
+                " (toward the stance foot, at each lift)\n";
     }
     if (fell_after_t) {
         char line[96];
