@@ -101,22 +101,26 @@ TEST(Novelty, FitnessAndNoveltyKeepsTheFittestAndTheMostNovel) {
     EXPECT_TRUE(ranks_before(Objectives::fitness_and_novelty, standings[1], standings[0]));
 }
 
+// Four contestants drawn in order 0–3, as `objectives` ranks them, best first.
+std::array<std::size_t, 4> ranked(Objectives objectives, const std::array<Standing, 4>& standings) {
+    std::array<std::size_t, 4> c{0, 1, 2, 3};
+    order_contestants(objectives, standings, c);
+    return c;
+}
+
 TEST(Novelty, FitnessTimeAndNoveltyKeepsAMoverThatTimeAloneWouldReplace) {
     // (F, time upright, novelty): a lunge, an idle stander with the population's one
     // behaviour, a stander that stepped ahead, and a mover that fell a second earlier
     // but went where no one else did.
     const std::array<Standing, 4> standings{
         {{10.0, 5.0, 0.1}, {1.0, 20.0, 0.1}, {5.0, 20.0, 0.5}, {0.5, 19.0, 0.9}}};
-    std::array<std::size_t, 4> c{0, 1, 2, 3};
-    order_contestants(Objectives::fitness_time_and_novelty, standings, c);
+    const std::array<std::size_t, 4> c = ranked(Objectives::fitness_time_and_novelty, standings);
     // The idle stander is dominated by the stepper on all three; the mover by no one.
     EXPECT_EQ(c[3], 1u);
     EXPECT_EQ(std::ranges::count(std::span(c).first(3), 3u), 1);
     // On (F, time) alone (the third not read) both standers dominate the mover: it
     // makes way.
-    c = {0, 1, 2, 3};
-    order_contestants(Objectives::fitness_and_time, standings, c);
-    EXPECT_EQ(c[3], 3u);
+    EXPECT_EQ(ranked(Objectives::fitness_and_time, standings)[3], 3u);
     // Two children: dominance on all three first, then F; on two, the third is not read.
     const Standing novel{2.0, 20.0, 0.9};
     const Standing dull{2.0, 20.0, 0.1};
@@ -131,12 +135,10 @@ TEST(Novelty, FitnessTimeAndNoveltyCrowdsOnAllThree) {
     // both extremes (the least and the most novel), and F decides between them.
     const std::array<Standing, 4> standings{
         {{10.0, 1.0, 0.2}, {0.0, 20.0, 0.3}, {5.0, 10.0, 0.1}, {6.0, 8.0, 0.9}}};
-    std::array<std::size_t, 4> c{0, 1, 2, 3};
-    order_contestants(Objectives::fitness_time_and_novelty, standings, c);
-    EXPECT_EQ(c, (std::array<std::size_t, 4>{0, 3, 2, 1}));
-    c = {0, 1, 2, 3};
-    order_contestants(Objectives::fitness_and_time, standings, c);
-    EXPECT_EQ(c, (std::array<std::size_t, 4>{0, 1, 2, 3}));
+    EXPECT_EQ(ranked(Objectives::fitness_time_and_novelty, standings),
+              (std::array<std::size_t, 4>{0, 3, 2, 1}));
+    EXPECT_EQ(ranked(Objectives::fitness_and_time, standings),
+              (std::array<std::size_t, 4>{0, 1, 2, 3}));
 }
 
 EvolutionConfig novelty_config(Objectives objectives) {
