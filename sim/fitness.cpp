@@ -30,13 +30,12 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
       bank_steps_(function == FitnessFunction::gated_speed
                       ? static_cast<std::int64_t>(std::llround(gate.bank_after_s / dt))
                       : 0),
-      min_foot_lift_m_(gate.min_foot_lift_m), fall_forfeit_(gate.fall_forfeit),
-      credit_on_touchdown_(gate.credit_on_touchdown) {
+      min_foot_lift_m_(gate.min_foot_lift_m), graded_lift_(gate.graded_lift),
+      fall_forfeit_(gate.fall_forfeit), credit_on_touchdown_(gate.credit_on_touchdown) {
     for (std::size_t side = 0; side < 2; ++side) {
         const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
         last_feet_xy_[side] = {p[0], p[1]};
         start_z_[side] = p[2];
-        flight_[side] = next_flight();
     }
 }
 
@@ -54,18 +53,20 @@ double FitnessMeter::track_slides(const dReal* left, const dReal* right,
         const double dx = p[0] - last_feet_xy_[side][0];
         const double length = std::hypot(dx, p[1] - last_feet_xy_[side][1]);
         if (on_ground[side]) {
-            if (!flight_[side].cleared) { // a flight too low to be a step ends: a skim
-                slid_x_[side] += flight_[side].x;
-                slid += flight_[side].length;
+            // A flight ends; what of it was too low to be a step (a skim) is a slide.
+            const double skimmed = 1.0 - credited_share(flight_[side]);
+            if (skimmed > 0.0) {
+                slid_x_[side] += skimmed * flight_[side].x;
+                slid += skimmed * flight_[side].length;
             }
-            flight_[side] = next_flight();
+            flight_[side] = Flight{};
             slid_x_[side] += dx;
             slid += length;
         } else {
             Flight& flight = flight_[side];
             flight.x += dx;
             flight.length += length;
-            flight.cleared = flight.cleared || p[2] - start_z_[side] >= min_foot_lift_m_;
+            flight.rise = std::max(flight.rise, p[2] - start_z_[side]);
         }
         last_feet_xy_[side] = {p[0], p[1]};
     }

@@ -48,6 +48,11 @@ struct GatedSpeed {
     // would take for a step). 0: every flight is credited. FootLiftMeter::lift_m (2 cm)
     // is the height at which a lift counts as a step.
     double min_foot_lift_m = 0.0;
+    // With h > 0: a flight that has risen p < h is credited p/h of its gain instead of
+    // none (and charged as a slide for the rest), so a foot lifted 1 cm and set down ahead
+    // earns half of a step's pay: a gradient from standing to stepping that the all-or-
+    // nothing h leaves flat. A flight that rises h is credited in full either way.
+    bool graded_lift = false;
     // With w > 0 under Eq. 5 and Eq. 8: a flight's gain is credited only at its touchdown
     // (once it has risen h), so a foot in the air counts where it left the ground and each
     // foot is read where it last stood. A kick still in the air at T earns nothing of it.
@@ -100,8 +105,8 @@ private:
     // The x a foot is charged for under Eq. 5 and Eq. 8: its slides and, until it has
     // risen h (or, crediting on touchdown, until it has landed), its flight's.
     double charged_x(std::size_t side) const {
-        const bool credited = flight_[side].cleared && !credit_on_touchdown_;
-        return slid_x_[side] + (credited ? 0.0 : flight_[side].x);
+        const double credited = credit_on_touchdown_ ? 0.0 : credited_share(flight_[side]);
+        return credited >= 1.0 ? slid_x_[side] : slid_x_[side] + (1.0 - credited) * flight_[side].x;
     }
 
     FitnessFunction function_;
@@ -122,15 +127,23 @@ private:
     std::array<std::array<double, 2>, 2> last_feet_xy_{}; // left, right; m
     std::array<double, 2> slid_x_{}; // left, right: summed x moved on the ground, m (Eq. 5/8)
     // A foot's flight so far (or the next one, while it is on the ground): x moved and
-    // horizontal length, m, and whether it has risen h (from the start when h = 0).
+    // horizontal length, m, and the most it has risen above its start height, m.
     struct Flight {
         double x = 0.0;
         double length = 0.0;
-        bool cleared = false;
+        double rise = 0.0;
     };
-    Flight next_flight() const { return {0.0, 0.0, min_foot_lift_m_ <= 0.0}; }
+    // The share of a flight's gain that is credited as a step: all of it once it has
+    // risen h (always when h = 0), else none, or rise/h when graded.
+    double credited_share(const Flight& flight) const {
+        if (flight.rise >= min_foot_lift_m_) {
+            return 1.0;
+        }
+        return graded_lift_ ? flight.rise / min_foot_lift_m_ : 0.0;
+    }
     double min_foot_lift_m_; // h
-    double fall_forfeit_;    // s
+    bool graded_lift_;
+    double fall_forfeit_; // s
     bool credit_on_touchdown_;
     std::array<double, 2> start_z_{}; // left, right: the feet's start heights, m
     std::array<Flight, 2> flight_{};  // left, right

@@ -165,7 +165,7 @@ struct EpisodeConfig {
     // fitness.function: "eq5" | "eq8" | "gated_speed"
     sim::FitnessFunction fitness = sim::FitnessFunction::eq5;
     // fitness.target_speed_mps, fitness.max_tilt_rad, fitness.min_head_share,
-    // fitness.slide_penalty, fitness.min_foot_lift_m, fitness.bank_after_s,
+    // fitness.slide_penalty, fitness.min_foot_lift_m, fitness.graded_lift, fitness.bank_after_s,
     // fitness.credit_on_touchdown, fitness.fall_forfeit, fitness.fall_watch_s
     sim::GatedSpeed gated_speed;
     // shaping.torso_stiffness, shaping.torso_damping, shaping.weight_share: a hand holding

@@ -449,6 +449,11 @@ std::vector<ConfigKey> make_keys() {
         "h, m: with w > 0, a foot's flight counts as a step only once the foot has risen h "
         "above its start height; a lower flight (a skim) is charged as a slide; 0: every flight",
         [](auto& c) -> auto& { return c.episode.gated_speed.min_foot_lift_m; }));
+    keys.push_back(boolean(
+        "fitness.graded_lift",
+        "with h > 0, a flight that rose p < h is credited p/h of its gain (the rest charged as "
+        "a slide) instead of none, so a lift lower than h earns part of a step's pay",
+        [](auto& c) -> auto& { return c.episode.gated_speed.graded_lift; }));
     keys.push_back(number(
         "fitness.bank_after_s", closed(0.0, 3600.0),
         "gated speed: L, s; a step's gain counts only once the robot has stayed upright L s "

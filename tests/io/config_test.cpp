@@ -496,6 +496,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.min_head_share=0.8",
                                                       "fitness.slide_penalty=1.5",
                                                       "fitness.min_foot_lift_m=0.02",
+                                                      "fitness.graded_lift=true",
                                                       "fitness.fall_forfeit=0.5",
                                                       "fitness.credit_on_touchdown=true",
                                                       "fitness.fall_watch_s=1.5",

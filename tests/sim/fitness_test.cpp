@@ -326,6 +326,46 @@ TEST(Fitness, AMinimumFootLiftChargesAFlightThatNeverRoseItAsASlide) {
     EXPECT_NEAR(any_flight.value(), xl + xr + 0.05, 1e-12);
 }
 
+// fitness.graded_lift: a flight that rose p < h is credited p/h of its gain, so a low
+// lift set down ahead earns part of a step's pay; one that rises h earns all of it.
+TEST(Fitness, AGradedLiftCreditsALowFlightInProportionToItsRise) {
+    StandingBiped b;
+    Robot& robot = b.robot;
+    const double xl = b.xl;
+    const double xr = b.xr;
+    GatedSpeed gate = slide_charge(1.0, 0.02);
+    gate.graded_lift = true;
+    FitnessMeter graded(FitnessFunction::eq5, gate, robot, dt);
+    FitnessMeter all_or_nothing(FitnessFunction::eq5, slide_charge(1.0, 0.02), robot, dt);
+    const auto step = [&](const std::array<bool, 2>& on_ground) {
+        graded.step(robot, on_ground);
+        all_or_nothing.step(robot, on_ground);
+    };
+    // The left foot rises 5 mm (a quarter of h) and moves 0.08 m in the air, then lands:
+    // a quarter of the flight is credited, in the air and after the touchdown.
+    shift_foot(robot, Role::left_foot, 0.08, 0.0, 0.005);
+    step({false, true});
+    EXPECT_NEAR(graded.value(), xl + xr + 0.25 * 0.08, 1e-12);
+    EXPECT_NEAR(all_or_nothing.value(), xl + xr, 1e-12);
+    shift_foot(robot, Role::left_foot, 0.0, 0.0, -0.005);
+    step({true, true});
+    EXPECT_NEAR(graded.value(), 2.0 * (xl + xr) + 2.0 * 0.25 * 0.08, 1e-12);
+    EXPECT_NEAR(all_or_nothing.value(), 2.0 * (xl + xr), 1e-12);
+    // The right foot rises 1 cm, then 3 cm, moving 0.1 m: half is credited while it is
+    // half way up, all of it once it has cleared h, and the rise it reached is kept.
+    shift_foot(robot, Role::right_foot, 0.04, 0.0, 0.01);
+    step({true, false});
+    const double left_pay = 0.25 * 0.08;
+    EXPECT_NEAR(graded.value(), 3.0 * (xl + xr) + 3.0 * left_pay + 0.5 * 0.04, 1e-12);
+    shift_foot(robot, Role::right_foot, 0.06, 0.0, 0.02);
+    step({true, false});
+    EXPECT_NEAR(graded.value(), 4.0 * (xl + xr) + 4.0 * left_pay + 0.5 * 0.04 + 0.1, 1e-12);
+    EXPECT_NEAR(all_or_nothing.value(), 4.0 * (xl + xr) + 0.1, 1e-12);
+    shift_foot(robot, Role::right_foot, 0.0, 0.0, -0.025); // down through 1 cm: still all
+    step({true, false});
+    EXPECT_NEAR(graded.value(), 5.0 * (xl + xr) + 5.0 * left_pay + 0.5 * 0.04 + 2.0 * 0.1, 1e-12);
+}
+
 TEST(Fitness, GatedSpeedChargesASkimsLengthAtItsTouchdown) {
     StandingBiped b;
     Robot& robot = b.robot;
