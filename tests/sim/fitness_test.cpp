@@ -256,21 +256,33 @@ TEST(Fitness, Equation8WithASlidePenaltyCreditsAFootOnlyWithWhatItGainedInTheAir
     EXPECT_NEAR(half.value(), xl + 0.2 + xr + 0.2 - 0.05, 1e-12);
 }
 
+// A standing biped metered under Eq. 5 twice, stepped together: with `gate` and with
+// the slide charge at h = 2 cm alone, for the keys that change how that charge credits.
+struct BesideTheLiftCharge {
+    explicit BesideTheLiftCharge(const GatedSpeed& gate)
+        : with_key(FitnessFunction::eq5, gate, b.robot, dt),
+          without(FitnessFunction::eq5, slide_charge(1.0, 0.02), b.robot, dt) {}
+    void step(const std::array<bool, 2>& on_ground) {
+        with_key.step(b.robot, on_ground);
+        without.step(b.robot, on_ground);
+    }
+    StandingBiped b;
+    FitnessMeter with_key;
+    FitnessMeter without;
+};
+
 // fitness.credit_on_touchdown: a flight pays from its touchdown on, so each foot is
 // read where it last stood; a kick still in the air at the end earns nothing.
 TEST(Fitness, CreditOnTouchdownHoldsAFlightsGainUntilTheFootLands) {
-    StandingBiped b;
-    Robot& robot = b.robot;
-    const double xl = b.xl;
-    const double xr = b.xr;
     GatedSpeed gate = slide_charge(1.0, 0.02);
     gate.credit_on_touchdown = true;
-    FitnessMeter meter(FitnessFunction::eq5, gate, robot, dt);
-    FitnessMeter in_the_air(FitnessFunction::eq5, slide_charge(1.0, 0.02), robot, dt);
-    const auto step = [&](const std::array<bool, 2>& on_ground) {
-        meter.step(robot, on_ground);
-        in_the_air.step(robot, on_ground);
-    };
+    BesideTheLiftCharge t(gate);
+    Robot& robot = t.b.robot;
+    const double xl = t.b.xl;
+    const double xr = t.b.xr;
+    const FitnessMeter& meter = t.with_key;
+    const FitnessMeter& in_the_air = t.without;
+    const auto step = [&](const std::array<bool, 2>& on_ground) { t.step(on_ground); };
     // A step: the right foot rises 3 cm and moves 0.15 m in the air, then lands, moving
     // 0.05 m more on the ground (a slide). Once it has cleared h the flight is credited
     // without the key; with it, only from the touchdown.
@@ -329,18 +341,15 @@ TEST(Fitness, AMinimumFootLiftChargesAFlightThatNeverRoseItAsASlide) {
 // fitness.graded_lift: a flight that rose p < h is credited p/h of its gain, so a low
 // lift set down ahead earns part of a step's pay; one that rises h earns all of it.
 TEST(Fitness, AGradedLiftCreditsALowFlightInProportionToItsRise) {
-    StandingBiped b;
-    Robot& robot = b.robot;
-    const double xl = b.xl;
-    const double xr = b.xr;
     GatedSpeed gate = slide_charge(1.0, 0.02);
     gate.graded_lift = true;
-    FitnessMeter graded(FitnessFunction::eq5, gate, robot, dt);
-    FitnessMeter all_or_nothing(FitnessFunction::eq5, slide_charge(1.0, 0.02), robot, dt);
-    const auto step = [&](const std::array<bool, 2>& on_ground) {
-        graded.step(robot, on_ground);
-        all_or_nothing.step(robot, on_ground);
-    };
+    BesideTheLiftCharge t(gate);
+    Robot& robot = t.b.robot;
+    const double xl = t.b.xl;
+    const double xr = t.b.xr;
+    const FitnessMeter& graded = t.with_key;
+    const FitnessMeter& all_or_nothing = t.without;
+    const auto step = [&](const std::array<bool, 2>& on_ground) { t.step(on_ground); };
     // The left foot rises 5 mm (a quarter of h) and moves 0.08 m in the air, then lands:
     // a quarter of the flight is credited, in the air and after the touchdown.
     shift_foot(robot, Role::left_foot, 0.08, 0.0, 0.005);
