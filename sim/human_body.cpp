@@ -8,8 +8,8 @@ namespace strider::sim {
 
 using namespace human;
 
-HumanLayout::HumanLayout(double height)
-    : h(height), hip_y(0.5 * hip_width * h - thigh_radius * h),
+HumanLayout::HumanLayout(double height, double stance_width_scale)
+    : h(height), hip_y((0.5 * hip_width * h - thigh_radius * h) * stance_width_scale),
       torso_w(shoulder_width * h - 4.0 * upper_arm_radius * h),
       shoulder_y(0.5 * torso_w + upper_arm_radius * h),
       elbow_z((shoulder_height - upper_arm_length) * h), foot_h(ankle_height * h),

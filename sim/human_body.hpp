@@ -25,6 +25,11 @@ struct HumanBodyConfig {
     // human ranges of motion, less the narrower ranges of a geared or servo robot's
     // joints. The paper gives no ranges for either robot.
     double joint_range_scale = 1.0;
+    // The legs' lateral distance from the middle (hips, knees, ankles and feet at ±y)
+    // times this: 1 is Winter's hip width less a thigh radius (±0.083 m at H = 1.5 m),
+    // less a narrower stance. The pelvis keeps its width; legs do not collide with each
+    // other (only with the ground). The paper gives neither robot's stance.
+    double stance_width_scale = 1.0;
     // Where the model stands along x: its feet's centres (x_L, x_R of Eqs. 5 and 8) start
     // at x = start_x, m. The ground is an endless plane, so the physics is the same
     // anywhere; what changes is Eq. 5, which sums the feet's x as printed, and with it
@@ -59,9 +64,10 @@ inline constexpr double upper_arm_radius = 0.025, forearm_radius = 0.020;
 
 // Where the shared parts go, in metres, for a body of height h.
 struct HumanLayout {
-    explicit HumanLayout(double h);
+    // `stance_width_scale`: HumanBodyConfig's, applied to hip_y.
+    explicit HumanLayout(double h, double stance_width_scale = 1.0);
     double h;
-    double hip_y;      // ± y of the hip joints and legs: hip width / 2 − thigh radius
+    double hip_y;      // ± y of the hip joints and legs: (hip width / 2 − thigh radius) × scale
     double torso_w;    // torso width: shoulder width less two arm diameters
     double shoulder_y; // ± y of the shoulder joints and arms
     double elbow_z;    // elbow joint height

@@ -158,7 +158,8 @@ struct EpisodeConfig {
     // model.name: "humanoid26" (ODE mode), "biped14" (EvoDyn mode)
     sim::Model model = sim::Model::humanoid26;
     sim::HumanBodyConfig humanoid; // model.height, model.mass, model.foot_inertia_scale,
-                                   // model.joint_range_scale, model.start_x
+                                   // model.joint_range_scale,
+                                   // model.stance_width_scale, model.start_x
     SensorConfig sensors;
     ControlConfig control;
     TerminationConfig termination;

@@ -245,6 +245,11 @@ std::vector<ConfigKey> make_keys() {
         "angle 0: 1 the human ranges, less a geared robot's narrower ones",
         [](auto& c) -> auto& { return c.episode.humanoid.joint_range_scale; }));
     keys.push_back(number(
+        "model.stance_width_scale", left_open(0.0, 2.0),
+        "the legs' distance from the middle (hips to feet, ±0.083 m at H = 1.5 m) times this; "
+        "below 1 a narrower stance, with less for the weight to shift before a foot lifts",
+        [](auto& c) -> auto& { return c.episode.humanoid.stance_width_scale; }));
+    keys.push_back(number(
         "model.start_x", closed(-100.0, 100.0),
         "m, where the feet's centres start along x; Eq. 5 sums the feet's x, so standing "
         "still earns 2·start_x per step (docs/episode.md, Readings of the paper)",

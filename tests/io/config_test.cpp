@@ -472,6 +472,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "model.height=1.75",
                                                       "model.mass=70",
                                                       "model.joint_range_scale=0.25",
+                                                      "model.stance_width_scale=0.5",
                                                       "sensors.moving_average=25",
                                                       "sensors.touch=true",
                                                       "sensors.tilt=true",
@@ -520,6 +521,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
     EXPECT_EQ(again.episode.world.contact.damper_kd, 123.456);
     EXPECT_EQ(again.episode.world.random_seed, 4294967295u);
     EXPECT_EQ(again.episode.humanoid.joint_range_scale, 0.25);
+    EXPECT_EQ(again.episode.humanoid.stance_width_scale, 0.5);
     // And they differ from the defaults, so the round trip tested something.
     EXPECT_NE(format_config(changed), format_config(Config{}));
 }

@@ -157,6 +157,34 @@ TEST(Biped14, HasNoMotorsSoThatEveryDofIsFree) {
     EXPECT_GT(robot.angle(knee), 0.005);
 }
 
+TEST(Biped14, StanceWidthScaleBringsTheLegsTowardTheMiddle) {
+    World wide_world(evodyn_world());
+    const Robot wide = build_biped14(wide_world);
+    Biped14Config config;
+    config.stance_width_scale = 0.5;
+    World world(evodyn_world());
+    Robot narrow = build_biped14(world, config);
+    // Every leg body is at half its y, the rest where it was; the mass is the same.
+    ASSERT_EQ(narrow.bodies.size(), wide.bodies.size());
+    for (std::size_t i = 0; i < wide.bodies.size(); ++i) {
+        const dReal* w = dBodyGetPosition(wide.bodies[i].id);
+        const dReal* n = dBodyGetPosition(narrow.bodies[i].id);
+        const bool leg = wide.bodies[i].name.find("_foot") != std::string::npos ||
+                         wide.bodies[i].name.find("_thigh") != std::string::npos ||
+                         wide.bodies[i].name.find("_shank") != std::string::npos;
+        EXPECT_DOUBLE_EQ(n[1], leg ? 0.5 * w[1] : w[1]) << wide.bodies[i].name;
+        EXPECT_DOUBLE_EQ(n[2], w[2]) << wide.bodies[i].name;
+    }
+    EXPECT_NEAR(narrow.total_mass(), wide.total_mass(), 1e-12);
+    const double foot_y = dBodyGetPosition(narrow.body(Role::left_foot).id)[1];
+    EXPECT_NEAR(foot_y, 0.5 * (0.5 * 0.191 - 0.040) * 1.5, 1e-12); // Winter's, halved
+    // The hips moved with the legs: the left hip's anchor is above its foot.
+    dVector3 anchor;
+    dJointGetBallAnchor(narrow.joints[narrow.dofs[dof_index(narrow, "left_hip_pitch")].joint].id,
+                        anchor);
+    EXPECT_NEAR(anchor[1], foot_y, 1e-9);
+}
+
 TEST(Biped14, JointRangeScaleNarrowsEveryRangeAboutTheStartPose) {
     World full_world(evodyn_world());
     const Robot full = build_biped14(full_world);
