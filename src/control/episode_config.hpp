@@ -114,6 +114,11 @@ struct EvoDynConfig {
     // limit, world.motor_erp and world.motor_slack as in ODE mode). The paper does not
     // describe EvoDyn's joints; 0 (the default) leaves them free but for their stops.
     double joint_friction = 0.0;
+    // evodyn.roll_friction: the friction of the roll DOFs (hips, ankles and waist, about
+    // the x axis) instead of joint_friction, N·m; unset (the default), joint_friction.
+    // A sideways sway of the pelvis over one foot turns all four leg rolls at once, each
+    // against its friction, while a step turns pitch joints: this prices the two apart.
+    std::optional<double> roll_friction;
     // evodyn.joint_return_s: joints that come back. Unset (the default), the friction's
     // motors are held at 0 and keep whatever pose the torques left. Set, at every update
     // each motor drives its DOF back toward the start pose's angle at (θ₀ − θ)/this rad/s,

@@ -16,6 +16,7 @@
 #include "sim/state_hash.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace strider::control {
@@ -36,16 +37,19 @@ void check(const EpisodeConfig& config) {
 // friction, so that a torque below it turns nothing. The motor is held at 0, or with
 // evodyn.joint_return_s it drives the DOF back toward its start angle, `start` being the
 // angles of the start pose (set again at every update then: friction_every_update).
+// evodyn.roll_friction, when set, holds the roll DOFs instead.
 void apply_joint_friction(sim::Robot& robot, const EvoDynConfig& evodyn,
                           std::span<const double> start) {
-    if (!(evodyn.joint_friction > 0.0)) {
+    const double roll_friction = evodyn.roll_friction.value_or(evodyn.joint_friction);
+    if (!(evodyn.joint_friction > 0.0) && !(roll_friction > 0.0)) {
         return;
     }
     const std::span<const double> angles = robot.angles();
     for (std::size_t d = 0; d < robot.dofs.size(); ++d) {
         const double velocity =
             evodyn.joint_return_s ? (start[d] - angles[d]) / *evodyn.joint_return_s : 0.0;
-        robot.set_motor(d, velocity, evodyn.joint_friction);
+        const bool roll = std::string_view(robot.dofs[d].name).ends_with("_roll");
+        robot.set_motor(d, velocity, roll ? roll_friction : evodyn.joint_friction);
     }
 }
 

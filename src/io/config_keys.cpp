@@ -266,6 +266,11 @@ std::vector<ConfigKey> make_keys() {
         "geared joint's friction (0: free joints)",
         [](auto& c) -> auto& { return c.episode.evodyn.joint_friction; }));
     keys.push_back(optional_number(
+        "evodyn.roll_friction", closed(0.0, 10000.0),
+        "EvoDyn mode: the friction of the roll joints (hips, ankles, waist), N·m, in place of "
+        "evodyn.joint_friction (\"none\": joint_friction)",
+        [](auto& c) -> auto& { return c.episode.evodyn.roll_friction; }));
+    keys.push_back(optional_number(
         "evodyn.joint_return_s", left_open(0.0, 1000.0),
         "EvoDyn mode: the joints' friction motors drive each DOF back toward its start angle "
         "at (θ₀ − θ)/this rad/s, s (\"none\": held where they are; needs evodyn.joint_friction)",

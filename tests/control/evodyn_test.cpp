@@ -565,6 +565,31 @@ TEST(EvoDynEpisode, JointFrictionYieldsOnlyToATorqueAboveIt) {
     EXPECT_GT(waist_angle_after(40.0), 0.9); // leaning forward against the 60° stop
 }
 
+// evodyn.roll_friction: the roll DOFs held by their own friction, the others by
+// joint_friction. A torque of 20 N·m turns the waist's roll past 5 N·m of roll
+// friction, and neither its pitch (35 N·m) nor, without the key, its roll.
+TEST(EvoDynEpisode, RollFrictionHoldsTheRollJointsApart) {
+    EpisodeConfig config = evodyn_config();
+    config.termination.duration_s = 0.5;
+    config.evodyn.joint_friction = 35.0;
+    constexpr std::size_t waist_pitch = 12; // r13
+    constexpr std::size_t waist_roll = 13;  // r14
+    auto angle_after = [&](std::size_t dof) {
+        std::vector<double> reals = zero_reals();
+        reals[amplitude + dof] = 20.0; // a constant 20 N·m (k = 0, δ = π/2)
+        reals[phase + dof] = pi / 2.0;
+        double angle = 0.0;
+        EpisodeOptions options;
+        options.before_step = [&](std::int64_t, sim::Robot& robot) { angle = robot.angle(dof); };
+        evaluate_evodyn(lgp::Program{}, reals, config, options);
+        return std::fabs(angle);
+    };
+    EXPECT_LT(angle_after(waist_roll), 0.06); // within world.motor_slack
+    config.evodyn.roll_friction = 5.0;
+    EXPECT_GT(angle_after(waist_roll), 0.3);
+    EXPECT_LT(angle_after(waist_pitch), 0.06);
+}
+
 // evodyn.joint_return_s: a push above the friction bends the waist, and once it ends the
 // held joint stays bent where the returning one comes back to the start pose.
 TEST(EvoDynEpisode, ReturningJointsComeBackToTheStartPoseAfterAPush) {

@@ -473,6 +473,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "model.mass=70",
                                                       "model.joint_range_scale=0.25",
                                                       "model.stance_width_scale=0.5",
+                                                      "evodyn.roll_friction=12.5",
                                                       "sensors.moving_average=25",
                                                       "sensors.touch=true",
                                                       "sensors.tilt=true",
