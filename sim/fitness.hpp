@@ -48,7 +48,7 @@ struct GatedSpeed {
     // would take for a step). 0: every flight is credited. FootLiftMeter::lift_m (2 cm)
     // is the height at which a lift counts as a step.
     double min_foot_lift_m = 0.0;
-    // With h > 0: a flight that has risen p < h is credited p/h of its gain instead of
+    // With w > 0 and h > 0: a flight that has risen p < h is credited p/h of its gain instead of
     // none (and charged as a slide for the rest), so a foot lifted 1 cm and set down ahead
     // earns half of a step's pay: a gradient from standing to stepping that the all-or-
     // nothing h leaves flat. A flight that rises h is credited in full either way.

@@ -461,8 +461,8 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.episode.gated_speed.min_foot_lift_m; }));
     keys.push_back(boolean(
         "fitness.graded_lift",
-        "with h > 0, a flight that rose p < h is credited p/h of its gain (the rest charged as "
-        "a slide) instead of none, so a lift lower than h earns part of a step's pay",
+        "with w > 0 and h > 0, a flight that rose p < h is credited p/h of its gain (the rest "
+        "charged as a slide) instead of none, so a lift lower than h earns part of a step's pay",
         [](auto& c) -> auto& { return c.episode.gated_speed.graded_lift; }));
     keys.push_back(number(
         "fitness.bank_after_s", closed(0.0, 3600.0),
