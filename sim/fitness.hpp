@@ -103,7 +103,9 @@ private:
     double track_slides(const dReal* left, const dReal* right,
                         const std::array<bool, 2>& on_ground);
     // The x a foot is charged for under Eq. 5 and Eq. 8: its slides and, until it has
-    // risen h (or, crediting on touchdown, until it has landed), its flight's.
+    // risen h (or, crediting on touchdown, until it has landed), its flight's (graded:
+    // the share of it not yet credited). A flight credited in full adds nothing, not
+    // even 0 × its x, so that the sums keep their bits without the graded key.
     double charged_x(std::size_t side) const {
         const double credited = credit_on_touchdown_ ? 0.0 : credited_share(flight_[side]);
         return credited >= 1.0 ? slid_x_[side] : slid_x_[side] + (1.0 - credited) * flight_[side].x;
