@@ -17,6 +17,7 @@ add_subdirectory(reliability)
 add_subdirectory(notebooks)
 add_subdirectory(robustness)
 add_subdirectory(golden)
+add_subdirectory(study)
 
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT})

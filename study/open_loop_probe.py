@@ -1,0 +1,240 @@
+#!/usr/bin/python3
+"""Open-loop probe of EvoDyn mode: is there a held step under Eq. 6 at all?
+
+The program is empty, so every output register stays 0, tanh 0 = 0 and Eq. 7 leaves
+the parameters where the chromosome put them: the torques are pure sinusoids,
+A_i sin(k_i t + δ_i), fixed for the whole episode. CMA-ES searches the 42 initial
+values (A, k, δ of the 14 DOFs; the 42 rates do nothing here and stay 0) for a
+score aimed straight at §4.2's outcome: upright to T and through the fall watch,
+with one touchdown ahead of the other foot. Every episode is a real `strider replay`
+(ODE, biped14) under the configuration and --set keys given.
+
+If the search finds held steps, a step exists under Eq. 6 and what evolution lacks
+is the search; if it does not, the reading itself rules the step out.
+
+Usage (docs/results.md, screen E25):
+  study/open_loop_probe.py --seed 1 --evals 3000 --out e25-s1 \\
+      --set evodyn.joint_friction=35 --set model.joint_range_scale=0.25
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOFS = 14
+WATCH_S = 2.0  # fitness.fall_watch_s: the seconds after T in which a held pose must not fall
+MIN_STEP_M = 0.05  # a touchdown this far ahead of the other foot is a step (foot_lifts_ahead)
+MAX_STEP_M = 0.30  # longer steps earn no more
+MAX_LIFT_M = 0.05  # higher lifts earn no more
+
+
+def reals_from(x):
+    """The 84 reals of a point x of the search space (42 numbers, about unit scale).
+
+    A_i = 35·x N·m (τ_max/2 at the paper's 70), k_i = 2π(1 + x) rad/s clipped at 0, δ_i = π·x: at x in [−1, 1]
+    these are the chromosome's random initial ranges (docs/episode.md); x = 0 is
+    A = 0, 1 Hz, phase 0. The 42 rates follow as zeros.
+    """
+    amplitude = 35.0 * x[:DOFS]
+    frequency = np.maximum(0.0, 2.0 * math.pi * (1.0 + x[DOFS:2 * DOFS]))
+    phase = math.pi * x[2 * DOFS:]
+    return np.concatenate([amplitude, frequency, phase, np.zeros(3 * DOFS)])
+
+
+def score_of(episode, duration_s):
+    """Upright time (T plus the watch) as a share, plus a lift, a step and the distance.
+
+    up = (seconds upright, counting the watch) / (T + watch) in [0, 1];
+    score = up + (min(lift, 5 cm) + 3·min(step ahead, 30 cm) + 2·clip(d, ±30 cm))·up¹⁶,
+    in metres, d the centre of mass's distance along x. Standing still scores 1, a held
+    lift up to 1.05 (the slope from standing toward a step), a held step forward
+    (a touchdown ≥ 5 cm ahead of the other foot, d ≥ 0) at least 1.15. The weight
+    up¹⁶ leaves a step that falls in the watch (up ≥ 0.91) under half its credit, so
+    that a late lunge does not pay as a held step.
+    """
+    up_s = episode["duration_s"]
+    if episode["termination"] == "time_limit":
+        after = episode["fell_after_t_s"]
+        up_s += WATCH_S if after is None else after
+    up = min(1.0, up_s / (duration_s + WATCH_S))
+    lift = min(episode["max_foot_lift_m"], MAX_LIFT_M)
+    distance = min(max(episode["distance_m"], -MAX_STEP_M), MAX_STEP_M)
+    return up + (lift + 3.0 * step_of(episode) + 2.0 * distance) * up ** 16
+
+
+def step_of(episode):
+    """The longest touchdown ahead of the other foot, if at least MIN_STEP_M, capped."""
+    ahead = [s for s in episode["step_lengths_m"] if s >= MIN_STEP_M]
+    return min(max(ahead), MAX_STEP_M) if ahead else 0.0
+
+
+def held_step(episode):
+    """§4.2's outcome: upright to T and through the watch, with a step ahead, not
+    drifting back."""
+    return (episode["termination"] == "time_limit" and episode["fell_after_t_s"] is None
+            and step_of(episode) > 0.0 and episode["distance_m"] >= 0.0)
+
+
+class Episodes:
+    """`strider replay` of an empty program with given reals, in parallel."""
+
+    def __init__(self, args):
+        self.work = tempfile.mkdtemp(prefix="strider-probe-")
+        self.program = os.path.join(self.work, "empty.txt")
+        with open(self.program, "w") as f:
+            f.write("# layout: evodyn\n")
+        self.base = [args.strider, "replay",
+                     "--config", args.config, "--program", self.program, "--json",
+                     "--set", f"fitness.fall_watch_s={WATCH_S:g}"]
+        for s in args.set:
+            self.base += ["--set", s]
+        self.extra = args.replay_option
+        self.pool = concurrent.futures.ThreadPoolExecutor(args.workers)
+        self.count = 0
+
+    def run(self, reals, extra=()):
+        fd, path = tempfile.mkstemp(suffix=".reals", dir=self.work)
+        with os.fdopen(fd, "w") as f:
+            f.write("".join(f"{r!r}\n" for r in reals))
+        try:
+            out = subprocess.run(self.base + ["--reals", path, *self.extra, *extra],
+                                 capture_output=True, text=True)
+        finally:
+            os.remove(path)
+        if out.returncode != 0:
+            sys.exit(f"open_loop_probe: strider replay failed: {out.stderr.strip()}")
+        return json.loads(out.stdout)
+
+    def many(self, reals_list):
+        self.count += len(reals_list)
+        return list(self.pool.map(self.run, reals_list))
+
+
+class Cmaes:
+    """CMA-ES with weighted recombination, rank-one and rank-μ updates (Hansen's
+    tutorial, 2016, Table 1 defaults), maximising."""
+
+    def __init__(self, n, sigma, rng, lam):
+        self.n, self.sigma, self.rng, self.lam = n, sigma, rng, lam
+        self.mu = lam // 2
+        w = math.log(self.mu + 0.5) - np.log(np.arange(1, self.mu + 1))
+        self.w = w / w.sum()
+        self.mueff = 1.0 / np.sum(self.w ** 2)
+        self.cc = (4 + self.mueff / n) / (n + 4 + 2 * self.mueff / n)
+        self.cs = (self.mueff + 2) / (n + self.mueff + 5)
+        self.c1 = 2 / ((n + 1.3) ** 2 + self.mueff)
+        self.cmu = min(1 - self.c1, 2 * (self.mueff - 2 + 1 / self.mueff)
+                       / ((n + 2) ** 2 + self.mueff))
+        self.damps = 1 + 2 * max(0, math.sqrt((self.mueff - 1) / (n + 1)) - 1) + self.cs
+        self.chin = math.sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n))
+        self.mean = np.zeros(n)
+        self.pc, self.ps = np.zeros(n), np.zeros(n)
+        self.C = np.eye(n)
+        self.generation = 0
+
+    def ask(self):
+        vals, vecs = np.linalg.eigh(self.C)
+        self.B, self.D = vecs, np.sqrt(np.maximum(vals, 1e-20))
+        self.z = self.rng.standard_normal((self.lam, self.n))
+        self.y = self.z * self.D @ self.B.T
+        return self.mean + self.sigma * self.y
+
+    def tell(self, scores):
+        order = np.argsort(-np.asarray(scores), kind="stable")[:self.mu]
+        yw = self.w @ self.y[order]
+        self.mean = self.mean + self.sigma * yw
+        inv_sqrt_c_yw = self.B @ ((self.B.T @ yw) / self.D)
+        self.ps = (1 - self.cs) * self.ps + math.sqrt(
+            self.cs * (2 - self.cs) * self.mueff) * inv_sqrt_c_yw
+        self.generation += 1
+        hsig = (np.linalg.norm(self.ps) / math.sqrt(1 - (1 - self.cs) ** (2 * self.generation))
+                < (1.4 + 2 / (self.n + 1)) * self.chin)
+        self.pc = (1 - self.cc) * self.pc + hsig * math.sqrt(
+            self.cc * (2 - self.cc) * self.mueff) * yw
+        rank_mu = (self.y[order].T * self.w) @ self.y[order]
+        self.C = ((1 - self.c1 - self.cmu) * self.C
+                  + self.c1 * (np.outer(self.pc, self.pc)
+                               + (1 - hsig) * self.cc * (2 - self.cc) * self.C)
+                  + self.cmu * rank_mu)
+        self.sigma *= math.exp((self.cs / self.damps) * (np.linalg.norm(self.ps) / self.chin - 1))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--seed", type=int, required=True, help="the search's seed")
+    parser.add_argument("--evals", type=int, default=3000, help="episodes in all")
+    parser.add_argument("--out", required=True, help="prefix: PREFIX.jsonl (a row per "
+                        "generation), PREFIX.held.jsonl (every held step, with its reals), "
+                        "PREFIX.reals (the best, for strider replay --reals)")
+    parser.add_argument("--config", default=os.path.join(ROOT, "configs", "quick-evodyn.toml"))
+    parser.add_argument("--set", action="append", default=[], help="KEY=VALUE for replay")
+    parser.add_argument("--strider", default=os.path.join(ROOT, "build", "src", "app", "strider"),
+                        help="the strider binary (default: the build folder's)")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--sigma", type=float, default=1.0, help="CMA-ES's first step size")
+    parser.add_argument("--objective", choices=["step", "fitness"], default="step",
+                        help="what CMA-ES maximises: step, the score aimed at a held step "
+                        "(score_of); fitness, the episode's own F (Eq. 8 under the --set "
+                        "keys), as evolution ranks it")
+    parser.add_argument("--replay-option", action="append", default=[],
+                        help="an option passed to every replay, e.g. --stepper=world")
+    args = parser.parse_args()
+    if args.evals < 16 or args.sigma <= 0 or args.workers < 1:
+        parser.error("--evals must be at least 16 (one generation), --sigma above 0 and "
+                     "--workers at least 1")
+
+    episodes = Episodes(args)
+    probe = episodes.run(np.zeros(6 * DOFS))  # also checks the config before the search
+    duration_s = probe["duration_s"] if probe["termination"] == "time_limit" else None
+    if duration_s is None:
+        sys.exit("open_loop_probe: the torque-free biped does not stand to T under this "
+                 "reading; the probe assumes it does")
+    rng = np.random.default_rng(args.seed)
+    es = Cmaes(3 * DOFS, args.sigma, rng, lam=16)
+    best = (-math.inf, None, None)
+    with open(args.out + ".jsonl", "w") as log, open(args.out + ".held.jsonl", "w") as found:
+        while episodes.count + es.lam <= args.evals:
+            xs = es.ask()
+            reals = [reals_from(x) for x in xs]
+            results = episodes.many(reals)
+            if args.objective == "step":
+                scores = [score_of(r, duration_s) for r in results]
+            else:
+                scores = [r["fitness"] for r in results]
+            es.tell(scores)
+            i = int(np.argmax(scores))
+            if scores[i] > best[0]:
+                best = (scores[i], reals[i], results[i])
+            held = 0
+            for j, r in enumerate(results):
+                if held_step(r):
+                    held += 1
+                    found.write(json.dumps({"eval": episodes.count - es.lam + j + 1,
+                                            "score": scores[j], "reals": list(reals[j]),
+                                            "episode": r}) + "\n")
+            row = {"generation": es.generation, "evals": episodes.count,
+                   "best_score": scores[i], "mean_score": float(np.mean(scores)),
+                   "held_steps": held, "sigma": es.sigma, "best": results[i]}
+            log.write(json.dumps(row) + "\n")
+            log.flush()
+            found.flush()
+            print(f"gen {es.generation:4d} evals {episodes.count:5d} best {scores[i]:.3f} "
+                  f"(overall {best[0]:.3f}) mean {np.mean(scores):.3f} held {held} "
+                  f"sigma {es.sigma:.3f}", flush=True)
+    with open(args.out + ".reals", "w") as f:
+        f.write(f"# open_loop_probe.py --seed {args.seed}: score {best[0]:.4f}\n")
+        f.write("".join(f"{r!r}\n" for r in best[1]))
+    shutil.rmtree(episodes.work, ignore_errors=True)
+    print(json.dumps({"score": best[0], "episode": best[2]}))
+
+
+if __name__ == "__main__":
+    main()
