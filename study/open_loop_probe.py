@@ -34,19 +34,29 @@ WATCH_S = 2.0  # fitness.fall_watch_s: the seconds after T in which a held pose 
 MIN_STEP_M = 0.05  # a touchdown this far ahead of the other foot is a step (foot_lifts_ahead)
 MAX_STEP_M = 0.30  # longer steps earn no more
 MAX_LIFT_M = 0.05  # higher lifts earn no more
+F_SCALE = 2000.0  # step+fitness: F at which its term is worth a whole upright episode
 
 
 def reals_from(x):
     """The 84 reals of a point x of the search space (42 numbers, about unit scale).
 
-    A_i = 35·x N·m (τ_max/2 at the paper's 70), k_i = 2π(1 + x) rad/s clipped at 0, δ_i = π·x: at x in [−1, 1]
-    these are the chromosome's random initial ranges (docs/episode.md); x = 0 is
-    A = 0, 1 Hz, phase 0. The 42 rates follow as zeros.
+    A_i = 35·x N·m (τ_max/2 at the paper's 70), k_i = 2π(1 + x) rad/s clipped at 0 and
+    δ_i = π·x: at x in [−1, 1] these are the chromosome's random initial ranges
+    (docs/episode.md); x = 0 is A = 0, 1 Hz, phase 0. The 42 rates follow as zeros.
     """
     amplitude = 35.0 * x[:DOFS]
     frequency = np.maximum(0.0, 2.0 * math.pi * (1.0 + x[DOFS:2 * DOFS]))
     phase = math.pi * x[2 * DOFS:]
     return np.concatenate([amplitude, frequency, phase, np.zeros(3 * DOFS)])
+
+
+def up_of(episode, duration_s):
+    """Seconds upright, counting the watch after T, as a share of T + watch."""
+    up_s = episode["duration_s"]
+    if episode["termination"] == "time_limit":
+        after = episode["fell_after_t_s"]
+        up_s += WATCH_S if after is None else after
+    return min(1.0, up_s / (duration_s + WATCH_S))
 
 
 def score_of(episode, duration_s):
@@ -60,14 +70,21 @@ def score_of(episode, duration_s):
     up¹⁶ leaves a step that falls in the watch (up ≥ 0.91) under half its credit, so
     that a late lunge does not pay as a held step.
     """
-    up_s = episode["duration_s"]
-    if episode["termination"] == "time_limit":
-        after = episode["fell_after_t_s"]
-        up_s += WATCH_S if after is None else after
-    up = min(1.0, up_s / (duration_s + WATCH_S))
+    up = up_of(episode, duration_s)
     lift = min(episode["max_foot_lift_m"], MAX_LIFT_M)
     distance = min(max(episode["distance_m"], -MAX_STEP_M), MAX_STEP_M)
     return up + (lift + 3.0 * step_of(episode) + 2.0 * distance) * up ** 16
+
+
+def objective(name, episode, duration_s):
+    """The value CMA-ES maximises (--objective)."""
+    if name == "fitness":
+        return episode["fitness"]
+    score = score_of(episode, duration_s)
+    if name == "step+fitness":
+        f = min(max(episode["fitness"] / F_SCALE, -1.0), 1.0)
+        score += f * up_of(episode, duration_s) ** 16
+    return score
 
 
 def step_of(episode):
@@ -180,10 +197,13 @@ def main():
                         help="the strider binary (default: the build folder's)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--sigma", type=float, default=1.0, help="CMA-ES's first step size")
-    parser.add_argument("--objective", choices=["step", "fitness"], default="step",
+    parser.add_argument("--objective", choices=["step", "fitness", "step+fitness"],
+                        default="step",
                         help="what CMA-ES maximises: step, the score aimed at a held step "
                         "(score_of); fitness, the episode's own F (Eq. 8 under the --set "
-                        "keys), as evolution ranks it")
+                        "keys), as evolution ranks it; step+fitness, the score plus "
+                        "clip(F / 2000, ±1) weighted by up¹⁶ as the step is, to ask for a "
+                        "held step that F values")
     parser.add_argument("--replay-option", action="append", default=[],
                         help="an option passed to every replay, e.g. --stepper=world")
     args = parser.parse_args()
@@ -205,10 +225,7 @@ def main():
             xs = es.ask()
             reals = [reals_from(x) for x in xs]
             results = episodes.many(reals)
-            if args.objective == "step":
-                scores = [score_of(r, duration_s) for r in results]
-            else:
-                scores = [r["fitness"] for r in results]
+            scores = [objective(args.objective, r, duration_s) for r in results]
             es.tell(scores)
             i = int(np.argmax(scores))
             if scores[i] > best[0]:

@@ -80,6 +80,20 @@ class Score(unittest.TestCase):
         self.assertFalse(probe.held_step(back))
 
 
+class Objective(unittest.TestCase):
+    def test_fitness_is_the_episodes_own_f(self):
+        self.assertEqual(probe.objective("fitness", dict(episode(), fitness=-12.5), 20.0), -12.5)
+
+    def test_step_and_fitness_adds_f_over_2000_clipped_and_weighted_as_the_step(self):
+        held = dict(episode(steps=[0.10]), fitness=1000.0)
+        self.assertAlmostEqual(probe.objective("step+fitness", held, 20.0), 1.3 + 0.5)
+        drifting = dict(episode(steps=[0.10]), fitness=-5000.0)
+        self.assertAlmostEqual(probe.objective("step+fitness", drifting, 20.0), 1.3 - 1.0)
+        fall = dict(episode(duration_s=11.0, termination="fall"), fitness=1000.0)
+        self.assertAlmostEqual(probe.objective("step+fitness", fall, 20.0),
+                               0.5 + 0.5 * 0.5 ** 16)
+
+
 class Cmaes(unittest.TestCase):
     def test_it_finds_the_top_of_a_shifted_bowl_in_42_dimensions(self):
         top = np.linspace(-0.5, 0.5, 42)
