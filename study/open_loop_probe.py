@@ -54,8 +54,8 @@ def up_of(episode, duration_s):
     """Seconds upright, counting the watch after T, as a share of T + watch."""
     up_s = episode["duration_s"]
     if episode["termination"] == "time_limit":
-        after = episode["fell_after_t_s"]
-        up_s += WATCH_S if after is None else after
+        fell_at = episode["fell_after_t_s"]  # the time of a fall in the watch, from the start
+        up_s += WATCH_S if fell_at is None else fell_at - duration_s
     return min(1.0, up_s / (duration_s + WATCH_S))
 
 

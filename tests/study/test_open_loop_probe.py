@@ -64,7 +64,7 @@ class Score(unittest.TestCase):
         self.assertFalse(probe.held_step(episode(steps=[0.049])))
 
     def test_a_step_that_falls_in_the_watch_keeps_under_half_its_credit(self):
-        late = episode(steps=[0.30], after=1.0)
+        late = episode(steps=[0.30], after=21.0)  # fell 1 s into the watch
         up = 21.0 / 22.0
         self.assertAlmostEqual(probe.score_of(late, 20.0), up + 0.9 * up ** 16)
         self.assertLess(up ** 16, 0.5)
