@@ -37,13 +37,16 @@ MAX_LIFT_M = 0.05  # higher lifts earn no more
 F_SCALE = 2000.0  # step+fitness: F at which its term is worth a whole upright episode
 
 
-def reals_from(x):
+def reals_from(x, bounded=True):
     """The 84 reals of a point x of the search space (42 numbers, about unit scale).
 
     A_i = 35·x N·m (τ_max/2 at the paper's 70), k_i = 2π(1 + x) rad/s clipped at 0 and
     δ_i = π·x: at x in [−1, 1] these are the chromosome's random initial ranges
-    (docs/episode.md); x = 0 is A = 0, 1 Hz, phase 0. The 42 rates follow as zeros.
+    (docs/episode.md), which evolution's real mutation keeps every gene in; bounded,
+    x is clipped to them. x = 0 is A = 0, 1 Hz, phase 0. The 42 rates follow as zeros.
     """
+    if bounded:
+        x = np.clip(x, -1.0, 1.0)
     amplitude = 35.0 * x[:DOFS]
     frequency = np.maximum(0.0, 2.0 * math.pi * (1.0 + x[DOFS:2 * DOFS]))
     phase = math.pi * x[2 * DOFS:]
@@ -197,6 +200,10 @@ def main():
                         help="the strider binary (default: the build folder's)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--sigma", type=float, default=1.0, help="CMA-ES's first step size")
+    parser.add_argument("--unbounded", action="store_true",
+                        help="let A, k and δ leave the chromosome's ranges, which evolution "
+                        "keeps them in (A beyond ±35 N·m is then clamped at τ_max, k above "
+                        "4π rad/s aliases at 20 updates per second)")
     parser.add_argument("--objective", choices=["step", "fitness", "step+fitness"],
                         default="step",
                         help="what CMA-ES maximises: step, the score aimed at a held step "
@@ -223,7 +230,7 @@ def main():
     with open(args.out + ".jsonl", "w") as log, open(args.out + ".held.jsonl", "w") as found:
         while episodes.count + es.lam <= args.evals:
             xs = es.ask()
-            reals = [reals_from(x) for x in xs]
+            reals = [reals_from(x, not args.unbounded) for x in xs]
             results = episodes.many(reals)
             scores = [objective(args.objective, r, duration_s) for r in results]
             es.tell(scores)

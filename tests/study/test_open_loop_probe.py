@@ -44,10 +44,15 @@ class RealsFrom(unittest.TestCase):
         np.testing.assert_allclose(hi[[0, 14, 28]], [35.0, 4 * math.pi, math.pi])
         np.testing.assert_allclose(lo[[13, 27, 41]], [-35.0, 0.0, -math.pi])
 
-    def test_a_frequency_below_zero_is_clipped_at_zero(self):
-        x = np.zeros(42)
+    def test_bounded_the_reals_stay_in_the_ranges_evolution_keeps_them_in(self):
+        r = probe.reals_from(np.full(42, 3.0))
+        np.testing.assert_allclose(r[[0, 14, 28]], [35.0, 4 * math.pi, math.pi])
+
+    def test_unbounded_they_go_past_and_a_frequency_below_zero_is_clipped_at_zero(self):
+        x = np.full(42, 3.0)
         x[14] = -3.0
-        self.assertEqual(probe.reals_from(x)[14], 0.0)
+        r = probe.reals_from(x, bounded=False)
+        np.testing.assert_allclose(r[[0, 14, 15, 28]], [105.0, 0.0, 8 * math.pi, 3 * math.pi])
 
 
 class Score(unittest.TestCase):
