@@ -37,16 +37,18 @@ MAX_LIFT_M = 0.05  # higher lifts earn no more
 F_SCALE = 2000.0  # step+fitness: F at which its term is worth a whole upright episode
 
 
-def reals_from(x, bounded=True):
+def reals_from(x, bounded=True, amplitude_bound=35.0):
     """The 84 reals of a point x of the search space (42 numbers, about unit scale).
 
     A_i = 35·x N·m (τ_max/2 at the paper's 70), k_i = 2π(1 + x) rad/s clipped at 0 and
     δ_i = π·x: at x in [−1, 1] these are the chromosome's random initial ranges
-    (docs/episode.md), which evolution's real mutation keeps every gene in; bounded,
-    x is clipped to them. x = 0 is A = 0, 1 Hz, phase 0. The 42 rates follow as zeros.
+    (docs/episode.md), which evolution's real mutation keeps every gene in. Bounded,
+    k and δ are clipped to them and A to ±amplitude_bound N·m. x = 0 is A = 0, 1 Hz,
+    phase 0. The 42 rates follow as zeros.
     """
     if bounded:
-        x = np.clip(x, -1.0, 1.0)
+        a = amplitude_bound / 35.0
+        x = np.concatenate([np.clip(x[:DOFS], -a, a), np.clip(x[DOFS:], -1.0, 1.0)])
     amplitude = 35.0 * x[:DOFS]
     frequency = np.maximum(0.0, 2.0 * math.pi * (1.0 + x[DOFS:2 * DOFS]))
     phase = math.pi * x[2 * DOFS:]
@@ -204,6 +206,9 @@ def main():
                         help="let A, k and δ leave the chromosome's ranges, which evolution "
                         "keeps them in (A beyond ±35 N·m is then clamped at τ_max, k above "
                         "4π rad/s aliases at 20 updates per second)")
+    parser.add_argument("--amplitude-bound", type=float, default=35.0,
+                        help="bounded, A_i stays within ± this, N·m (default 35: the "
+                        "chromosome's range at τ_max = 70, evodyn.amplitude_share 0.5)")
     parser.add_argument("--objective", choices=["step", "fitness", "step+fitness"],
                         default="step",
                         help="what CMA-ES maximises: step, the score aimed at a held step "
@@ -214,9 +219,9 @@ def main():
     parser.add_argument("--replay-option", action="append", default=[],
                         help="an option passed to every replay, e.g. --stepper=world")
     args = parser.parse_args()
-    if args.evals < 16 or args.sigma <= 0 or args.workers < 1:
-        parser.error("--evals must be at least 16 (one generation), --sigma above 0 and "
-                     "--workers at least 1")
+    if args.evals < 16 or args.sigma <= 0 or args.workers < 1 or not args.amplitude_bound > 0:
+        parser.error("--evals must be at least 16 (one generation), --sigma and "
+                     "--amplitude-bound above 0, and --workers at least 1")
 
     episodes = Episodes(args)
     probe = episodes.run(np.zeros(6 * DOFS))  # also checks the config before the search
@@ -230,7 +235,7 @@ def main():
     with open(args.out + ".jsonl", "w") as log, open(args.out + ".held.jsonl", "w") as found:
         while episodes.count + es.lam <= args.evals:
             xs = es.ask()
-            reals = [reals_from(x, not args.unbounded) for x in xs]
+            reals = [reals_from(x, not args.unbounded, args.amplitude_bound) for x in xs]
             results = episodes.many(reals)
             scores = [objective(args.objective, r, duration_s) for r in results]
             es.tell(scores)

@@ -48,6 +48,12 @@ class RealsFrom(unittest.TestCase):
         r = probe.reals_from(np.full(42, 3.0))
         np.testing.assert_allclose(r[[0, 14, 28]], [35.0, 4 * math.pi, math.pi])
 
+    def test_an_amplitude_bound_holds_a_and_leaves_k_and_delta_in_their_ranges(self):
+        r = probe.reals_from(np.full(42, 3.0), amplitude_bound=70.0)
+        np.testing.assert_allclose(r[[0, 13, 14, 28]], [70.0, 70.0, 4 * math.pi, math.pi])
+        r = probe.reals_from(np.full(42, -0.5), amplitude_bound=70.0)
+        np.testing.assert_allclose(r[[0, 28]], [-17.5, -0.5 * math.pi])
+
     def test_unbounded_they_go_past_and_a_frequency_below_zero_is_clipped_at_zero(self):
         x = np.full(42, 3.0)
         x[14] = -3.0
