@@ -107,7 +107,8 @@ void run_physics_bench(const BenchOptions& opt) {
         if (evodyn) {
             // And random reals from the ranges the EA starts from.
             const std::vector<double> reals = control::random_evodyn_reals(
-                rng, episode.evodyn.max_torque, episode.evodyn.rate_crossing_s);
+                rng, episode.evodyn.max_torque, episode.evodyn.amplitude_share,
+                episode.evodyn.rate_crossing_s);
             t = timed<std::vector<double>>(
                 [&](std::vector<double>& torques) {
                     control::EpisodeOptions options;

@@ -85,6 +85,7 @@ Survey random_survey(const SurveyOptions& opt) {
     std::vector<deme::RealGene> genes;
     if (io::evodyn_mode(config)) {
         const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque,
+                                                        config.episode.evodyn.amplitude_share,
                                                         config.episode.evodyn.rate_crossing_s);
         genes.assign(ranges.begin(), ranges.end());
     }

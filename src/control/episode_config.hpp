@@ -126,6 +126,11 @@ struct EvoDynConfig {
     // a torque above the friction bends the joint, and the joint returns once the torque
     // drops below it. Needs joint_friction > 0 (src/io/config.cpp).
     std::optional<double> joint_return_s;
+    // evodyn.amplitude_share: the amplitudes A_i are drawn from, and mutated within,
+    // ±this·max_torque (control/evodyn_genome.hpp). The paper gives no range; 0.5 is
+    // Strider's. With joint_friction at max_torque/2 or more, the chromosome's sinusoids
+    // alone never turn a joint: only the program, growing A_i by Eq. 7, can.
+    double amplitude_share = 0.5;
     // evodyn.rate_crossing_s: how slowly Eq. 7 lets a parameter vary. The rate constants c
     // are drawn from, and mutated within, [0, width / this], width being the parameter's
     // initial range (control/evodyn_genome.hpp): at its fastest a parameter crosses that

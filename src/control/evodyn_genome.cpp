@@ -26,12 +26,14 @@ std::string number_text(double value) {
 
 } // namespace
 
-std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque,
-                                                              double rate_crossing_s) {
+std::array<RealRange, evodyn_reals::count>
+evodyn_real_ranges(double max_torque, double amplitude_share, double rate_crossing_s) {
+    const double amplitude = amplitude_share * max_torque;
     const std::array<RealRange, 3> parameter = {
-        RealRange{-0.5 * max_torque, 0.5 * max_torque}, // A_i, N·m
-        RealRange{0.0, 2.0 * pi * 2.0},                 // k_i, rad/s: 0–2 Hz
-        RealRange{-pi, pi}};                            // δ_i, rad
+        RealRange{-amplitude, amplitude}, // A_i, N·m
+
+        RealRange{0.0, 2.0 * pi * 2.0}, // k_i, rad/s: 0–2 Hz
+        RealRange{-pi, pi}};            // δ_i, rad
     std::array<RealRange, evodyn_reals::count> ranges{};
     for (std::size_t g = 0; g < parameter.size(); ++g) {
         const RealRange rate{0.0, (parameter[g].upper - parameter[g].lower) / rate_crossing_s};
@@ -43,10 +45,12 @@ std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque,
     return ranges;
 }
 
-std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque, double rate_crossing_s) {
+std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque, double amplitude_share,
+                                        double rate_crossing_s) {
     std::vector<double> reals;
     reals.reserve(evodyn_reals::count);
-    for (const RealRange& range : evodyn_real_ranges(max_torque, rate_crossing_s)) {
+    for (const RealRange& range :
+         evodyn_real_ranges(max_torque, amplitude_share, rate_crossing_s)) {
         reals.push_back(range.lower + (range.upper - range.lower) * rng.uniform01());
     }
     return reals;

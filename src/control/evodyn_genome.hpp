@@ -34,12 +34,14 @@ inline constexpr std::size_t count = 84;
 } // namespace evodyn_reals
 
 // The initialisation ranges of the 84 reals, in chromosome order, for torques limited
-// to ±max_torque (evodyn.max_torque) and rates whose fastest crosses a parameter's range
-// in rate_crossing_s seconds (evodyn.rate_crossing_s). The paper gives none; these are
+// to ±max_torque (evodyn.max_torque), amplitudes within ±amplitude_share·max_torque
+// (evodyn.amplitude_share) and rates whose fastest crosses a parameter's range in
+// rate_crossing_s seconds (evodyn.rate_crossing_s). The paper gives none; these are
 // Strider's:
-//   A_i ∈ [−max_torque/2, max_torque/2]: Winter's peak joint moments in walking are
-//     about 1–1.5 N·m/kg (45–70 N·m here), so half the limit spans gait-sized torques
-//     without starting every joint at its limit; the sign is free (A sin x = −A sin(x+π)).
+//   A_i ∈ ±amplitude_share·max_torque, by default ±max_torque/2: Winter's peak joint
+//     moments in walking are about 1–1.5 N·m/kg (45–70 N·m here), so half the limit
+//     spans gait-sized torques without starting every joint at its limit; the sign is
+//     free (A sin x = −A sin(x+π)).
 //   k_i ∈ [0, 4π] rad/s, 0–2 Hz: a human stride is about 1 Hz (each joint oscillates
 //     once per stride), a step 2 Hz; 0 is a constant torque A_i sin δ_i.
 //   δ_i ∈ [−π, π]: every phase once.
@@ -48,12 +50,13 @@ inline constexpr std::size_t count = 84;
 //     at its fastest a parameter crosses its whole range in rate_crossing_s, by default
 //     a fifth of T = 20 s. "Allowed to vary slowly" (§3.2.2), since |dz/dt| ≤ c; c ≥ 0
 //     because tanh r gives the direction.
-std::array<RealRange, evodyn_reals::count> evodyn_real_ranges(double max_torque,
-                                                              double rate_crossing_s);
+std::array<RealRange, evodyn_reals::count>
+evodyn_real_ranges(double max_torque, double amplitude_share, double rate_crossing_s);
 
-// 84 reals drawn uniformly from evodyn_real_ranges(max_torque, rate_crossing_s), in
-// chromosome order, one draw of `rng` (uniform01) each.
-std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque, double rate_crossing_s);
+// 84 reals drawn uniformly from evodyn_real_ranges(...), in chromosome order, one draw of
+// `rng` (uniform01) each.
+std::vector<double> random_evodyn_reals(lgp::Rng& rng, double max_torque, double amplitude_share,
+                                        double rate_crossing_s);
 
 // The paper's name of real j (0-based): "A_1", "k_14", "δ_3", "c(A_1)", "c(δ_14)".
 std::string evodyn_real_name(std::size_t j);

@@ -276,6 +276,11 @@ std::vector<ConfigKey> make_keys() {
         "at (θ₀ − θ)/this rad/s, s (\"none\": held where they are; needs evodyn.joint_friction)",
         [](auto& c) -> auto& { return c.episode.evodyn.joint_return_s; }));
     keys.push_back(number(
+        "evodyn.amplitude_share", left_open(0.0, 1.0),
+        "EvoDyn mode: the amplitudes A_i of Eq. 6 are drawn and mutated within ±this × "
+        "evodyn.max_torque",
+        [](auto& c) -> auto& { return c.episode.evodyn.amplitude_share; }));
+    keys.push_back(number(
         "evodyn.rate_crossing_s", closed(0.01, 10000.0),
         "EvoDyn mode: the rate constants c of Eq. 7 are drawn and mutated within [0, width / "
         "this], so a parameter at its fastest crosses its initial range in this time, s",

@@ -16,6 +16,7 @@ void set_real_genes(io::Config& config) {
         return;
     }
     const auto ranges = control::evodyn_real_ranges(config.episode.evodyn.max_torque,
+                                                    config.episode.evodyn.amplitude_share,
                                                     config.episode.evodyn.rate_crossing_s);
     config.evolution.real_genes.assign(ranges.begin(), ranges.end());
 }

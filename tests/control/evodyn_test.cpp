@@ -49,7 +49,7 @@ std::vector<double> zero_reals() {
 
 std::vector<double> random_reals(std::uint64_t seed) {
     lgp::Rng rng(seed);
-    return random_evodyn_reals(rng, 70.0, 4.0);
+    return random_evodyn_reals(rng, 70.0, 0.5, 4.0);
 }
 
 lgp::Program random_program(std::uint64_t seed) {
@@ -76,7 +76,7 @@ TEST(EvoDynReals, AreAThenKThenDeltaThenTheirRatesInJointOrder) {
 }
 
 TEST(EvoDynReals, RangesFollowTheTorqueLimit) {
-    const auto ranges = evodyn_real_ranges(70.0, 4.0);
+    const auto ranges = evodyn_real_ranges(70.0, 0.5, 4.0);
     for (std::size_t i = 0; i < evodyn_joints; ++i) {
         EXPECT_EQ(ranges[amplitude + i], (RealRange{-35.0, 35.0})) << i;
         EXPECT_EQ(ranges[frequency + i], (RealRange{0.0, 4.0 * pi})) << i; // 0–2 Hz
@@ -86,13 +86,28 @@ TEST(EvoDynReals, RangesFollowTheTorqueLimit) {
         EXPECT_EQ(ranges[frequency_rate + i], (RealRange{0.0, pi})) << i;
         EXPECT_EQ(ranges[phase_rate + i], (RealRange{0.0, pi / 2.0})) << i;
     }
-    EXPECT_EQ(evodyn_real_ranges(10.0, 4.0)[0], (RealRange{-5.0, 5.0}));
+    EXPECT_EQ(evodyn_real_ranges(10.0, 0.5, 4.0)[0], (RealRange{-5.0, 5.0}));
+}
+
+TEST(EvoDynReals, AmplitudesAndTheirRatesFollowTheirShareOfTheTorqueLimit) {
+    // evodyn.amplitude_share = 1: A_i within ±τ_max, so that A alone can pass a friction
+    // of τ_max/2; its rate still crosses the (now doubled) range in 4 s.
+    const auto wide = evodyn_real_ranges(70.0, 1.0, 4.0);
+    const auto usual = evodyn_real_ranges(70.0, 0.5, 4.0);
+    for (std::size_t i = 0; i < evodyn_joints; ++i) {
+        EXPECT_EQ(wide[amplitude + i], (RealRange{-70.0, 70.0})) << i;
+        EXPECT_EQ(wide[amplitude_rate + i], (RealRange{0.0, 140.0 / 4.0})) << i;
+        EXPECT_EQ(wide[frequency + i], usual[frequency + i]) << i;
+        EXPECT_EQ(wide[phase + i], usual[phase + i]) << i;
+        EXPECT_EQ(wide[frequency_rate + i], usual[frequency_rate + i]) << i;
+        EXPECT_EQ(wide[phase_rate + i], usual[phase_rate + i]) << i;
+    }
 }
 
 TEST(EvoDynReals, RatesFollowTheCrossingTimeAndTheParametersDoNot) {
     // evodyn.rate_crossing_s = 40: at its fastest a parameter crosses its range in 40 s.
-    const auto slow = evodyn_real_ranges(70.0, 40.0);
-    const auto usual = evodyn_real_ranges(70.0, 4.0);
+    const auto slow = evodyn_real_ranges(70.0, 0.5, 40.0);
+    const auto usual = evodyn_real_ranges(70.0, 0.5, 4.0);
     for (std::size_t i = 0; i < evodyn_joints; ++i) {
         EXPECT_EQ(slow[amplitude + i], usual[amplitude + i]) << i;
         EXPECT_EQ(slow[frequency + i], usual[frequency + i]) << i;
@@ -105,15 +120,15 @@ TEST(EvoDynReals, RatesFollowTheCrossingTimeAndTheParametersDoNot) {
 
 TEST(EvoDynReals, RandomOnesLieInTheirRangesAndFollowTheSeed) {
     lgp::Rng rng(9);
-    const std::vector<double> reals = random_evodyn_reals(rng, 70.0, 4.0);
+    const std::vector<double> reals = random_evodyn_reals(rng, 70.0, 0.5, 4.0);
     ASSERT_EQ(reals.size(), count);
-    const auto ranges = evodyn_real_ranges(70.0, 4.0);
+    const auto ranges = evodyn_real_ranges(70.0, 0.5, 4.0);
     for (std::size_t j = 0; j < count; ++j) {
         EXPECT_GE(reals[j], ranges[j].lower) << evodyn_real_name(j);
         EXPECT_LT(reals[j], ranges[j].upper) << evodyn_real_name(j);
     }
     lgp::Rng same(9);
-    EXPECT_EQ(random_evodyn_reals(same, 70.0, 4.0), reals);
+    EXPECT_EQ(random_evodyn_reals(same, 70.0, 0.5, 4.0), reals);
     EXPECT_EQ(rng, same); // one draw per real
     lgp::Rng counted(9);
     for (std::size_t j = 0; j < count; ++j) {

@@ -81,7 +81,7 @@ lgp::Program evodyn_program() {
 
 // 84 reals, each at a fixed share of its range, the share stepping with the index.
 std::vector<double> evodyn_reals(double max_torque) {
-    const auto ranges = control::evodyn_real_ranges(max_torque, 4.0);
+    const auto ranges = control::evodyn_real_ranges(max_torque, 0.5, 4.0);
     std::vector<double> reals;
     for (std::size_t j = 0; j < ranges.size(); ++j) {
         const double share = 0.45 + static_cast<double>((j * 7) % 11) / 100.0;

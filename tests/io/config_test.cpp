@@ -559,6 +559,7 @@ TEST_F(ConfigTest, EvoDynModeStartsFromItsOwnDefaults) {
     EXPECT_EQ(e.evodyn.max_torque, 70.0);
     EXPECT_EQ(e.evodyn.joint_friction, 0.0);  // free joints: the paper describes none
     EXPECT_EQ(e.evodyn.rate_crossing_s, 4.0); // Strider's reading of "vary slowly"
+    EXPECT_EQ(e.evodyn.amplitude_share, 0.5); // A_i within ±τ_max/2
     EXPECT_FALSE(e.evodyn.joint_return_s.has_value());
     EXPECT_EQ(e.evodyn.limits.fall_com_height, 0.5);
     EXPECT_TRUE(e.evodyn.limits.upper_body_below_waist);
@@ -717,6 +718,10 @@ TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
               "--set: evodyn.max_torque = 0: must be in (0, 10000]");
     EXPECT_EQ(set_error({"evodyn.joint_friction=-1"}),
               "--set: evodyn.joint_friction = -1: must be in [0, 10000]");
+    EXPECT_EQ(set_error({"evodyn.amplitude_share=0"}),
+              "--set: evodyn.amplitude_share = 0: must be in (0, 1]");
+    EXPECT_EQ(set_error({"evodyn.amplitude_share=1.5"}),
+              "--set: evodyn.amplitude_share = 1.5: must be in (0, 1]");
     EXPECT_EQ(set_error({"evodyn.rate_crossing_s=0"}),
               "--set: evodyn.rate_crossing_s = 0: must be in [0.01, 10000]");
     EXPECT_EQ(set_error({"evodyn.joint_return_s=0"}),
@@ -725,16 +730,18 @@ TEST_F(ConfigTest, EvoDynKeysAreCheckedAndRoundTrip) {
               "config: evodyn.joint_return_s = 0.5 needs evodyn.joint_friction > 0: the joints "
               "return through their friction's motors");
     const Config changed = load_config(
-        std::nullopt, {"run.mode=evodyn", "evodyn.max_torque=45.5", "evodyn.joint_friction=12.5",
-                       "evodyn.rate_crossing_s=40", "evodyn.joint_return_s=0.5",
-                       "evodyn.fall_com_height=0.6", "evodyn.upper_body_below_waist=false",
-                       "evodyn.max_lateral_deviation=0.3", "evodyn.max_first_step=0.25"});
+        std::nullopt,
+        {"run.mode=evodyn", "evodyn.max_torque=45.5", "evodyn.joint_friction=12.5",
+         "evodyn.rate_crossing_s=40", "evodyn.joint_return_s=0.5", "evodyn.amplitude_share=0.75",
+         "evodyn.fall_com_height=0.6", "evodyn.upper_body_below_waist=false",
+         "evodyn.max_lateral_deviation=0.3", "evodyn.max_first_step=0.25"});
     const Config again = load_config(file(format_config(changed)));
     EXPECT_EQ(format_config(again), format_config(changed));
     EXPECT_EQ(again.run.mode, RunMode::evodyn);
     EXPECT_EQ(again.episode.evodyn.max_torque, 45.5);
     EXPECT_EQ(again.episode.evodyn.joint_friction, 12.5);
     EXPECT_EQ(again.episode.evodyn.rate_crossing_s, 40.0);
+    EXPECT_EQ(again.episode.evodyn.amplitude_share, 0.75);
     EXPECT_EQ(again.episode.evodyn.joint_return_s, 0.5);
     EXPECT_EQ(again.episode.evodyn.limits.fall_com_height, 0.6);
     EXPECT_FALSE(again.episode.evodyn.limits.upper_body_below_waist);

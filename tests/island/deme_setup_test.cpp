@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <algorithm>
 #include <vector>
 
@@ -94,6 +96,17 @@ TEST(DemeSetup, EvoDynGenesTakeTheRatesCrossingTime) {
     ASSERT_EQ(config.evolution.real_genes.size(), 84u);
     EXPECT_EQ(config.evolution.real_genes[0], (deme::RealGene{-35.0, 35.0})); // A_1: ±τ_max/2
     EXPECT_EQ(config.evolution.real_genes[42], (deme::RealGene{0.0, 70.0 / 40.0})); // c(A_1)
+}
+
+TEST(DemeSetup, EvoDynAmplitudeGenesTakeTheirShareOfTheTorqueLimit) {
+    io::Config config =
+        io::load_config(std::nullopt, {"run.mode=evodyn", "evodyn.amplitude_share=1"});
+    set_real_genes(config);
+    ASSERT_EQ(config.evolution.real_genes.size(), 84u);
+    EXPECT_EQ(config.evolution.real_genes[13], (deme::RealGene{-70.0, 70.0})); // A_14: ±τ_max
+    EXPECT_EQ(config.evolution.real_genes[55], (deme::RealGene{0.0, 140.0 / 4.0})); // c(A_14)
+    EXPECT_EQ(config.evolution.real_genes[14],
+              (deme::RealGene{0.0, 4.0 * std::numbers::pi})); // k_1
 }
 
 } // namespace

@@ -243,7 +243,7 @@ Drawn draw_config(const std::string& mode, Rng& rng) {
 // 84 reals from their ranges, and in a third of episodes some replaced by extreme
 // finite numbers: huge, tiny, subnormal, signed zeros.
 std::vector<double> draw_reals(double max_torque, Rng& rng) {
-    std::vector<double> reals = strider::control::random_evodyn_reals(rng, max_torque, 4.0);
+    std::vector<double> reals = strider::control::random_evodyn_reals(rng, max_torque, 0.5, 4.0);
     if (rng.bernoulli(1.0 / 3.0)) {
         constexpr double big = std::numeric_limits<double>::max();
         const std::array<double, 10> extremes = {

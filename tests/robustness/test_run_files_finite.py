@@ -75,6 +75,7 @@ EVODYN_KEYS = {
     "evodyn.upper_body_below_waist": lambda rng: rng.choice(["true", "false"]),
     "sensors.touch": lambda rng: rng.choice(["true", "false"]),
     "evodyn.rate_crossing_s": log_uniform(0.01, 10000.0),
+    "evodyn.amplitude_share": uniform(1e-3, 1.0),
 }
 
 
