@@ -196,11 +196,14 @@ def main():
     parser.add_argument("--out", required=True, help="prefix: PREFIX.jsonl (a row per "
                         "generation), PREFIX.held.jsonl (every held step, with its reals), "
                         "PREFIX.reals (the best, for strider replay --reals)")
-    parser.add_argument("--config", default=os.path.join(ROOT, "configs", "quick-evodyn.toml"))
+    parser.add_argument("--config", default=os.path.join(ROOT, "configs", "quick-evodyn.toml"),
+                        help="the EvoDyn-mode configuration every replay starts from "
+                        "(default: configs/quick-evodyn.toml); the watch of 2 s is added")
     parser.add_argument("--set", action="append", default=[], help="KEY=VALUE for replay")
     parser.add_argument("--strider", default=os.path.join(ROOT, "build", "src", "app", "strider"),
                         help="the strider binary (default: the build folder's)")
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                        help="episodes replayed at once (default: one per core)")
     parser.add_argument("--sigma", type=float, default=1.0, help="CMA-ES's first step size")
     parser.add_argument("--unbounded", action="store_true",
                         help="let A, k and δ leave the chromosome's ranges, which evolution "
@@ -217,7 +220,8 @@ def main():
                         "clip(F / 2000, ±1) weighted by up¹⁶ as the step is, to ask for a "
                         "held step that F values")
     parser.add_argument("--replay-option", action="append", default=[],
-                        help="an option passed to every replay, e.g. --stepper=world")
+                        help="an option passed to every replay, written with '=': "
+                        "--replay-option=--stepper=world")
     args = parser.parse_args()
     if args.evals < 16 or args.sigma <= 0 or args.workers < 1 or not args.amplitude_bound > 0:
         parser.error("--evals must be at least 16 (one generation), --sigma and "
