@@ -9,11 +9,12 @@ score aimed straight at §4.2's outcome: upright to T and through the fall watch
 with one touchdown ahead of the other foot. Every episode is a real `strider replay`
 (ODE, biped14) under the configuration and --set keys given.
 
-If the search finds held steps, a step exists under Eq. 6 and what evolution lacks
-is the search; if it does not, the reading itself rules the step out.
+If the search finds held steps, a step exists under Eq. 6 at that reading and what
+evolution lacks is elsewhere (the search, or an F that leads there); if it does not,
+a step is at least rare there. --objective fitness asks what F itself leads to.
 
 Usage (docs/results.md, screen E25):
-  study/open_loop_probe.py --seed 1 --evals 3000 --out e25-s1 \\
+  study/open_loop_probe.py --seed 1 --evals 3200 --amplitude-bound 70 --out a70-s1 \\
       --set evodyn.joint_friction=35 --set model.joint_range_scale=0.25
 """
 import argparse
@@ -105,6 +106,12 @@ def held_step(episode):
             and step_of(episode) > 0.0 and episode["distance_m"] >= 0.0)
 
 
+class ReplayFailed(Exception):
+    def __init__(self, code, message):
+        super().__init__(message)
+        self.code = code
+
+
 class Episodes:
     """`strider replay` of an empty program with given reals, in parallel."""
 
@@ -132,7 +139,7 @@ class Episodes:
         finally:
             os.remove(path)
         if out.returncode != 0:
-            sys.exit(f"open_loop_probe: strider replay failed: {out.stderr.strip()}")
+            raise ReplayFailed(out.returncode, out.stderr.strip())
         return json.loads(out.stdout)
 
     def many(self, reals_list):
@@ -228,7 +235,14 @@ def main():
                      "--amplitude-bound above 0, and --workers at least 1")
 
     episodes = Episodes(args)
-    probe = episodes.run(np.zeros(6 * DOFS))  # also checks the config before the search
+    try:
+        probe = episodes.run(np.zeros(6 * DOFS))  # also checks the config before the search
+    except ReplayFailed as e:
+        if e.code == 2:  # a bad --config or --set: replay's own line, nothing written
+            parser.exit(2, f"{e}\n")
+        raise
+    except OSError as e:
+        parser.error(f"--strider {args.strider}: {e.strerror}")
     duration_s = probe["duration_s"] if probe["termination"] == "time_limit" else None
     if duration_s is None:
         sys.exit("open_loop_probe: the torque-free biped does not stand to T under this "
@@ -270,4 +284,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except ReplayFailed as failed:
+        sys.exit(f"open_loop_probe: strider replay failed: {failed}")

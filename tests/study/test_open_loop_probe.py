@@ -125,6 +125,18 @@ class RealProbe(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         return out, json.loads(r.stdout.strip().splitlines()[-1])
 
+    def test_a_bad_key_is_refused_in_replays_line_with_exit_code_2_and_nothing_written(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = os.path.join(folder, "bad")
+            r = subprocess.run([sys.executable, os.path.join(ROOT, "study", "open_loop_probe.py"),
+                                "--seed", "1", "--strider", STRIDER, "--out", out,
+                                "--set", "evodyn.joint_friction=-3"],
+                               capture_output=True, text=True, timeout=60)
+            self.assertEqual(r.returncode, 2)
+            self.assertEqual(r.stderr.strip().splitlines(),
+                             ["strider: --set: evodyn.joint_friction = -3: must be in [0, 10000]"])
+            self.assertEqual(os.listdir(folder), [])
+
     def test_a_probe_reproduces_from_its_seed_and_its_best_replays_to_its_score(self):
         with tempfile.TemporaryDirectory() as folder:
             a, best = self.run_probe(folder, 5)
