@@ -128,8 +128,9 @@ struct EvoDynConfig {
     std::optional<double> joint_return_s;
     // evodyn.amplitude_share: the amplitudes A_i are drawn from, and mutated within,
     // ±this·max_torque (control/evodyn_genome.hpp). The paper gives no range; 0.5 is
-    // Strider's. With joint_friction at max_torque/2 or more, the chromosome's sinusoids
-    // alone never turn a joint: only the program, growing A_i by Eq. 7, can.
+    // Strider's. With joint_friction at least this·max_torque (35 N·m at the defaults),
+    // no sinusoid of the chromosome passes a joint's friction by itself: a joint turns
+    // only where the program grows A_i by Eq. 7, or where the body's weight adds to it.
     double amplitude_share = 0.5;
     // evodyn.rate_crossing_s: how slowly Eq. 7 lets a parameter vary. The rate constants c
     // are drawn from, and mutated within, [0, width / this], width being the parameter's
