@@ -36,6 +36,7 @@ MIN_STEP_M = 0.05  # a touchdown this far ahead of the other foot is a step (foo
 MAX_STEP_M = 0.30  # longer steps earn no more
 MAX_LIFT_M = 0.05  # higher lifts earn no more
 F_SCALE = 2000.0  # step+fitness: F at which its term is worth a whole upright episode
+AMPLITUDE_UNIT = 35.0  # N·m of A per unit of x: the chromosome's range, τ_max/2 at 70
 
 
 def reals_from(x, bounded=True, amplitude_bound=35.0):
@@ -48,9 +49,9 @@ def reals_from(x, bounded=True, amplitude_bound=35.0):
     phase 0. The 42 rates follow as zeros.
     """
     if bounded:
-        a = amplitude_bound / 35.0
+        a = amplitude_bound / AMPLITUDE_UNIT
         x = np.concatenate([np.clip(x[:DOFS], -a, a), np.clip(x[DOFS:], -1.0, 1.0)])
-    amplitude = 35.0 * x[:DOFS]
+    amplitude = AMPLITUDE_UNIT * x[:DOFS]
     frequency = np.maximum(0.0, 2.0 * math.pi * (1.0 + x[DOFS:2 * DOFS]))
     phase = math.pi * x[2 * DOFS:]
     return np.concatenate([amplitude, frequency, phase, np.zeros(3 * DOFS)])
@@ -129,12 +130,12 @@ class Episodes:
         self.pool = concurrent.futures.ThreadPoolExecutor(args.workers)
         self.count = 0
 
-    def run(self, reals, extra=()):
+    def run(self, reals):
         fd, path = tempfile.mkstemp(suffix=".reals", dir=self.work)
         with os.fdopen(fd, "w") as f:
             f.write("".join(f"{r!r}\n" for r in reals))
         try:
-            out = subprocess.run(self.base + ["--reals", path, *self.extra, *extra],
+            out = subprocess.run(self.base + ["--reals", path, *self.extra],
                                  capture_output=True, text=True)
         finally:
             os.remove(path)

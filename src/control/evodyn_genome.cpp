@@ -31,9 +31,8 @@ evodyn_real_ranges(double max_torque, double amplitude_share, double rate_crossi
     const double amplitude = amplitude_share * max_torque;
     const std::array<RealRange, 3> parameter = {
         RealRange{-amplitude, amplitude}, // A_i, N·m
-
-        RealRange{0.0, 2.0 * pi * 2.0}, // k_i, rad/s: 0–2 Hz
-        RealRange{-pi, pi}};            // δ_i, rad
+        RealRange{0.0, 2.0 * pi * 2.0},   // k_i, rad/s: 0–2 Hz
+        RealRange{-pi, pi}};              // δ_i, rad
     std::array<RealRange, evodyn_reals::count> ranges{};
     for (std::size_t g = 0; g < parameter.size(); ++g) {
         const RealRange rate{0.0, (parameter[g].upper - parameter[g].lower) / rate_crossing_s};
