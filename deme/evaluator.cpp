@@ -4,6 +4,7 @@
 
 #include "deme/evaluator.hpp"
 
+#include "control/evodyn_controller.hpp"
 #include "control/evodyn_episode.hpp"
 #include "control/ode_controller.hpp"
 #include "lgp/register_layout.hpp"
@@ -37,8 +38,8 @@ bool OdeEvaluator::replays_alike(const lgp::Program& effective,
 
 control::EpisodeResult EvoDynEvaluator::evaluate(const lgp::Program& effective,
                                                  const std::vector<double>& reals) {
-    return control::evaluate_evodyn(lgp::DecodedProgram(effective, lgp::evodyn_layout()), reals,
-                                    config_);
+    return control::evaluate_evodyn(
+        lgp::DecodedProgram(effective, control::evodyn_layout_for(config_)), reals, config_);
 }
 
 } // namespace strider::deme

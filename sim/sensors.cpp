@@ -37,12 +37,18 @@ Sensors::Sensors(const Robot& robot, const SensorSettings& settings, double dt)
         const dReal* w = dBodyGetAngularVel(sensed_[2]);
         last_angular_ = {w[0], w[1], w[2]};
     }
+    bool has_head = false;
     for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
         if (robot.bodies[b].role == Role::left_foot) {
             left_foot_ = b;
         } else if (robot.bodies[b].role == Role::right_foot) {
             right_foot_ = b;
         }
+        has_head = has_head || robot.bodies[b].role == Role::head;
+    }
+    if (settings.tilt) {
+        // biped14's upper body carries the head: its second tilt is the pelvis's.
+        tilted_ = {robot.body(Role::torso).id, robot.body(has_head ? Role::head : Role::pelvis).id};
     }
     all_.resize(channels());
 }
@@ -130,11 +136,10 @@ void Sensors::read_touch(const Robot& robot, const World& world) {
     }
 }
 
-void Sensors::read_tilt(const Robot& robot) {
-    const std::array<Role, 2> bodies = {Role::torso, Role::head};
-    for (std::size_t k = 0; k < bodies.size(); ++k) {
+void Sensors::read_tilt(const Robot&) {
+    for (std::size_t k = 0; k < tilted_.size(); ++k) {
         // The body's up axis in the world is the third column of its rotation.
-        const dReal* r = dBodyGetRotation(robot.body(bodies[k]).id);
+        const dReal* r = dBodyGetRotation(tilted_[k]);
         tilt_sample_[2 * k] = std::atan2(r[2], r[10]);
         tilt_sample_[2 * k + 1] = std::atan2(r[6], r[10]);
     }

@@ -36,7 +36,8 @@ struct SensorSettings {
 // counts for the foot whose centre is nearer in that foot's x–y plane. On a box foot the contacts
 // are the box's corners, so each channel is the contact of one corner; tilt (when on): torso
 // forward, torso sideways, head forward, head sideways — rad, the angle of the body's up axis from
-// the vertical in the x–z and y–z planes; clock (when on): sin φ, cos φ of a phase φ that
+// the vertical in the x–z and y–z planes (a model without a head, biped14, whose upper body
+// carries it: upper body, then pelvis); clock (when on): sin φ, cos φ of a phase φ that
 // turns by 2π per clock period and is reset at heel strike, to 0 when the left foot comes
 // down (none of its contacts in the step before, some in this one) and to π when the right
 // one does (both at once: the left), so that the clock can fall into step with a gait.
@@ -70,6 +71,7 @@ private:
 
     double inverse_dt_;
     std::array<dBodyID, 3> sensed_{}; // left foot, right foot, head
+    std::array<dBodyID, 2> tilted_{}; // torso, then the head (a model without one: the pelvis)
     std::array<Vec3, 3> last_linear_{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
     Vec3 last_angular_ = Vec3::Zero();
     MovingAverage accelerations_;

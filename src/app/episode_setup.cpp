@@ -24,7 +24,7 @@ lgp::Program load_mode_program(const std::string& file, const std::string& layou
     const lgp::LoadedProgram loaded = lgp::load_program_file(file, {}, layout);
     if (loaded.layout->name != layout) {
         throw lgp::ProgramError(file + ": a program for layout " + loaded.layout->name + "; " +
-                                (layout == "evodyn" ? "EvoDyn" : "ODE") +
+                                (layout.starts_with("evodyn") ? "EvoDyn" : "ODE") +
                                 "-mode episodes run programs for layout " + layout);
     }
     return loaded.program;

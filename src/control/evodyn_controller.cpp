@@ -21,11 +21,16 @@ double parameter_step(double z, double c, double r, double interval) {
     return z + interval * rate;
 }
 
+const lgp::RegisterLayout& evodyn_layout_for(const EpisodeConfig& config) {
+    return lgp::evodyn_layout_with(
+        {config.sensors.tilt, config.sensors.clock_period_s.has_value()});
+}
+
 EvoDynController::EvoDynController(const lgp::DecodedProgram& program,
-                                   std::span<const double> reals, double interval_s,
-                                   double max_torque)
-    : program_(program), layout_(lgp::evodyn_layout()), interval_s_(interval_s),
-      max_torque_(max_torque), registers_(static_cast<std::size_t>(layout_.count), 0.0) {
+                                   const lgp::RegisterLayout& layout, std::span<const double> reals,
+                                   double interval_s, double max_torque)
+    : program_(program), layout_(layout), interval_s_(interval_s), max_torque_(max_torque),
+      registers_(static_cast<std::size_t>(layout_.count), 0.0) {
     check_evodyn_reals(reals);
     // The layout's outputs are exactly the 42 rate registers, in parameter order.
     if (static_cast<std::size_t>(layout_.outputs.size()) != evodyn_reals::parameters ||
@@ -36,12 +41,12 @@ EvoDynController::EvoDynController(const lgp::DecodedProgram& program,
     std::copy_n(reals.begin() + evodyn_reals::parameters, evodyn_reals::parameters, rates_.begin());
 }
 
-void EvoDynController::update(sim::Robot& robot, std::span<const double> touch, double t) {
+void EvoDynController::update(sim::Robot& robot, std::span<const double> sensors, double t) {
     double* const r = registers_.data();
-    // (1) inputs: joint angles in r1–r14, the touch sensors in r63–r70.
+    // (1) inputs: joint angles in r1–r14, the sensors from r63 on (touch r63–r70).
     const std::span<const double> angles = robot.angles();
     std::copy_n(angles.begin(), evodyn_joints, r + (layout_.io.first - 1));
-    std::copy_n(touch.begin(), std::min<std::size_t>(touch.size(), layout_.sensors.size()),
+    std::copy_n(sensors.begin(), std::min<std::size_t>(sensors.size(), layout_.sensors.size()),
                 r + (layout_.sensors.first - 1));
     lgp::load_registers(layout_, registers_); // constants; r15–r59 zeroed
     // (2) the program.

@@ -23,16 +23,6 @@ namespace strider::control {
 
 namespace {
 
-void check(const EpisodeConfig& config) {
-    if (config.sensors.tilt || config.sensors.clock_period_s) {
-        throw sim::SettingError(
-            std::string(config.sensors.tilt ? "sensors.tilt = true" : "sensors.clock_period_s") +
-            ": the evodyn layout has no registers for it (r63–r70 hold the 8 touch sensors of "
-            "§3.2.2)");
-    }
-    sim::validate(config.world);
-}
-
 // evodyn.joint_friction: every DOF held by a velocity motor whose torque is capped at the
 // friction, so that a torque below it turns nothing. The motor is held at 0, or with
 // evodyn.joint_return_s it drives the DOF back toward its start angle, `start` being the
@@ -62,7 +52,7 @@ bool friction_every_update(const EvoDynConfig& evodyn) {
 
 EpisodeResult evaluate_evodyn(const lgp::Program& program, std::span<const double> reals,
                               const EpisodeConfig& config, const EpisodeOptions& options) {
-    const lgp::RegisterLayout& layout = lgp::evodyn_layout();
+    const lgp::RegisterLayout& layout = evodyn_layout_for(config);
     lgp::validate(program, layout); // the whole program: an invalid intron is still invalid
     return evaluate_evodyn(lgp::DecodedProgram(lgp::effective_program(program, layout), layout),
                            reals, config, options);
@@ -71,18 +61,20 @@ EpisodeResult evaluate_evodyn(const lgp::Program& program, std::span<const doubl
 EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<const double> reals,
                               const EpisodeConfig& config, const EpisodeOptions& options) {
     check_evodyn_reals(reals);
-    check(config);
+    sim::validate(config.world);
     sim::World world(config.world);
     sim::Robot robot = detail::build_robot(world, config, "EvoDyn mode", sim::Model::biped14);
     const std::vector<double> start(robot.angles().begin(), robot.angles().end());
     apply_joint_friction(robot, config.evodyn, start);
     const int interval = control_interval_steps(config);
-    EvoDynController controller(program, reals, interval * config.world.dt,
-                                config.evodyn.max_torque);
+    EvoDynController controller(program, evodyn_layout_for(config), reals,
+                                interval * config.world.dt, config.evodyn.max_torque);
 
     detail::LoopSettings settings;
-    // Only the 8 touch sensors (r63–r70), always on in this mode.
-    settings.sensors = {config.sensors.moving_average, true, false, false};
+    // The 8 touch sensors (r63–r70), always on in this mode; tilt and the clock after
+    // them when asked for (evodyn_layout_for). No accelerations.
+    settings.sensors = {config.sensors.moving_average, true, config.sensors.tilt, false,
+                        config.sensors.clock_period_s.value_or(0.0)};
     settings.torques = sim::TorqueSource::applied;
     settings.signed_energy = config.termination.energy_measure == EnergyMeasure::net;
     detail::set_common(settings, config, options.seconds);

@@ -4,6 +4,7 @@
 
 #include "io/config.hpp"
 
+#include "control/evodyn_controller.hpp"
 #include "control/ode_controller.hpp"
 
 #include "io/config_keys.hpp"
@@ -380,14 +381,6 @@ void resolve(Config& config) {
             "\" with run.mode = \"" + std::string(run_mode_name(config.run.mode)) + "\": " +
             (evodyn ? "EvoDyn mode (§3.2) drives biped14" : "ODE mode (§3.1) drives humanoid26"));
     }
-    // The evodyn layout's sensor registers hold only its 8 touch sensors (§3.2.2).
-    if (evodyn && (config.episode.sensors.tilt || config.episode.sensors.clock_period_s)) {
-        throw ConfigError(
-            std::string("config: ") +
-            (config.episode.sensors.tilt ? "sensors.tilt = true" : "sensors.clock_period_s") +
-            " with run.mode = \"evodyn\": the evodyn layout has no registers for it "
-            "(r63–r70 hold the 8 touch sensors of §3.2.2); ODE mode has them");
-    }
     // Joints return through the friction's motors: without friction there are none.
     if (evodyn && config.episode.evodyn.joint_return_s &&
         !(config.episode.evodyn.joint_friction > 0.0)) {
@@ -538,7 +531,8 @@ std::string format_config(const Config& config) {
 }
 
 const lgp::RegisterLayout& mode_layout(const Config& config) {
-    return evodyn_mode(config) ? lgp::evodyn_layout() : control::ode_layout_for(config.episode);
+    return evodyn_mode(config) ? control::evodyn_layout_for(config.episode)
+                               : control::ode_layout_for(config.episode);
 }
 
 } // namespace strider::io

@@ -87,8 +87,8 @@ inline bool evodyn_mode(const Config& config) {
     return config.run.mode == RunMode::evodyn;
 }
 
-// The register layout of the configuration's programs: evodyn's, or the ode layout with
-// the sensor registers the configuration asks for (control::ode_layout_for).
+// The register layout of the configuration's programs: the mode's layout with the sensor
+// registers the configuration asks for (control::ode_layout_for, control::evodyn_layout_for).
 const lgp::RegisterLayout& mode_layout(const Config& config);
 
 // Defaults, then the file (when given), then each override "key=value" in order

@@ -312,17 +312,19 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.episode.sensors.moving_average; }));
     keys.push_back(boolean(
         "sensors.touch",
-        "4 touch sensors per foot (§5 extension; in ODE mode 8 sensor registers after r67)",
+        "4 touch sensors per foot (§5 extension; in ODE mode 8 sensor registers after r67; "
+        "EvoDyn mode has them always, r63–r70)",
         [](auto& c) -> auto& { return c.episode.sensors.touch; }));
     keys.push_back(boolean(
         "sensors.tilt",
         "tilt of torso and head from the vertical as sensors (§5 extension; ODE mode: 4 sensor "
-        "registers after r67 and the touch sensors)",
+        "registers after r67 and the touch sensors; EvoDyn mode: upper body and pelvis, 4 after "
+        "r70)",
         [](auto& c) -> auto& { return c.episode.sensors.tilt; }));
     keys.push_back(optional_number(
         "sensors.clock_period_s", left_open(0.0, 100.0),
-        "ODE mode: a phase clock of this period, s, as two sensor registers (sin φ, cos φ) after "
-        "the others, reset at heel strike (\"none\": no clock, as in the paper)",
+        "a phase clock of this period, s, as two sensor registers (sin φ, cos φ) after the "
+        "others, reset at heel strike (\"none\": no clock, as in the paper)",
         [](auto& c) -> auto& { return c.episode.sensors.clock_period_s; }));
 
     // [control]: the control loop of §3.1.2.

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
-// The paper's two register layouts, their checks, and loading before a run.
+// The paper's two register layouts, their extensions, their checks, and loading before a run.
 
 #include "lgp/register_layout.hpp"
 
@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <utility>
 
 namespace strider::lgp {
 
@@ -81,26 +82,43 @@ const RegisterLayout& evodyn_layout() {
 
 namespace {
 
-std::string extensions_name(OdeExtensions e) {
-    return std::string("ode") + (e.touch ? "+touch" : "") + (e.tilt ? "+tilt" : "") +
-           (e.clock ? "+clock" : "");
-}
-
-RegisterLayout extended(OdeExtensions e) {
-    RegisterLayout l = ode_layout();
-    l.name = extensions_name(e);
-    l.count += (e.touch ? touch_registers : 0) + (e.tilt ? tilt_registers : 0) +
-               (e.clock ? clock_registers : 0);
+// `base` with `extra` sensor registers after its last one, named `name`.
+RegisterLayout extended(const RegisterLayout& base, std::string name, int extra) {
+    RegisterLayout l = base;
+    l.name = std::move(name);
+    l.count += extra;
     l.sensors.last = l.count;
     return l;
 }
 
-// Every combination, index = touch + 2·tilt + 4·clock; built once.
+// Every ode combination, index = touch + 2·tilt + 4·clock; built once.
 const std::array<RegisterLayout, 8>& ode_layouts() {
     static const std::array<RegisterLayout, 8> layouts = [] {
         std::array<RegisterLayout, 8> all;
         for (int k = 0; k < 8; ++k) {
-            all[static_cast<std::size_t>(k)] = extended({(k & 1) != 0, (k & 2) != 0, (k & 4) != 0});
+            const bool touch = (k & 1) != 0, tilt = (k & 2) != 0, clock = (k & 4) != 0;
+            all[static_cast<std::size_t>(k)] =
+                extended(ode_layout(),
+                         std::string("ode") + (touch ? "+touch" : "") + (tilt ? "+tilt" : "") +
+                             (clock ? "+clock" : ""),
+                         (touch ? touch_registers : 0) + (tilt ? tilt_registers : 0) +
+                             (clock ? clock_registers : 0));
+        }
+        return all;
+    }();
+    return layouts;
+}
+
+// Every evodyn combination, index = tilt + 2·clock; built once.
+const std::array<RegisterLayout, 4>& evodyn_layouts() {
+    static const std::array<RegisterLayout, 4> layouts = [] {
+        std::array<RegisterLayout, 4> all;
+        for (int k = 0; k < 4; ++k) {
+            const bool tilt = (k & 1) != 0, clock = (k & 2) != 0;
+            all[static_cast<std::size_t>(k)] =
+                extended(evodyn_layout(),
+                         std::string("evodyn") + (tilt ? "+tilt" : "") + (clock ? "+clock" : ""),
+                         (tilt ? tilt_registers : 0) + (clock ? clock_registers : 0));
         }
         return all;
     }();
@@ -117,16 +135,27 @@ const RegisterLayout& ode_layout_with(OdeExtensions e) {
                                                   (e.clock ? 4 : 0))];
 }
 
+const RegisterLayout& evodyn_layout_with(EvoDynExtensions e) {
+    if (!e.tilt && !e.clock) {
+        return evodyn_layout();
+    }
+    return evodyn_layouts()[static_cast<std::size_t>((e.tilt ? 1 : 0) + (e.clock ? 2 : 0))];
+}
+
 std::vector<std::string> layout_names() {
     std::vector<std::string> names = {"ode", "evodyn"};
     for (std::size_t k = 1; k < ode_layouts().size(); ++k) {
         names.push_back(ode_layouts()[k].name);
     }
+    for (std::size_t k = 1; k < evodyn_layouts().size(); ++k) {
+        names.push_back(evodyn_layouts()[k].name);
+    }
     return names;
 }
 
 std::string layout_choices() {
-    return "ode, evodyn, or ode with +touch, +tilt, +clock (in that order)";
+    return "ode, evodyn, ode with +touch, +tilt, +clock, or evodyn with +tilt, +clock (in that "
+           "order)";
 }
 
 const RegisterLayout& layout_by_name(std::string_view name) {
@@ -137,6 +166,11 @@ const RegisterLayout& layout_by_name(std::string_view name) {
         return evodyn_layout();
     }
     for (const RegisterLayout& layout : ode_layouts()) {
+        if (layout.name == name) {
+            return layout;
+        }
+    }
+    for (const RegisterLayout& layout : evodyn_layouts()) {
         if (layout.name == name) {
             return layout;
         }

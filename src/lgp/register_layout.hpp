@@ -71,11 +71,25 @@ inline constexpr int tilt_registers = 4;
 inline constexpr int clock_registers = 2;
 const RegisterLayout& ode_layout_with(OdeExtensions extensions);
 
-// The built-in layouts by name ("ode", "evodyn", and the ode layouts with extensions,
-// "ode+touch" … "ode+touch+tilt+clock"); throws LayoutError naming the choices.
+// EvoDyn mode with the §5 extensions as sensor registers after r70 (the 8 touch sensors
+// are the paper's own, r63–r70): tilt (4: upper body forward and sideways, pelvis
+// forward and sideways), clock (2: sin φ, cos φ), in this order. r1–r70 are the evodyn
+// layout's, so a program that reads none of the new registers behaves as it does under
+// evodyn. Named "evodyn+tilt", "evodyn+clock", "evodyn+tilt+clock"; no extension is
+// evodyn_layout().
+struct EvoDynExtensions {
+    bool tilt = false;
+    bool clock = false;
+};
+const RegisterLayout& evodyn_layout_with(EvoDynExtensions extensions);
+
+// The built-in layouts by name ("ode", "evodyn", and the layouts with extensions,
+// "ode+touch" … "ode+touch+tilt+clock", "evodyn+tilt" … "evodyn+tilt+clock"); throws
+// LayoutError naming the choices.
 const RegisterLayout& layout_by_name(std::string_view name);
 std::vector<std::string> layout_names();
-// The choices for messages: "ode, evodyn, or ode with +touch, +tilt, +clock (in that order)".
+// The choices for messages: "ode, evodyn, ode with +touch, +tilt, +clock, or evodyn with
+// +tilt, +clock (in that order)".
 std::string layout_choices();
 
 // Checks a (possibly user-made) layout for consistency; throws LayoutError.

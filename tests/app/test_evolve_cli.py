@@ -284,36 +284,43 @@ def run_hash(path):
 
 
 class SensorExtensionsEvolveTest(RunsInAFolder):
-    """ODE mode with the §5 sensors and a phase clock (lgp::ode_layout_with): programs read
-    registers past r67, and the run file says which layout they are for."""
+    """The §5 sensors and a phase clock as registers after the paper's (lgp::ode_layout_with
+    after r67, lgp::evodyn_layout_with after r70): the run file says which layout its
+    programs are for, and a program for an extended layout is refused without it."""
 
     EXTENDED = ["--set", "sensors.tilt=true", "--set", "sensors.touch=true",
                 "--set", "sensors.clock_period_s=0.8"]
+    # EvoDyn mode's touch sensors are the paper's own (r63–r70): tilt and the clock follow.
+    EVODYN_EXTENDED = ["--set", "sensors.tilt=true", "--set", "sensors.clock_period_s=1"]
 
-    def test_a_run_with_extended_sensors_records_its_layout_and_replays_exactly(self):
-        out = self.path("run.h5")
-        self.evolve(out, *self.EXTENDED)
+    def check_layout_recorded(self, out, mode, layout, with_it, without_it):
+        """`out`'s champion replays exactly; exported, it replays under `with_it` and is
+        refused in one line under `without_it`."""
         with h5py.File(out, "r") as f:
-            self.assertEqual(f.attrs["mode"], "ode")
-            self.assertEqual(f.attrs["layout"], "ode+touch+tilt+clock")
-            programs = f["demes/0/champions"][:]
+            self.assertEqual(f.attrs["mode"], mode)
+            self.assertEqual(f.attrs["layout"], layout)
+            self.assertGreater(len(f["demes/0/champions"]), 0)
         r = strider("replay", "--from", out, "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertTrue(json.loads(r.stdout)["reproduced"])
         r = strider("export", out)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("# layout: ode+touch+tilt+clock", r.stdout)
-        # The exported program replays under the same sensors, and is refused without them.
+        self.assertIn(f"# layout: {layout}", r.stdout)
         program = self.path("champion.txt")
         with open(program, "w") as f:
             f.write(r.stdout)
-        r = strider("replay", "--program", program, *self.SETTINGS, *self.EXTENDED, "--json")
+        r = strider("replay", "--program", program, *with_it, "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
-        r = strider("replay", "--program", program, "--json")
+        r = strider("replay", "--program", program, *without_it, "--json")
         self.assertEqual(r.returncode, 2)
-        self.assertIn("layout ode+touch+tilt+clock", r.stderr)
+        self.assertIn(f"layout {layout}", r.stderr)
         self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
-        self.assertGreater(len(programs), 0)
+
+    def test_a_run_with_extended_sensors_records_its_layout_and_replays_exactly(self):
+        out = self.path("run.h5")
+        self.evolve(out, *self.EXTENDED)
+        self.check_layout_recorded(out, "ode", "ode+touch+tilt+clock",
+                                   [*self.SETTINGS, *self.EXTENDED], [])
 
     def test_a_paper_run_has_no_layout_attribute(self):
         out = self.path("run.h5")
@@ -321,14 +328,13 @@ class SensorExtensionsEvolveTest(RunsInAFolder):
         with h5py.File(out, "r") as f:
             self.assertNotIn("layout", f.attrs)
 
-    def test_evodyn_mode_refuses_tilt_and_the_clock_in_one_line(self):
-        for key in ("sensors.tilt=true", "sensors.clock_period_s=1"):
-            r = strider("evolve", "--out", self.path("x.h5"), "--config",
-                        os.path.join(CONFIGS, "quick-evodyn.toml"), "--set", key)
-            self.assertEqual(r.returncode, 2, r.stderr)
-            self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
-            self.assertIn("the evodyn layout has no registers for it", r.stderr)
-            self.assertFalse(os.path.exists(self.path("x.h5")))
+    def test_an_evodyn_run_with_tilt_and_the_clock_records_its_layout_and_replays_exactly(self):
+        out = self.path("run.h5")
+        evodyn = [*EVODYN, "--set", "run.generations=2"]
+        r = strider("evolve", "--out", out, *evodyn, *self.EVODYN_EXTENDED)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.check_layout_recorded(out, "evodyn", "evodyn+tilt+clock",
+                                   [*evodyn, *self.EVODYN_EXTENDED], evodyn)
 
 
 class EvoDynEvolveTest(RunsInAFolder):

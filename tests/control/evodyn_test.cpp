@@ -6,6 +6,7 @@
 #include "control/evodyn_controller.hpp"
 #include "control/evodyn_episode.hpp"
 #include "control/evodyn_genome.hpp"
+#include "evodyn_test_config.hpp"
 
 #include "lgp/random.hpp"
 #include "lgp/register_layout.hpp"
@@ -30,17 +31,7 @@ namespace {
 using namespace evodyn_reals;
 constexpr double pi = std::numbers::pi;
 
-// EvoDyn mode's settings (§3.2.2): dt 0.002 s, T 20 s, K 25, a 25-step filter, Eq. 8.
-EpisodeConfig evodyn_config() {
-    EpisodeConfig c;
-    c.model = sim::Model::biped14;
-    c.world.dt = 0.002;
-    c.termination.duration_s = 20.0;
-    c.control.interval_steps = 25;
-    c.sensors.moving_average = 25;
-    c.fitness = sim::FitnessFunction::eq8;
-    return c;
-}
+using test::evodyn_config;
 
 // Every parameter and rate 0: no torque at all.
 std::vector<double> zero_reals() {
@@ -202,7 +193,7 @@ TEST(EvoDynController, UpdateMatchesEquations6And7ByHand) {
     }
     const lgp::DecodedProgram program(known_outputs, lgp::evodyn_layout());
     const double h = 25 * 0.002;
-    EvoDynController controller(program, reals, h, 70.0);
+    EvoDynController controller(program, lgp::evodyn_layout(), reals, h, 70.0);
     const std::vector<double> touch = {0.4, 0.0, 1.0, 1.0, 0.04, 0.0, 0.0, 1.0};
     const double t = 0.5;
     controller.update(robot, touch, t);
@@ -258,7 +249,7 @@ TEST(EvoDynController, TorquesAreClampedToTheLimit) {
     reals[amplitude + 2] = 30.0;
     reals[phase + 2] = pi / 2;
     const lgp::DecodedProgram program({}, lgp::evodyn_layout());
-    EvoDynController controller(program, reals, 0.05, 70.0);
+    EvoDynController controller(program, lgp::evodyn_layout(), reals, 0.05, 70.0);
     controller.update(robot, std::vector<double>(8, 0.0), 0.0);
     EXPECT_EQ(robot.torques[0], 70.0);
     EXPECT_EQ(robot.torques[1], -70.0);
@@ -653,7 +644,7 @@ TEST(EvoDynEpisode, WithJointFrictionTheRecordedTorquesStillReplayOpenLoop) {
     EXPECT_EQ(drive_open_loop_torques(returning, back.steps, config), back.state_hash);
 }
 
-TEST(EvoDynEpisode, RefusesBadRealsAModelOtherThanBiped14AndTilt) {
+TEST(EvoDynEpisode, RefusesBadRealsAndAModelOtherThanBiped14) {
     const EpisodeConfig config = evodyn_config();
     EXPECT_THROW(evaluate_evodyn(lgp::Program{}, std::vector<double>(83, 0.0), config),
                  std::invalid_argument);
@@ -663,9 +654,6 @@ TEST(EvoDynEpisode, RefusesBadRealsAModelOtherThanBiped14AndTilt) {
     EpisodeConfig humanoid = config;
     humanoid.model = sim::Model::humanoid26;
     EXPECT_THROW(evaluate_evodyn(lgp::Program{}, zero_reals(), humanoid), sim::SettingError);
-    EpisodeConfig tilt = config;
-    tilt.sensors.tilt = true;
-    EXPECT_THROW(evaluate_evodyn(lgp::Program{}, zero_reals(), tilt), sim::SettingError);
     // And ODE mode does not drive biped14.
     EXPECT_THROW(evaluate(lgp::Program{}, config), sim::SettingError);
 }

@@ -59,8 +59,8 @@ TEST(RegisterLayout, FindsBuiltInLayoutsByNameAndListsThemWhenUnknown) {
         layout_by_name("odee");
         FAIL() << "no error";
     } catch (const LayoutError& e) {
-        EXPECT_STREQ(e.what(), "unknown layout 'odee' (layouts: ode, evodyn, or ode with +touch, "
-                               "+tilt, +clock (in that order))");
+        EXPECT_STREQ(e.what(), "unknown layout 'odee' (layouts: ode, evodyn, ode with +touch, "
+                               "+tilt, +clock, or evodyn with +tilt, +clock (in that order))");
     }
 }
 
@@ -82,12 +82,34 @@ TEST(RegisterLayout, OdeExtensionsAddSensorRegistersAfterR67) {
     EXPECT_EQ(layout_by_name("ode+tilt").sensors, (RegisterRange{56, 71}));
     EXPECT_EQ(&layout_by_name("ode+touch+clock"), &ode_layout_with({true, false, true}));
     const std::vector<std::string> names = layout_names();
-    EXPECT_EQ(names.size(), 9u); // ode, evodyn and the seven extended ode layouts
+    // ode, evodyn, the seven extended ode layouts and the three extended evodyn ones
+    EXPECT_EQ(names.size(), 12u);
     for (const std::string& name : names) {
         EXPECT_EQ(layout_by_name(name).name, name);
         EXPECT_NO_THROW(validate_layout(layout_by_name(name))) << name;
     }
     EXPECT_THROW(layout_by_name("ode+tilt+touch"), LayoutError); // one order only
+}
+
+TEST(RegisterLayout, EvoDynExtensionsAddSensorRegistersAfterR70) {
+    const RegisterLayout& evodyn = evodyn_layout();
+    EXPECT_EQ(&evodyn_layout_with({}), &evodyn);
+    const RegisterLayout& all = evodyn_layout_with({true, true});
+    EXPECT_EQ(all.name, "evodyn+tilt+clock");
+    EXPECT_EQ(all.count, 70 + 4 + 2);
+    // The touch sensors r63–r70 stay first; tilt r71–r74, clock r75–r76 after them.
+    EXPECT_EQ(all.sensors, (RegisterRange{63, 76}));
+    EXPECT_EQ(all.io, evodyn.io);
+    EXPECT_EQ(all.calculation, evodyn.calculation);
+    EXPECT_EQ(all.constants, evodyn.constants);
+    EXPECT_EQ(all.constant_values, evodyn.constant_values);
+    EXPECT_EQ(all.outputs, evodyn.outputs);
+    EXPECT_EQ(all.calculation_load, evodyn.calculation_load);
+    EXPECT_EQ(evodyn_layout_with({true, false}).sensors, (RegisterRange{63, 74}));
+    EXPECT_EQ(layout_by_name("evodyn+clock").count, 72);
+    EXPECT_EQ(&layout_by_name("evodyn+tilt"), &evodyn_layout_with({true, false}));
+    EXPECT_THROW(layout_by_name("evodyn+touch"), LayoutError); // touch is the paper's own
+    EXPECT_THROW(layout_by_name("evodyn+clock+tilt"), LayoutError);
 }
 
 TEST(RegisterLayout, OdeLoadCopiesJointAnglesIntoCalculationRegisters) {

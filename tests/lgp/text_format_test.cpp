@@ -121,8 +121,8 @@ TEST(TextFormat, ReportsTheLineOfASecondLayoutHeader) {
 
 TEST(TextFormat, ReportsALayoutHeaderWithoutOneName) {
     EXPECT_EQ(parse_error("\n# layout:\n"),
-              "prog.txt:2: layout header names no layout (layouts: ode, evodyn, or ode with "
-              "+touch, +tilt, +clock (in that order))");
+              "prog.txt:2: layout header names no layout (layouts: ode, evodyn, ode with "
+              "+touch, +tilt, +clock, or evodyn with +tilt, +clock (in that order))");
     EXPECT_EQ(parse_error("# layout: ode evodyn\n"),
               "prog.txt:1: layout header must name one layout, found 'ode evodyn'");
 }
@@ -182,10 +182,10 @@ TEST(TextFormat, RefusesAnArgumentThatContradictsTheHeader) {
 }
 
 TEST(TextFormat, RefusesAProgramWithNoLayout) {
-    EXPECT_EQ(
-        load_error("1 2 1 30\n"),
-        "prog.txt: no layout: add a '# layout: ode' header or "
-        "pass --layout (layouts: ode, evodyn, or ode with +touch, +tilt, +clock (in that order))");
+    EXPECT_EQ(load_error("1 2 1 30\n"),
+              "prog.txt: no layout: add a '# layout: ode' header or "
+              "pass --layout (layouts: ode, evodyn, ode with +touch, +tilt, +clock, or evodyn with "
+              "+tilt, +clock (in that order))");
 }
 
 TEST(TextFormat, NamesTheFileOfAnUnknownLayoutInTheHeader) {
