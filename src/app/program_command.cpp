@@ -229,7 +229,9 @@ void add_program_command(CLI::App& app) {
                    "four integers 'src1 src2 op dst' (§3.1.3, Table 1), for a register layout "
                    "(ode or evodyn; ode+touch, ode+tilt, ode+clock and their combinations add "
                    "the sensor registers of sensors.touch, sensors.tilt and "
-                   "sensors.clock_period_s after r67).");
+                   "sensors.clock_period_s after r67; evodyn+tilt, evodyn+clock and "
+                   "evodyn+tilt+clock those of sensors.tilt and sensors.clock_period_s after "
+                   "r70).");
     program->require_subcommand(1);
     add_show(*program);
     add_eval(*program);
