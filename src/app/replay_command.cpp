@@ -202,9 +202,9 @@ void add_replay_command(CLI::App& app) {
         "(Eq. 5 or 8) and metrics.");
     sub->add_option("--program", opt->program,
                     "program file for the configuration's layout: ode or evodyn, or either with "
-                    "sensor extensions such as ode+tilt+clock or evodyn+tilt (see strider program "
-                    "--help); a "
-                    "file without a '# layout:' header is read as the configuration's. In "
+                    "sensor extensions such as ode+tilt+clock or evodyn+tilt (see strider "
+                    "program --help); a file without a '# layout:' header is read as the "
+                    "configuration's. In "
                     "EvoDyn mode without --reals, its '# real NAME = VALUE' lines (strider "
                     "export --format text writes them) give the 84 reals")
         ->type_name("FILE");
