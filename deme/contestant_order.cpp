@@ -18,6 +18,7 @@ int pareto_objectives(Objectives objectives) {
     switch (objectives) {
     case Objectives::fitness_and_time:
     case Objectives::fitness_and_novelty:
+    case Objectives::fitness_and_time_after_step:
         return 2;
     case Objectives::fitness_time_and_novelty:
         return 3;
@@ -101,6 +102,14 @@ double time_upright(const Individual& individual) {
     return individual.result.blew_up ? 0.0 : individual.result.duration_s;
 }
 
+double time_upright_after_step(const Individual& individual) {
+    const control::EpisodeResult& r = individual.result;
+    if (r.blew_up || !r.first_step_ahead_s) {
+        return 0.0;
+    }
+    return std::max(0.0, r.duration_s - *r.first_step_ahead_s);
+}
+
 Standing standing(Objectives objectives, const Individual& individual, double novelty) {
     switch (objectives) {
     case Objectives::fitness:
@@ -112,6 +121,8 @@ Standing standing(Objectives objectives, const Individual& individual, double no
         return {individual.fitness(), novelty};
     case Objectives::fitness_time_and_novelty:
         return {individual.fitness(), time_upright(individual), novelty};
+    case Objectives::fitness_and_time_after_step:
+        return {individual.fitness(), time_upright_after_step(individual)};
     }
     return {individual.fitness(), 0.0};
 }

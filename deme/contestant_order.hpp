@@ -3,7 +3,8 @@
 #pragma once
 // How a tournament ranks its contestants: by fitness (the paper, §3.1.4), by novelty,
 // or by two or three objectives at once: fitness and the time the episode lasted,
-// fitness and novelty, or all three (evolution.objectives).
+// fitness and novelty, all three, or fitness and the time the episode lasted after its
+// first step forward (evolution.objectives).
 
 #include "deme/evolution_config.hpp"
 #include "deme/individual.hpp"
@@ -17,10 +18,15 @@ namespace strider::deme {
 // The time an episode lasted before it ended, the second objective: its duration, or 0
 // for a blow-up (whose duration says nothing about standing).
 double time_upright(const Individual& individual);
+// The time an episode lasted after the first step forward touched down
+// (EpisodeResult::first_step_ahead_s), the second objective of
+// fitness_and_time_after_step: 0 without one or after a blow-up. A statue and a step
+// made just before T score 0 or little; a step made early and held, much.
+double time_upright_after_step(const Individual& individual);
 
 // What a contestant is ranked on: its fitness, the second objective's value (time
-// upright, or novelty; 0 under fitness alone) and the third's (novelty beside time
-// upright; otherwise 0).
+// upright, time upright after the first step, or novelty; 0 under fitness alone) and the third's
+// (novelty beside time upright; otherwise 0).
 struct Standing {
     double fitness = 0.0;
     double second = 0.0;
@@ -33,7 +39,8 @@ Standing standing(Objectives objectives, const Individual& individual, double no
 
 // Orders `contestants` (indices into a population) best first; standings[k] is
 // contestants[k]'s. With Objectives::fitness by fitness; with novelty by novelty, then
-// fitness; with fitness_and_time, fitness_and_novelty and fitness_time_and_novelty by
+// fitness; with fitness_and_time, fitness_and_novelty, fitness_time_and_novelty and
+// fitness_and_time_after_step by
 // the number of other contestants that dominate each one on (F, second[, third]) — at
 // least as good on all, better on one — fewest first, then, within a front, by crowding
 // distance (NSGA-II's, over the contestants: a front's extremes on any objective first,

@@ -33,6 +33,9 @@ enum class Objectives {
     fitness_and_novelty,      // Pareto ranking on (F, novelty), then F (not in the paper)
     fitness_time_and_novelty, // Pareto ranking on (F, time upright, novelty), then F (not in the
                               // paper)
+    // Pareto ranking on (F, time upright after the first step forward), then F (not in the
+    // paper)
+    fitness_and_time_after_step,
 };
 
 // Whether a tournament needs its contestants' novelty (and episodes their behaviour).

@@ -28,6 +28,10 @@ std::optional<NonFinite> first_non_finite(const Individual& individual) {
             return NonFinite{"real " + std::to_string(i + 1), individual.reals[i]};
         }
     }
+    if (const std::optional<double> at = individual.result.first_step_ahead_s;
+        at && !std::isfinite(*at)) {
+        return NonFinite{"first_step_ahead_s", *at};
+    }
     const std::vector<double>& behaviour = individual.result.behaviour;
     for (std::size_t i = 0; i < behaviour.size(); ++i) {
         if (!std::isfinite(behaviour[i])) {

@@ -33,6 +33,9 @@ struct FootLifts {
     // stance) foot, m. 0: between the feet; half the feet's spacing: over the stance
     // foot; negative: toward the lifted foot's side.
     std::vector<double> weight_shifts_m;
+    // The meter's step (1 for the first step() call) in which the first step forward
+    // touched down, or 0 without one.
+    std::int64_t first_ahead_step = 0;
 };
 
 class FootLiftMeter {
@@ -54,6 +57,7 @@ public:
     // height) and the centre of mass's y.
     void step(const Vec3& left, const Vec3& right, double com_y) {
         const std::array<const Vec3*, 2> foot{&left, &right};
+        ++steps_;
         for (std::size_t side = 0; side < 2; ++side) {
             const double rise = (*foot[side])[2] - start_[side];
             feet_.highest_m = std::max(feet_.highest_m, rise);
@@ -68,7 +72,12 @@ public:
                 up_[side] = false;
                 const double length = (*foot[side])[0] - (*foot[1 - side])[0];
                 ++feet_.lifts;
-                feet_.lifts_ahead += length > ahead_m;
+                if (length > ahead_m) {
+                    ++feet_.lifts_ahead;
+                    if (feet_.first_ahead_step == 0) {
+                        feet_.first_ahead_step = steps_;
+                    }
+                }
                 feet_.step_lengths_m.push_back(length);
                 feet_.weight_shifts_m.push_back(shift_at_lift_[side]);
             }
@@ -79,6 +88,7 @@ public:
 
 private:
     std::array<double, 2> start_;
+    std::int64_t steps_ = 0;
     std::array<bool, 2> up_{false, false};
     std::array<double, 2> shift_at_lift_{0.0, 0.0}; // each foot's lift in progress
     FootLifts feet_;

@@ -31,7 +31,9 @@ JsonObject episode_json_object(const control::EpisodeResult& r) {
         .add("termination", sim::termination_name(r.termination))
         .add("fell", r.fell)
         .add("blew_up", r.blew_up)
-        .add("state_hash", hash_text(r.state_hash));
+        .add("state_hash", hash_text(r.state_hash))
+        .add_raw("first_step_ahead_s",
+                 r.first_step_ahead_s ? json_number(*r.first_step_ahead_s) : "null");
 }
 
 std::string episode_text(const control::EpisodeResult& r) {

@@ -257,7 +257,9 @@ void add_replay_command(CLI::App& app) {
         ->type_name("N");
     sub->add_flag("--json", opt->json,
                   "print one JSON object: fitness, steps, duration_s, distance_m, "
-                  "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash, foot_lifts, "
+                  "mean_speed_mps, energy_j, termination, fell, blew_up, state_hash, "
+                  "first_step_ahead_s (when the first lift came down more than 5 cm ahead of "
+                  "the other foot, s; null without one), foot_lifts, "
                   "max_foot_lift_m, foot_lifts_ahead (lifts set down more than 5 cm ahead of "
                   "the other foot), step_lengths_m (each lift's touchdown x less the other "
                   "foot's), weight_shifts_m (each lift's centre of mass, when the foot rose, "

@@ -37,6 +37,10 @@ struct EpisodeResult {
     bool fell = false;
     bool blew_up = false;
     std::uint64_t state_hash = 0; // of the final state (sim/state_hash.hpp)
+    // When the first step forward touched down (sim::FootLifts: a lift set down more than
+    // 5 cm in front of the other foot), s from the start; nothing without one before the
+    // episode ended (the steps of fitness.fall_watch_s's watch do not count).
+    std::optional<double> first_step_ahead_s;
     // Novelty search's descriptor (EpisodeConfig::behaviour_sample_s): x₁, y₁, x₂, y₂, …
     // of the centre of mass (or x_L, y_L, x_R, y_R of the feet) every sample period,
     // from where it started, for the whole of T: after an early end the last sample

@@ -233,9 +233,7 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     s.sensors.step(s.robot, s.world);
     s.energy.step(s.robot);
     s.fitness.step(s.robot, s.fitness.needs_contacts() ? feet_on_ground(s) : std::array<bool, 2>{});
-    if (options.foot_lifts != nullptr) {
-        s.feet.step(position(s.left), position(s.right), s.robot.centre_of_mass()[1]);
-    }
+    s.feet.step(position(s.left), position(s.right), s.robot.centre_of_mass()[1]);
     if (options.fitness_trace != nullptr) {
         options.fitness_trace->push_back(s.fitness.value());
     }
@@ -265,6 +263,9 @@ EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t step
     result.duration_s = static_cast<double>(steps) * s.world.config().dt;
     result.state_hash = sim::state_hash(s.robot);
     result.energy_j = s.energy.total();
+    if (const std::int64_t at = s.feet.summary().first_ahead_step; at > 0) {
+        result.first_step_ahead_s = static_cast<double>(at) * s.world.config().dt;
+    }
     // An episode that ended early stays where it ended for the rest of T (a robot that
     // never got to its first sample, where it started).
     result.behaviour = s.behaviour;

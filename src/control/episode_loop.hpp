@@ -70,7 +70,7 @@ struct LoopState {
     sim::Sensors sensors;
     sim::EnergyMeter energy;
     sim::FitnessMeter fitness;
-    sim::FootLiftMeter feet; // stepped only when EpisodeOptions::foot_lifts asks
+    sim::FootLiftMeter feet; // for EpisodeOptions::foot_lifts and the first step forward
     sim::Vec3 com_start;
     std::int64_t behaviour_every;   // LoopSettings::behaviour_every
     std::int64_t behaviour_samples; // samples in the whole episode: max_steps / every

@@ -44,7 +44,8 @@ static_assert(sizeof(deme::StatsRecord) == (19 + sim::termination_count) * sizeo
               "a new StatsRecord member needs a column in /demes/<k>/stats");
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
 // behaviour (novelty search's) is not a column: checkpoints keep it, and a replay makes it.
-static_assert(sizeof(control::EpisodeResult) == 64 + sizeof(std::vector<double>),
+static_assert(sizeof(control::EpisodeResult) ==
+                  64 + sizeof(std::optional<double>) + sizeof(std::vector<double>),
               "a new EpisodeResult member needs a column in /demes/<k>/champions");
 static_assert(sizeof(MigrationRecord) == 48,
               "a new MigrationRecord member needs a column in /migrations");
@@ -204,10 +205,24 @@ struct ChampionRow {
     std::uint8_t fell;
     std::uint8_t blew_up;
     std::uint64_t state_hash;
-    const char* program; // canonical program text
+    double first_step_ahead_s; // no_step_ahead without one
+    const char* program;       // canonical program text
 };
 
-hdf5::CompoundType champion_type() {
+// first_step_ahead_s's value for an episode without a step forward: a run file stores
+// finite numbers only, and a touchdown's time is never negative.
+constexpr double no_step_ahead = -1.0;
+
+double step_ahead_column(const control::EpisodeResult& r) {
+    return r.first_step_ahead_s.value_or(no_step_ahead);
+}
+std::optional<double> step_ahead_of_column(double value) {
+    return value >= 0.0 ? std::optional<double>(value) : std::nullopt;
+}
+
+// The champions row of schema `schema`: versions 1–3 had no first_step_ahead_s (read as
+// no step forward: it was not measured).
+hdf5::CompoundType champion_type(int schema = run_file_schema_version) {
     hdf5::CompoundType t(sizeof(ChampionRow));
     t.field<std::int64_t>("tournament", offsetof(ChampionRow, tournament))
         .field<double>("fitness", offsetof(ChampionRow, fitness))
@@ -224,8 +239,11 @@ hdf5::CompoundType champion_type() {
         .field<std::uint8_t>("termination", offsetof(ChampionRow, termination))
         .field<std::uint8_t>("fell", offsetof(ChampionRow, fell))
         .field<std::uint8_t>("blew_up", offsetof(ChampionRow, blew_up))
-        .field<std::uint64_t>("state_hash", offsetof(ChampionRow, state_hash))
-        .string_field("program", offsetof(ChampionRow, program));
+        .field<std::uint64_t>("state_hash", offsetof(ChampionRow, state_hash));
+    if (schema >= 4) {
+        t.field<double>("first_step_ahead_s", offsetof(ChampionRow, first_step_ahead_s));
+    }
+    t.string_field("program", offsetof(ChampionRow, program));
     return t;
 }
 
@@ -325,6 +343,7 @@ ChampionRow champion_row_of(const ChampionRecord& record, const char* text) {
             static_cast<std::uint8_t>(r.fell),
             static_cast<std::uint8_t>(r.blew_up),
             r.state_hash,
+            step_ahead_column(r),
             text};
 }
 
@@ -427,6 +446,7 @@ void write_champion_group(const hdf5::Group& root, const ChampionRecord& record,
     g.write_attribute("fell", std::int64_t{r.fell});
     g.write_attribute("blew_up", std::int64_t{r.blew_up});
     g.write_attribute("state_hash", r.state_hash);
+    g.write_attribute("first_step_ahead_s", step_ahead_column(r));
     g.write_attribute("program", lgp::format_program_text(in.program, layout));
     write_instructions(g, "instructions", in.program, false);
     g.write_dataset<double>("reals", in.reals, {in.reals.size()});
@@ -527,10 +547,10 @@ std::vector<std::int64_t> read_offsets(const hdf5::Group& group, const std::stri
 }
 
 std::vector<ChampionRecord> read_champions(const fs::path& path, const hdf5::Group& group, int deme,
-                                           const lgp::RegisterLayout& layout) {
+                                           const lgp::RegisterLayout& layout, int schema) {
     std::vector<ChampionRecord> records;
     std::vector<std::string> texts;
-    group.read_table<ChampionRow>("champions", champion_type(), [&](const ChampionRow& row) {
+    group.read_table<ChampionRow>("champions", champion_type(schema), [&](const ChampionRow& row) {
         ChampionRecord record;
         record.deme = deme;
         record.tournament = row.tournament;
@@ -550,6 +570,9 @@ std::vector<ChampionRecord> read_champions(const fs::path& path, const hdf5::Gro
         r.fell = row.fell != 0;
         r.blew_up = row.blew_up != 0;
         r.state_hash = row.state_hash;
+        if (schema >= 4) {
+            r.first_step_ahead_s = step_ahead_of_column(row.first_step_ahead_s);
+        }
         records.push_back(std::move(record));
         texts.emplace_back(row.program != nullptr ? row.program : "");
     });
@@ -580,7 +603,7 @@ std::vector<ChampionRecord> read_champions(const fs::path& path, const hdf5::Gro
 }
 
 ChampionRecord read_champion_group(const fs::path& path, const hdf5::Group& root,
-                                   const lgp::RegisterLayout& layout) {
+                                   const lgp::RegisterLayout& layout, int schema) {
     const hdf5::Group g = root.open_group("champion");
     ChampionRecord record;
     record.deme = static_cast<int>(g.read_attribute<std::int64_t>("deme"));
@@ -607,6 +630,9 @@ ChampionRecord read_champion_group(const fs::path& path, const hdf5::Group& root
     r.fell = g.read_attribute<std::int64_t>("fell") != 0;
     r.blew_up = g.read_attribute<std::int64_t>("blew_up") != 0;
     r.state_hash = g.read_attribute<std::uint64_t>("state_hash");
+    if (schema >= 4) {
+        r.first_step_ahead_s = step_ahead_of_column(g.read_attribute<double>("first_step_ahead_s"));
+    }
     in.program = read_instructions(path, g, "instructions");
     in.reals = read_reals(path, g, "reals");
     check_individual("read", path, "/champion", in, layout);
@@ -1419,7 +1445,7 @@ void read_demes(const fs::path& path, const hdf5::Group& root, const lgp::Regist
         for (const deme::StatsRecord& r : records) {
             check_stats("read", path, stats_where(k, r.tournament), r);
         }
-        c.champions[i] = read_champions(path, group, k, layout);
+        c.champions[i] = read_champions(path, group, k, layout, c.schema_version);
     }
 }
 
@@ -1490,7 +1516,7 @@ RunContents read_run_file(const fs::path& path) {
     c.migrations = read_migrations(path, root, demes);
     c.has_champion = root.has("champion");
     if (c.has_champion) {
-        c.champion = read_champion_group(path, root, layout);
+        c.champion = read_champion_group(path, root, layout, c.schema_version);
     }
     return c;
 }

@@ -36,7 +36,7 @@
 
 namespace strider::io {
 
-inline constexpr int run_file_schema_version = 3;
+inline constexpr int run_file_schema_version = 4;
 
 struct RunMetadata {
     std::string strider_version;

@@ -32,6 +32,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -106,8 +107,8 @@ void flag(Archive& ar, bool& value, const char* name) {
 BOOST_CLASS_IMPLEMENTATION(strider::lgp::Instruction, boost::serialization::object_serializable)
 BOOST_CLASS_TRACKING(strider::lgp::Instruction, boost::serialization::track_never)
 
-// 1: behaviour.
-BOOST_CLASS_VERSION(strider::control::EpisodeResult, 1)
+// 1: behaviour. 2: first_step_ahead_s.
+BOOST_CLASS_VERSION(strider::control::EpisodeResult, 2)
 // 1: arrived_ancestors.
 BOOST_CLASS_VERSION(strider::deme::Individual, 1)
 // 1: generations.
@@ -145,6 +146,16 @@ void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned i
     if (version >= 1) {
         strider::serialization::sequence(ar, r.behaviour, strider::deme::max_behaviour_values,
                                          "behaviour values");
+    }
+    // Versions 0 and 1 recorded no first step forward: a result loaded from them has none.
+    if (version >= 2) {
+        bool stepped = r.first_step_ahead_s.has_value();
+        strider::serialization::flag(ar, stepped, "stepped ahead");
+        double at = r.first_step_ahead_s.value_or(0.0);
+        ar& at;
+        if constexpr (Archive::is_loading::value) {
+            r.first_step_ahead_s = stepped ? std::optional<double>(at) : std::nullopt;
+        }
     }
 }
 

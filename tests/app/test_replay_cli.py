@@ -14,8 +14,8 @@ import numpy as np
 STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
-        "termination", "fell", "blew_up", "state_hash", "foot_lifts", "max_foot_lift_m",
-        "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s"]
+        "termination", "fell", "blew_up", "state_hash", "first_step_ahead_s", "foot_lifts",
+        "max_foot_lift_m", "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s"]
 LIFT_M, LANDED_M, AHEAD_M = 0.02, 0.005, 0.05  # sim/foot_lifts.hpp
 
 
@@ -159,6 +159,12 @@ class ReplayTest(unittest.TestCase):
             for got, want in zip(r["weight_shifts_m"], shifts):
                 self.assertAlmostEqual(got, want, places=9, msg=seed)
             self.assertEqual(r["foot_lifts_ahead"], sum(length > AHEAD_M for length in lengths), seed)
+            # The first step forward's time: sample i is after step i + 1.
+            ahead = [i for i, _, length, _ in sorted(touchdowns) if length > AHEAD_M]
+            if ahead:
+                self.assertAlmostEqual(r["first_step_ahead_s"], (ahead[0] + 1) * 0.009, places=9)
+            else:
+                self.assertIsNone(r["first_step_ahead_s"], seed)
             found = found or lifts > 0
         self.assertTrue(found, "no random program of 20 lifted a foot: the test saw only zeros")
 

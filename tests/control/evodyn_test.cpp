@@ -534,6 +534,43 @@ TEST(EvoDynEpisode, RandomControllersUseEnergyAndTheRecordedTorquesReplayOpenLoo
     }
 }
 
+// The first step forward (EpisodeResult::first_step_ahead_s) is measured in every
+// episode, asked for or not, and is the foot meter's: set exactly when a lift came down
+// more than 5 cm ahead, at a step's end within the episode. Random controllers at
+// screen E18's joints (docs/results.md), where about one in twenty steps forward:
+// the first that does ends the loop.
+TEST(EvoDynEpisode, TheFirstStepForwardIsTimedInEveryEpisode) {
+    EpisodeConfig config = evodyn_config();
+    config.evodyn.joint_friction = 35.0;
+    config.humanoid.joint_range_scale = 0.25;
+    int stepped = 0;
+    int not_stepped = 0;
+    for (std::uint64_t seed = 1; seed <= 100 && stepped == 0; ++seed) {
+        sim::FootLifts feet;
+        EpisodeOptions options;
+        options.foot_lifts = &feet;
+        const EpisodeResult watched =
+            evaluate_evodyn(random_program(seed), random_reals(seed), config, options);
+        EXPECT_EQ(watched.first_step_ahead_s.has_value(), feet.lifts_ahead > 0) << seed;
+        if (!watched.first_step_ahead_s) {
+            ++not_stepped;
+            continue;
+        }
+        ++stepped;
+        EXPECT_GT(*watched.first_step_ahead_s, 0.0) << seed;
+        EXPECT_LE(*watched.first_step_ahead_s, watched.duration_s) << seed;
+        const double steps = *watched.first_step_ahead_s / config.world.dt;
+        EXPECT_NEAR(steps, std::round(steps), 1e-6) << seed;
+        // Without the meter's report asked for, the same.
+        const EpisodeResult plain =
+            evaluate_evodyn(random_program(seed), random_reals(seed), config);
+        EXPECT_EQ(plain.first_step_ahead_s, watched.first_step_ahead_s) << seed;
+    }
+    // Both kinds, so that neither branch above went untried.
+    EXPECT_EQ(stepped, 1);
+    EXPECT_GT(not_stepped, 0);
+}
+
 // evodyn.joint_friction: joints that resist being turned hold the start pose that
 // collapses in 0.91 s when they are free (above), and friction does no counted work.
 TEST(EvoDynEpisode, JointFrictionHoldsTheStartPoseForTheWholeEpisode) {

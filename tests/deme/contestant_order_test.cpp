@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 // evolution.objectives: a tournament ranks by fitness (§3.1.4), or by Pareto dominance on
-// fitness and time upright; a run under either is one run per seed.
+// fitness and time upright (or the time upright after the first step forward); a run
+// under either is one run per seed.
 
 #include "deme/contestant_order.hpp"
 #include "deme/steady_state_deme.hpp"
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace strider::deme {
@@ -72,6 +74,45 @@ TEST(ContestantOrder, TwoChildrenRankByDominanceThenFitness) {
     // A stander and a blow-up of higher "duration": the stander dominates on time alone.
     EXPECT_TRUE(ranks_before(Objectives::fitness_and_time, with(0.0, 36.0), with(0.0, 36.0, true)));
     EXPECT_FALSE(ranks_before(Objectives::fitness, with(0.0, 36.0), with(0.0, 36.0, true)));
+}
+
+// An EvoDyn-length episode (T = 20 s) that set a foot down ahead at `stepped_at` s.
+Individual stepped(double fitness, double seconds, std::optional<double> stepped_at,
+                   bool blew_up = false) {
+    Individual i = with(fitness, seconds, blew_up);
+    i.result.first_step_ahead_s = stepped_at;
+    return i;
+}
+
+TEST(ContestantOrder, TimeAfterTheStepIsZeroForAStatueAndABlowUp) {
+    EXPECT_EQ(time_upright_after_step(stepped(50.0, 20.0, std::nullopt)), 0.0);
+    EXPECT_EQ(time_upright_after_step(stepped(50.0, 20.0, 7.5, true)), 0.0);
+    EXPECT_DOUBLE_EQ(time_upright_after_step(stepped(50.0, 20.0, 7.5)), 12.5);
+    EXPECT_DOUBLE_EQ(time_upright_after_step(stepped(50.0, 1.2, 0.3)), 0.9);
+}
+
+TEST(ContestantOrder, AStepHeldLongOutranksAStatueAndAStepJustBeforeT) {
+    // A statue (F 60, never steps), a late move (F 90, a step at 17.9 s), a step and
+    // stand (F 40, a step at 7.5 s, held to T), and a lunge (F 30, a step at 0.3 s, a
+    // fall at 1.2 s): the shapes of the paper-scale EvoDyn runs in docs/results.md.
+    const std::vector<Individual> evodyn = {stepped(60.0, 20.0, std::nullopt),
+                                            stepped(90.0, 20.0, 17.9), stepped(40.0, 20.0, 7.5),
+                                            stepped(30.0, 1.2, 0.3)};
+    // By time upright the statue and the late move dominate the step and stand ...
+    std::array<std::size_t, 4> c{2, 3, 1, 0};
+    order_contestants(Objectives::fitness_and_time, evodyn, c);
+    EXPECT_EQ(c[0], 1u);
+    EXPECT_EQ(c[1], 0u);
+    // ... by time upright after the step the statue and the lunge are dominated, and the
+    // step and stand is on the front with the late move.
+    order_contestants(Objectives::fitness_and_time_after_step, evodyn, c);
+    EXPECT_EQ(std::min(c[0], c[1]), 1u);
+    EXPECT_EQ(std::max(c[0], c[1]), 2u);
+    // Two children of equal F and time: the one that stepped at 5 s dominates the statue.
+    const Individual held = stepped(60.0, 20.0, 5.0);
+    EXPECT_TRUE(ranks_before(Objectives::fitness_and_time_after_step, held, evodyn[0]));
+    EXPECT_FALSE(ranks_before(Objectives::fitness_and_time_after_step, evodyn[0], held));
+    EXPECT_FALSE(ranks_before(Objectives::fitness_and_time, held, evodyn[0]));
 }
 
 std::uint64_t run_hash(Objectives objectives, std::uint64_t seed) {

@@ -29,6 +29,8 @@ inline void check_same(const control::EpisodeResult& a, const control::EpisodeRe
     FUZZ_CHECK(a.fell == b.fell);
     FUZZ_CHECK(a.blew_up == b.blew_up);
     FUZZ_CHECK(a.state_hash == b.state_hash);
+    FUZZ_CHECK(a.first_step_ahead_s.has_value() == b.first_step_ahead_s.has_value());
+    FUZZ_CHECK(!a.first_step_ahead_s || same_bits(*a.first_step_ahead_s, *b.first_step_ahead_s));
 }
 
 // Every field of two individuals equal, doubles bit for bit.

@@ -61,6 +61,10 @@ deme::Individual individual(int i) {
     r.fell = i % 3 == 1;
     r.blew_up = i % 5 == 4;
     r.state_hash = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(i + 1);
+    // The first step forward: none for every other.
+    if (i % 2 == 1) {
+        r.first_step_ahead_s = 0.25 * i + 0.002;
+    }
     // Novelty search's path of the centre of mass: none for every third.
     for (int j = 0; j < 2 * (i % 3); ++j) {
         r.behaviour.push_back(0.1 * j - 1e-300 * i);
@@ -273,6 +277,7 @@ TEST_F(CheckpointTest, AStateOfClassVersionZeroLoadsWithNoBehaviourAndAnEmptyArc
     ASSERT_EQ(c.state.population.size(), 4u);
     for (const deme::Individual& in : c.state.population) {
         EXPECT_TRUE(in.result.behaviour.empty());
+        EXPECT_FALSE(in.result.first_step_ahead_s.has_value());
         EXPECT_GT(in.result.steps, 0);
     }
     EXPECT_TRUE(c.state.novelty.behaviours.empty());
@@ -512,6 +517,9 @@ TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
         {[](Checkpoint& c) { c.state.population[2].result.behaviour[3] = std::nan(""); },
          "population[2] (id " + std::to_string(individual(2).id) +
              "): behaviour value 4 is not finite"},
+        {[](Checkpoint& c) { c.state.population[1].result.first_step_ahead_s = INFINITY; },
+         "population[1] (id " + std::to_string(individual(1).id) +
+             "): first_step_ahead_s is not finite"},
         {[](Checkpoint& c) { c.state.novelty.behaviours[2].values[1] = -INFINITY; },
          "novelty archive[2]: a value is not finite"},
         {[](Checkpoint& c) { c.state.counters.cache_hits = -1; }, "a counter is negative"},

@@ -46,7 +46,8 @@ inline std::string text(const control::EpisodeResult& r) {
            " mean_speed_mps=" + hex(r.mean_speed_mps) + " energy_j=" + hex(r.energy_j) +
            " termination=" + std::to_string(static_cast<int>(r.termination)) +
            " fell=" + std::to_string(r.fell) + " blew_up=" + std::to_string(r.blew_up) +
-           " state_hash=" + std::to_string(r.state_hash) + " behaviour=" + text(r.behaviour);
+           " state_hash=" + std::to_string(r.state_hash) + " behaviour=" + text(r.behaviour) +
+           " first_step_ahead_s=" + (r.first_step_ahead_s ? hex(*r.first_step_ahead_s) : "none");
 }
 
 inline std::string text(const deme::Individual& in) {

@@ -87,6 +87,26 @@ TEST(FootLifts, EachTouchdownGivesItsStepLengthAgainstTheOtherFoot) {
     EXPECT_NEAR(s.step_lengths_m[2], -0.24, 1e-12);
 }
 
+TEST(FootLifts, TheFirstStepForwardIsTheStepOfItsTouchdown) {
+    FootLiftMeter feet(0.03, 0.03);
+    // Step 1: standing. Steps 2–3: the right foot up and down 0.04 m ahead (a lift, not
+    // a step forward). Steps 4–5: the left foot up and down 0.30 m ahead. Steps 6–7:
+    // the right foot up and down ahead again.
+    feet.step(at(0.10, 0.03), at(0.10, 0.03), 0.0);
+    EXPECT_EQ(feet.summary().first_ahead_step, 0);
+    feet.step(at(0.10, 0.03), at(0.12, 0.06), 0.0);
+    feet.step(at(0.10, 0.03), at(0.14, 0.03), 0.0);
+    EXPECT_EQ(feet.summary().lifts, 1);
+    EXPECT_EQ(feet.summary().first_ahead_step, 0);
+    feet.step(at(0.20, 0.07), at(0.14, 0.03), 0.0);
+    feet.step(at(0.44, 0.03), at(0.14, 0.03), 0.0);
+    EXPECT_EQ(feet.summary().first_ahead_step, 5);
+    feet.step(at(0.44, 0.03), at(0.30, 0.07), 0.0);
+    feet.step(at(0.44, 0.03), at(0.60, 0.03), 0.0);
+    EXPECT_EQ(feet.summary().lifts_ahead, 2);
+    EXPECT_EQ(feet.summary().first_ahead_step, 5);
+}
+
 TEST(FootLifts, EachLiftGivesTheWeightShiftTowardTheStanceFootWhenItRose) {
     FootLiftMeter feet(0.03, 0.03);
     const double y = 0.083; // the left foot at +y, the right at −y
