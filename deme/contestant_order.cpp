@@ -19,6 +19,7 @@ int pareto_objectives(Objectives objectives) {
     case Objectives::fitness_and_time:
     case Objectives::fitness_and_novelty:
     case Objectives::fitness_and_time_after_step:
+    case Objectives::fitness_and_step_weighted_time:
         return 2;
     case Objectives::fitness_time_and_novelty:
         return 3;
@@ -123,6 +124,9 @@ Standing standing(Objectives objectives, const Individual& individual, double no
         return {individual.fitness(), time_upright(individual), novelty};
     case Objectives::fitness_and_time_after_step:
         return {individual.fitness(), time_upright_after_step(individual)};
+    case Objectives::fitness_and_step_weighted_time:
+        return {individual.fitness(),
+                time_upright(individual) + time_upright_after_step(individual)};
     }
     return {individual.fitness(), 0.0};
 }

@@ -23,6 +23,10 @@ double time_upright(const Individual& individual);
 // fitness_and_time_after_step: 0 without one or after a blow-up. A statue and a step
 // made just before T score 0 or little; a step made early and held, much.
 double time_upright_after_step(const Individual& individual);
+// fitness_and_step_weighted_time's second objective is the sum of the two: the time
+// after the first step forward counts twice. A step made early and held ranks above a
+// statue, and a statue above a lunge and above a step that falls soon after it (a step
+// at s and a fall at u score u + (u − s), less than a statue's T when u < (T + s) / 2).
 
 // What a contestant is ranked on: its fitness, the second objective's value (time
 // upright, time upright after the first step, or novelty; 0 under fitness alone) and the third's
@@ -39,9 +43,9 @@ Standing standing(Objectives objectives, const Individual& individual, double no
 
 // Orders `contestants` (indices into a population) best first; standings[k] is
 // contestants[k]'s. With Objectives::fitness by fitness; with novelty by novelty, then
-// fitness; with fitness_and_time, fitness_and_novelty, fitness_time_and_novelty and
-// fitness_and_time_after_step by
-// the number of other contestants that dominate each one on (F, second[, third]) — at
+// fitness; with the Pareto rankings (fitness_and_time, fitness_and_novelty,
+// fitness_time_and_novelty, fitness_and_time_after_step, fitness_and_step_weighted_time)
+// by the number of other contestants that dominate each one on (F, second[, third]) — at
 // least as good on all, better on one — fewest first, then, within a front, by crowding
 // distance (NSGA-II's, over the contestants: a front's extremes on any objective first,
 // the first drawn of equal extremes only), then by fitness. All are stable: equal

@@ -36,6 +36,9 @@ enum class Objectives {
     // Pareto ranking on (F, time upright after the first step forward), then F (not in the
     // paper)
     fitness_and_time_after_step,
+    // Pareto ranking on (F, time upright + time upright after the first step forward),
+    // then F (not in the paper)
+    fitness_and_step_weighted_time,
 };
 
 // Whether a tournament needs its contestants' novelty (and episodes their behaviour).

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 FORMAT = "strider-run"
-SCHEMA_VERSION = 3  # the newest schema this module reads (docs/hdf5-layout.md)
+SCHEMA_VERSION = 4  # the newest schema this module reads (docs/hdf5-layout.md)
 
 # Stats columns that older run files lack, and the value the layout says they read as:
 # `generation` came with schema 2, the EvoDyn termination counters with codes 5-7, the
@@ -27,6 +27,11 @@ SCHEMA_VERSION = 3  # the newest schema this module reads (docs/hdf5-layout.md)
 _STATS_ADDED_LATER = ("generation", "terminations_upper_body_below_waist",
                       "terminations_lateral_deviation", "terminations_long_first_step",
                       "reused_episodes", "reused_steps")
+
+# The file's first_step_ahead_s for an episode without a step forward (finite numbers
+# only); this module gives NaN (champions) or None (champion) instead, as for files of
+# schema 1-3, which did not measure it.
+_NO_STEP_AHEAD = -1.0
 
 MIGRATION_COLUMNS = ["tournament", "source", "destination", "id", "fitness",
                      "arrival_tournament", "produced_best"]
@@ -110,8 +115,9 @@ def stats(path):
 
 def champions(path):
     """Every deme's champions (each new best), with `deme`, `termination` as its name
-    (the integer code stays in `termination_code`) and `reals`, the EvoDyn real genes
-    of each row as a numpy array (empty in ODE mode), needed to replay it."""
+    (the integer code stays in `termination_code`), `reals`, the EvoDyn real genes
+    of each row as a numpy array (empty in ODE mode), needed to replay it, and
+    `first_step_ahead_s`, when its first step forward touched down (NaN without one)."""
     with open_run(path) as f:
         frames = []
         for k in _demes(f):
@@ -124,17 +130,26 @@ def champions(path):
             reals = group["champion_reals"][()]
             offsets = group["champion_real_offsets"][()]
             frame["reals"] = [reals[offsets[i]:offsets[i + 1]] for i in range(len(frame))]
+            if "first_step_ahead_s" in frame.columns:
+                at = frame["first_step_ahead_s"].astype("float64")
+                frame["first_step_ahead_s"] = at.where(at != _NO_STEP_AHEAD, np.nan)
+            else:
+                frame["first_step_ahead_s"] = np.nan
             frames.append(frame)
     return pd.concat(frames, ignore_index=True)
 
 
 def champion(path):
     """The run's overall champion: the attributes of /champion (deme, id, fitness,
-    program, ...), or None while the run has none."""
+    program, ..., first_step_ahead_s None without a step forward), or None while the
+    run has none."""
     with open_run(path) as f:
         if "champion" not in f:
             return None
-        return {name: _plain(value) for name, value in f["champion"].attrs.items()}
+        best = {name: _plain(value) for name, value in f["champion"].attrs.items()}
+    if best.get("first_step_ahead_s", _NO_STEP_AHEAD) == _NO_STEP_AHEAD:
+        best["first_step_ahead_s"] = None
+    return best
 
 
 def migrations(path):

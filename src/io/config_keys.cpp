@@ -594,16 +594,18 @@ std::vector<ConfigKey> make_keys() {
          {"novelty", deme::Objectives::novelty},
          {"fitness_and_novelty", deme::Objectives::fitness_and_novelty},
          {"fitness_time_and_novelty", deme::Objectives::fitness_time_and_novelty},
-         {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step}},
+         {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step},
+         {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time}},
         "what a tournament ranks its contestants by: \"fitness\" (§3.1.4), "
         "\"fitness_and_time\" (Pareto dominance on F and the time the episode lasted, "
         "0 for a blow-up, then F), \"novelty\" (how far the centre of mass's path lies "
         "from the population's and the archive's, [novelty]), \"fitness_and_novelty\" "
         "(Pareto dominance on F and novelty, then F), \"fitness_time_and_novelty\" (on "
-        "all three, then F) or \"fitness_and_time_after_step\" (Pareto dominance on F and "
+        "all three, then F), \"fitness_and_time_after_step\" (Pareto dominance on F and "
         "the time the episode lasted after its first touchdown more than 5 cm ahead of "
-        "the other foot, 0 without one or for a blow-up, then F); the champion is always "
-        "the fittest",
+        "the other foot, 0 without one or for a blow-up, then F) or "
+        "\"fitness_and_step_weighted_time\" (on F and the time the episode lasted plus "
+        "the time after that touchdown, then F); the champion is always the fittest",
         [](auto& c) -> auto& { return c.evolution.objectives; }));
 
     // [novelty]: novelty search (Lehman & Stanley 2011), when evolution.objectives asks.

@@ -69,6 +69,11 @@ class SurveyOfRandomPrograms(unittest.TestCase):
                              for e in kept))
         for e in kept:
             self.assertLessEqual(e["foot_lifts_ahead"], e["foot_lifts"])
+            # The first step forward is timed exactly when there was one, within the episode.
+            self.assertEqual(e["first_step_ahead_s"] is not None, e["foot_lifts_ahead"] > 0)
+            if e["first_step_ahead_s"] is not None:
+                self.assertGreater(e["first_step_ahead_s"], 0.0)
+                self.assertLessEqual(e["first_step_ahead_s"], e["duration_s"])
         self.assertEqual(s["foot_lifts"]["max"], max(e["foot_lifts"] for e in kept))
         self.assertEqual(s["max_foot_lift"]["max"], max(e["max_foot_lift_m"] for e in kept))
         self.assertGreaterEqual(s["max_foot_lift"]["min"], 0.0)

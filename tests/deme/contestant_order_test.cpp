@@ -115,6 +115,29 @@ TEST(ContestantOrder, AStepHeldLongOutranksAStatueAndAStepJustBeforeT) {
     EXPECT_FALSE(ranks_before(Objectives::fitness_and_time, held, evodyn[0]));
 }
 
+TEST(ContestantOrder, StepWeightedTimeRanksAHeldStepAboveAStatueAboveALunge) {
+    EXPECT_DOUBLE_EQ(
+        standing(Objectives::fitness_and_step_weighted_time, stepped(40.0, 20.0, 7.5)).second,
+        32.5);
+    EXPECT_DOUBLE_EQ(
+        standing(Objectives::fitness_and_step_weighted_time, stepped(60.0, 20.0, std::nullopt))
+            .second,
+        20.0);
+    EXPECT_EQ(
+        standing(Objectives::fitness_and_step_weighted_time, stepped(1.0, 20.0, 3.0, true)).second,
+        0.0);
+    // All of F 50: a step held from 7.5 s, a statue, a step at 13 s that falls at 16 s.
+    const std::vector<Individual> evodyn = {
+        stepped(50.0, 16.0, 13.0), stepped(50.0, 20.0, std::nullopt), stepped(50.0, 20.0, 7.5)};
+    std::array<std::size_t, 3> c{0, 1, 2};
+    order_contestants(Objectives::fitness_and_step_weighted_time, evodyn, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 3>{2, 1, 0}));
+    // By the time after the step alone, the falling step ranks above the statue.
+    c = {0, 1, 2};
+    order_contestants(Objectives::fitness_and_time_after_step, evodyn, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 3>{2, 0, 1}));
+}
+
 std::uint64_t run_hash(Objectives objectives, std::uint64_t seed) {
     EvolutionConfig config;
     config.population_size = 8;
