@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,9 +103,12 @@ struct EvolutionConfig {
     double mutation = 0.2;     // evolution.mutation: r_mut, per offspring
     int tournament_size = 4;   // evolution.tournament_size (the paper: 4)
     Objectives objectives = Objectives::fitness; // evolution.objectives
-    NoveltyConfig novelty;                       // novelty.*
-    RobustConfig robust;                         // robust.*: read by the evaluator
-    std::int64_t tournaments = 25000;            // run.tournaments: selection steps of the run
+    // evolution.odd_deme_objectives: what the odd-numbered demes (1, 3, …) rank by, so
+    // that islands search under different rankings (none: evolution.objectives in all).
+    std::optional<Objectives> odd_deme_objectives;
+    NoveltyConfig novelty;            // novelty.*
+    RobustConfig robust;              // robust.*: read by the evaluator
+    std::int64_t tournaments = 25000; // run.tournaments: selection steps of the run
     ReplacementScheme replacement = ReplacementScheme::steady_state; // evolution.replacement_scheme
     // evolution.elitism: E, the best individuals a generation copies unchanged into the
     // next (generational only; the paper does not say whether it kept any).
@@ -126,6 +130,13 @@ struct EvolutionConfig {
     double real_mutation = 0.012;     // evolution.real_mutation: per-gene rate (≈ 1/84)
     double real_mutation_sigma = 0.1; // evolution.real_mutation_sigma: σ, share of a range
 };
+
+// What deme `deme` ranks by: evolution.odd_deme_objectives for an odd one when set,
+// else evolution.objectives.
+inline Objectives objectives_of_deme(const EvolutionConfig& config, int deme) {
+    return deme % 2 == 1 && config.odd_deme_objectives ? *config.odd_deme_objectives
+                                                       : config.objectives;
+}
 
 // A generation's tournaments of 4: ⌈(P − E)/2⌉, two children each (§3.2.4).
 inline std::int64_t tournaments_per_generation(const EvolutionConfig& config) {

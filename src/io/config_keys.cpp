@@ -607,6 +607,19 @@ std::vector<ConfigKey> make_keys() {
         "\"fitness_and_step_weighted_time\" (on F and the time the episode lasted plus "
         "the time after that touchdown, then F); the champion is always the fittest",
         [](auto& c) -> auto& { return c.evolution.objectives; }));
+    // Without novelty: its behaviours and settings follow evolution.objectives alone.
+    keys.push_back(choice<std::optional<deme::Objectives>>(
+        "evolution.odd_deme_objectives",
+        {{"same", std::nullopt},
+         {"fitness", deme::Objectives::fitness},
+         {"fitness_and_time", deme::Objectives::fitness_and_time},
+         {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step},
+         {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time}},
+        "what the odd-numbered demes (1, 3, …) rank by, so that the islands search under "
+        "two rankings and migration mixes what each finds: \"same\" (evolution.objectives "
+        "in every deme) or one of evolution.objectives' values without novelty (not in "
+        "the paper)",
+        [](auto& c) -> auto& { return c.evolution.odd_deme_objectives; }));
 
     // [novelty]: novelty search (Lehman & Stanley 2011), when evolution.objectives asks.
     keys.push_back(integer(

@@ -40,12 +40,14 @@ std::unique_ptr<deme::Evaluator> make_evaluator(io::Config& config) {
 std::unique_ptr<deme::DemeCore> make_deme(const io::Config& config,
                                           const lgp::RegisterLayout& layout, int deme_id,
                                           deme::Evaluator& evaluator) {
-    if (config.evolution.replacement == deme::ReplacementScheme::steady_state) {
-        return std::make_unique<deme::SteadyStateDeme>(config.evolution, layout, deme_id,
-                                                       config.run.seed, evaluator);
+    deme::EvolutionConfig evolution = config.evolution;
+    evolution.objectives = deme::objectives_of_deme(config.evolution, deme_id);
+    if (evolution.replacement == deme::ReplacementScheme::steady_state) {
+        return std::make_unique<deme::SteadyStateDeme>(evolution, layout, deme_id, config.run.seed,
+                                                       evaluator);
     }
-    return std::make_unique<deme::GenerationalDeme>(config.evolution, layout, deme_id,
-                                                    config.run.seed, evaluator);
+    return std::make_unique<deme::GenerationalDeme>(evolution, layout, deme_id, config.run.seed,
+                                                    evaluator);
 }
 
 } // namespace strider::island

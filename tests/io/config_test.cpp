@@ -624,6 +624,30 @@ TEST_F(ConfigTest, ObjectivesAreFitnessUnlessAsked) {
     EXPECT_NE(set_error({"evolution.objectives=time"}), "");
 }
 
+TEST_F(ConfigTest, OddDemesRankAsTheirKeySaysAndAllRankAlikeUnlessAsked) {
+    const Config plain = load_config(std::nullopt, {"evolution.objectives=fitness_and_time"});
+    EXPECT_FALSE(plain.evolution.odd_deme_objectives.has_value());
+    for (int deme = 0; deme < 4; ++deme) {
+        EXPECT_EQ(deme::objectives_of_deme(plain.evolution, deme),
+                  deme::Objectives::fitness_and_time);
+    }
+    const Config two = load_config(std::nullopt, {"evolution.objectives=fitness_and_time",
+                                                  "evolution.odd_deme_objectives="
+                                                  "fitness_and_time_after_step"});
+    // Written and read back, the same.
+    const Config again = load_config(file(format_config(two)));
+    ASSERT_EQ(again.evolution.odd_deme_objectives,
+              std::optional(deme::Objectives::fitness_and_time_after_step));
+    EXPECT_EQ(deme::objectives_of_deme(again.evolution, 0), deme::Objectives::fitness_and_time);
+    EXPECT_EQ(deme::objectives_of_deme(again.evolution, 1),
+              deme::Objectives::fitness_and_time_after_step);
+    EXPECT_EQ(deme::objectives_of_deme(again.evolution, 2), deme::Objectives::fitness_and_time);
+    EXPECT_EQ(deme::objectives_of_deme(again.evolution, 3),
+              deme::Objectives::fitness_and_time_after_step);
+    // Novelty needs behaviours that evolution.objectives alone turns on: not offered.
+    EXPECT_NE(set_error({"evolution.odd_deme_objectives=novelty"}), "");
+}
+
 TEST_F(ConfigTest, NoveltyObjectivesMakeTheEpisodesRecordTheirBehaviour) {
     EXPECT_FALSE(load_config(std::nullopt).episode.behaviour_sample_s);
     // The novelty keys alone do not turn it on.

@@ -86,6 +86,23 @@ TEST(DemeSetup, TheIntegratorsTrialsScoreAnEvoDynIndividualByItsWorstStepper) {
     EXPECT_GT(lower, 0); // some integrator gave another, lower, episode
 }
 
+TEST(DemeSetup, OddDemesGetTheirOwnRankingAndEvenDemesTheRunOne) {
+    io::Config config = io::load_config(
+        std::nullopt,
+        {"termination.duration_s=0.5", "population.size=4", "evolution.objectives=fitness_and_time",
+         "evolution.odd_deme_objectives=fitness_and_step_weighted_time"});
+    const std::unique_ptr<deme::Evaluator> evaluator = make_evaluator(config);
+    for (int deme = 0; deme < 3; ++deme) {
+        const std::unique_ptr<deme::DemeCore> d =
+            make_deme(config, lgp::ode_layout(), deme, *evaluator);
+        EXPECT_EQ(d->config().objectives, deme % 2 == 1
+                                              ? deme::Objectives::fitness_and_step_weighted_time
+                                              : deme::Objectives::fitness_and_time)
+            << deme;
+        EXPECT_EQ(d->config().population_size, 4) << deme; // the rest as configured
+    }
+}
+
 TEST(DemeSetup, EvoDynGenesTakeTheRatesCrossingTime) {
     io::Config ode = io::load_config(std::nullopt);
     set_real_genes(ode);
