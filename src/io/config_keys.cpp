@@ -587,15 +587,16 @@ std::vector<ConfigKey> make_keys() {
         "\"steady_state\" (§3.1.4: a tournament's two children replace its two worst) or "
         "\"generational\" (§3.2.4: each generation's P − E children replace all but the elite)",
         [](auto& c) -> auto& { return c.evolution.replacement; }));
+    const std::vector<std::pair<std::string, deme::Objectives>> objectives = {
+        {"fitness", deme::Objectives::fitness},
+        {"fitness_and_time", deme::Objectives::fitness_and_time},
+        {"novelty", deme::Objectives::novelty},
+        {"fitness_and_novelty", deme::Objectives::fitness_and_novelty},
+        {"fitness_time_and_novelty", deme::Objectives::fitness_time_and_novelty},
+        {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step},
+        {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time}};
     keys.push_back(choice<deme::Objectives>(
-        "evolution.objectives",
-        {{"fitness", deme::Objectives::fitness},
-         {"fitness_and_time", deme::Objectives::fitness_and_time},
-         {"novelty", deme::Objectives::novelty},
-         {"fitness_and_novelty", deme::Objectives::fitness_and_novelty},
-         {"fitness_time_and_novelty", deme::Objectives::fitness_time_and_novelty},
-         {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step},
-         {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time}},
+        "evolution.objectives", objectives,
         "what a tournament ranks its contestants by: \"fitness\" (§3.1.4), "
         "\"fitness_and_time\" (Pareto dominance on F and the time the episode lasted, "
         "0 for a blow-up, then F), \"novelty\" (how far the centre of mass's path lies "
@@ -607,14 +608,16 @@ std::vector<ConfigKey> make_keys() {
         "\"fitness_and_step_weighted_time\" (on F and the time the episode lasted plus "
         "the time after that touchdown, then F); the champion is always the fittest",
         [](auto& c) -> auto& { return c.evolution.objectives; }));
-    // Without novelty: its behaviours and settings follow evolution.objectives alone.
+    // Those without novelty: its behaviours and settings follow evolution.objectives alone.
+    std::vector<std::pair<std::string, std::optional<deme::Objectives>>> odd_objectives = {
+        {"same", std::nullopt}};
+    for (const auto& [name, value] : objectives) {
+        if (!deme::uses_novelty(value)) {
+            odd_objectives.emplace_back(name, value);
+        }
+    }
     keys.push_back(choice<std::optional<deme::Objectives>>(
-        "evolution.odd_deme_objectives",
-        {{"same", std::nullopt},
-         {"fitness", deme::Objectives::fitness},
-         {"fitness_and_time", deme::Objectives::fitness_and_time},
-         {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step},
-         {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time}},
+        "evolution.odd_deme_objectives", odd_objectives,
         "what the odd-numbered demes (1, 3, …) rank by, so that the islands search under "
         "two rankings and migration mixes what each finds: \"same\" (evolution.objectives "
         "in every deme) or one of evolution.objectives' values without novelty (not in "
