@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <vector>
 
@@ -56,6 +57,13 @@ public:
     // The feet's centres after a step (x along the heading, y to the left, z the
     // height) and the centre of mass's y.
     void step(const Vec3& left, const Vec3& right, double com_y) {
+        step(left, right, [com_y] { return com_y; });
+    }
+    // The same with the centre of mass's y asked of `com_y()` only when a lift begins:
+    // the episode loop steps the meter every step, and the centre of mass sums every body.
+    template <class ComY>
+    requires std::invocable<ComY&>
+    void step(const Vec3& left, const Vec3& right, ComY&& com_y) {
         const std::array<const Vec3*, 2> foot{&left, &right};
         ++steps_;
         for (std::size_t side = 0; side < 2; ++side) {
@@ -65,9 +73,8 @@ public:
                 up_[side] = true;
                 const double mid_y = 0.5 * (left[1] + right[1]);
                 const double toward = (*foot[1 - side])[1] - mid_y;
-                shift_at_lift_[side] = toward > 0.0   ? com_y - mid_y
-                                       : toward < 0.0 ? mid_y - com_y
-                                                      : 0.0;
+                const double y = toward != 0.0 ? com_y() : mid_y;
+                shift_at_lift_[side] = toward > 0.0 ? y - mid_y : mid_y - y;
             } else if (up_[side] && rise <= landed_m) {
                 up_[side] = false;
                 const double length = (*foot[side])[0] - (*foot[1 - side])[0];

@@ -27,6 +27,10 @@ std::string json_number(double value) {
     return std::string(buffer, static_cast<std::size_t>(n));
 }
 
+std::string json_number_or_null(const std::optional<double>& value) {
+    return value ? json_number(*value) : "null";
+}
+
 std::string json_string(std::string_view text) {
     std::string out = "\"";
     for (const char c : text) {

@@ -4,6 +4,7 @@
 // Writing JSON that reads back exactly: numbers as %.17g, one flat object per line.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -14,6 +15,8 @@ namespace strider::app {
 // zero as -0.0, to keep its sign); non-finite values as NaN, Infinity and -Infinity,
 // which Python's json module reads.
 std::string json_number(double value);
+// json_number of a value that may be missing: null without one.
+std::string json_number_or_null(const std::optional<double>& value);
 // A JSON string literal, with quotes, backslashes and control characters escaped.
 std::string json_string(std::string_view text);
 // Arrays of such numbers and strings: [1.5, -2], ["A_1", "k_1"].

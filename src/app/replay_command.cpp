@@ -138,14 +138,13 @@ void run_replay(const ReplayOptions& opt) {
     if (!opt.record.empty()) {
         io::write_trajectory(opt.record, trajectory, trajectory_attributes(subject, result));
     }
-    JsonObject json =
-        episode_json_object(result)
-            .add("foot_lifts", feet.lifts)
-            .add("max_foot_lift_m", feet.highest_m)
-            .add("foot_lifts_ahead", feet.lifts_ahead)
-            .add_raw("step_lengths_m", json_array(feet.step_lengths_m))
-            .add_raw("weight_shifts_m", json_array(feet.weight_shifts_m))
-            .add_raw("fell_after_t_s", fell_after_t ? json_number(*fell_after_t) : "null");
+    JsonObject json = episode_json_object(result)
+                          .add("foot_lifts", feet.lifts)
+                          .add("max_foot_lift_m", feet.highest_m)
+                          .add("foot_lifts_ahead", feet.lifts_ahead)
+                          .add_raw("step_lengths_m", json_array(feet.step_lengths_m))
+                          .add_raw("weight_shifts_m", json_array(feet.weight_shifts_m))
+                          .add_raw("fell_after_t_s", json_number_or_null(fell_after_t));
     char feet_line[128];
     std::snprintf(feet_line, sizeof feet_line,
                   "feet         %lld lifts (highest %.4f m), %lld set down ahead of the other "

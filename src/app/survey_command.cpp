@@ -313,9 +313,7 @@ void run_survey_command(const SurveyOptions& opt) {
                 .add("max_foot_lift_m", o.feet.highest_m)
                 .add("foot_lifts_ahead", o.feet.lifts_ahead)
                 .add_raw("weight_shifts_m", json_array(o.feet.weight_shifts_m))
-                .add_raw("first_step_ahead_s", o.result.first_step_ahead_s
-                                                   ? json_number(*o.result.first_step_ahead_s)
-                                                   : "null")
+                .add_raw("first_step_ahead_s", json_number_or_null(o.result.first_step_ahead_s))
                 .add("termination", sim::termination_name(o.result.termination));
             if (o.fitness_at_ic) {
                 row.add("fitness_at_ic", *o.fitness_at_ic);

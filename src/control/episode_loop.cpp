@@ -233,7 +233,7 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     s.sensors.step(s.robot, s.world);
     s.energy.step(s.robot);
     s.fitness.step(s.robot, s.fitness.needs_contacts() ? feet_on_ground(s) : std::array<bool, 2>{});
-    s.feet.step(position(s.left), position(s.right), s.robot.centre_of_mass()[1]);
+    s.feet.step(position(s.left), position(s.right), [&s] { return s.robot.centre_of_mass()[1]; });
     if (options.fitness_trace != nullptr) {
         options.fitness_trace->push_back(s.fitness.value());
     }
