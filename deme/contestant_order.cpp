@@ -20,6 +20,8 @@ int pareto_objectives(Objectives objectives) {
     case Objectives::fitness_and_novelty:
     case Objectives::fitness_and_time_after_step:
     case Objectives::fitness_and_step_weighted_time:
+    case Objectives::fitness_and_weight_shifted_time:
+    case Objectives::fitness_and_weight_over_foot:
         return 2;
     case Objectives::fitness_time_and_novelty:
         return 3;
@@ -111,6 +113,10 @@ double time_upright_after_step(const Individual& individual) {
     return std::max(0.0, r.duration_s - *r.first_step_ahead_s);
 }
 
+double time_with_weight_over_foot(const Individual& individual) {
+    return individual.result.blew_up ? 0.0 : individual.result.weight_over_foot_s;
+}
+
 Standing standing(Objectives objectives, const Individual& individual, double novelty) {
     switch (objectives) {
     case Objectives::fitness:
@@ -127,6 +133,11 @@ Standing standing(Objectives objectives, const Individual& individual, double no
     case Objectives::fitness_and_step_weighted_time:
         return {individual.fitness(),
                 time_upright(individual) + time_upright_after_step(individual)};
+    case Objectives::fitness_and_weight_shifted_time:
+        return {individual.fitness(),
+                time_upright(individual) + time_with_weight_over_foot(individual)};
+    case Objectives::fitness_and_weight_over_foot:
+        return {individual.fitness(), time_with_weight_over_foot(individual)};
     }
     return {individual.fitness(), 0.0};
 }

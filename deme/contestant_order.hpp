@@ -3,8 +3,9 @@
 #pragma once
 // How a tournament ranks its contestants: by fitness (the paper, §3.1.4), by novelty,
 // or by two or three objectives at once: fitness and the time the episode lasted,
-// fitness and novelty, all three, or fitness and the time the episode lasted after its
-// first step forward (evolution.objectives).
+// fitness and novelty, all three, fitness and the time the episode lasted after its
+// first step forward, or fitness and the time upright with the weight over a foot
+// counted twice (evolution.objectives).
 
 #include "deme/evolution_config.hpp"
 #include "deme/individual.hpp"
@@ -27,9 +28,18 @@ double time_upright_after_step(const Individual& individual);
 // after the first step forward counts twice. A step made early and held ranks above a
 // statue, and a statue above a lunge and above a step that falls soon after it (a step
 // at s and a fall at u score u + (u − s), less than a statue's T when u < (T + s) / 2).
+// The seconds spent with the weight over a foot while both feet were down
+// (EpisodeResult::weight_over_foot_s), 0 after a blow-up. fitness_and_weight_shifted_time's
+// second objective is the time upright plus these: a robot that stands 20 s leaning
+// over one foot scores up to 40, a statue that keeps its weight between its feet 20, and
+// one that leans to the side and falls at u little more than u. It breeds the weight
+// shift that a held lift needs (docs/results.md, "What the steps lack").
+// fitness_and_weight_over_foot's second objective is these seconds alone: a statue
+// scores 0, and only a robot that leans and stays up scores much.
+double time_with_weight_over_foot(const Individual& individual);
 
 // What a contestant is ranked on: its fitness, the second objective's value (time
-// upright, time upright after the first step, or novelty; 0 under fitness alone) and the third's
+// upright, a weighting of it, or novelty; 0 under fitness alone) and the third's
 // (novelty beside time upright; otherwise 0).
 struct Standing {
     double fitness = 0.0;
@@ -44,7 +54,8 @@ Standing standing(Objectives objectives, const Individual& individual, double no
 // Orders `contestants` (indices into a population) best first; standings[k] is
 // contestants[k]'s. With Objectives::fitness by fitness; with novelty by novelty, then
 // fitness; with the Pareto rankings (fitness_and_time, fitness_and_novelty,
-// fitness_time_and_novelty, fitness_and_time_after_step, fitness_and_step_weighted_time)
+// fitness_time_and_novelty, fitness_and_time_after_step, fitness_and_step_weighted_time,
+// fitness_and_weight_shifted_time, fitness_and_weight_over_foot)
 // by the number of other contestants that dominate each one on (F, second[, third]) — at
 // least as good on all, better on one — fewest first, then, within a front, by crowding
 // distance (NSGA-II's, over the contestants: a front's extremes on any objective first,

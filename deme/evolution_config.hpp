@@ -40,6 +40,11 @@ enum class Objectives {
     // Pareto ranking on (F, time upright + time upright after the first step forward),
     // then F (not in the paper)
     fitness_and_step_weighted_time,
+    // Pareto ranking on (F, time upright + time with the weight over a foot), then F (not
+    // in the paper)
+    fitness_and_weight_shifted_time,
+    // Pareto ranking on (F, time with the weight over a foot), then F (not in the paper)
+    fitness_and_weight_over_foot,
 };
 
 // Whether a tournament needs its contestants' novelty (and episodes their behaviour).

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 FORMAT = "strider-run"
-SCHEMA_VERSION = 4  # the newest schema this module reads (docs/hdf5-layout.md)
+SCHEMA_VERSION = 5  # the newest schema this module reads (docs/hdf5-layout.md)
 
 # Stats columns that older run files lack, and the value the layout says they read as:
 # `generation` came with schema 2, the EvoDyn termination counters with codes 5-7, the
@@ -32,6 +32,8 @@ _STATS_ADDED_LATER = ("generation", "terminations_upper_body_below_waist",
 # only); this module gives NaN (champions) or None (champion) instead, as for files of
 # schema 1-3, which did not measure it.
 _NO_STEP_AHEAD = -1.0
+# weight_over_foot_s came with schema 5: older files read as NaN (champions) or None
+# (champion), not measured.
 
 MIGRATION_COLUMNS = ["tournament", "source", "destination", "id", "fitness",
                      "arrival_tournament", "produced_best"]
@@ -116,8 +118,10 @@ def stats(path):
 def champions(path):
     """Every deme's champions (each new best), with `deme`, `termination` as its name
     (the integer code stays in `termination_code`), `reals`, the EvoDyn real genes
-    of each row as a numpy array (empty in ODE mode), needed to replay it, and
-    `first_step_ahead_s`, when its first step forward touched down (NaN without one)."""
+    of each row as a numpy array (empty in ODE mode), needed to replay it,
+    `first_step_ahead_s`, when its first step forward touched down (NaN without one),
+    and `weight_over_foot_s`, the seconds with its weight over a foot (NaN before
+    schema 5)."""
     with open_run(path) as f:
         frames = []
         for k in _demes(f):
@@ -135,20 +139,23 @@ def champions(path):
                 frame["first_step_ahead_s"] = at.where(at != _NO_STEP_AHEAD, np.nan)
             else:
                 frame["first_step_ahead_s"] = np.nan
+            if "weight_over_foot_s" not in frame.columns:
+                frame["weight_over_foot_s"] = np.nan
             frames.append(frame)
     return pd.concat(frames, ignore_index=True)
 
 
 def champion(path):
     """The run's overall champion: the attributes of /champion (deme, id, fitness,
-    program, ..., first_step_ahead_s None without a step forward), or None while the
-    run has none."""
+    program, ..., first_step_ahead_s None without a step forward, weight_over_foot_s
+    None before schema 5), or None while the run has none."""
     with open_run(path) as f:
         if "champion" not in f:
             return None
         best = {name: _plain(value) for name, value in f["champion"].attrs.items()}
     if best.get("first_step_ahead_s", _NO_STEP_AHEAD) == _NO_STEP_AHEAD:
         best["first_step_ahead_s"] = None
+    best.setdefault("weight_over_foot_s", None)
     return best
 
 

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <vector>
@@ -37,6 +38,13 @@ struct FootLifts {
     // The meter's step (1 for the first step() call) in which the first step forward
     // touched down, or 0 without one.
     std::int64_t first_ahead_step = 0;
+    // The weight over one foot, summed over the steps with both feet down: in each such
+    // step, how far the centre of mass was from the feet's midpoint along y toward
+    // either foot, as a share of half the feet's spacing, capped at 1 (over that foot's
+    // centre). Times dt, the seconds spent with the weight over a foot: 0 for a statue
+    // that keeps it between its feet, up to every second of double support for one that
+    // leans over a foot, the posture from which the other foot can rise without a fall.
+    double weight_over_foot_steps = 0.0;
 };
 
 class FootLiftMeter {
@@ -59,8 +67,8 @@ public:
     void step(const Vec3& left, const Vec3& right, double com_y) {
         step(left, right, [com_y] { return com_y; });
     }
-    // The same with the centre of mass's y asked of `com_y()` only when a lift begins:
-    // the episode loop steps the meter every step, and the centre of mass sums every body.
+    // The same with the centre of mass's y asked of `com_y()` only when it is needed (a
+    // lift beginning, or both feet down): the centre of mass sums every body.
     template <class ComY>
     requires std::invocable<ComY&>
     void step(const Vec3& left, const Vec3& right, ComY&& com_y) {
@@ -88,6 +96,12 @@ public:
                 feet_.step_lengths_m.push_back(length);
                 feet_.weight_shifts_m.push_back(shift_at_lift_[side]);
             }
+        }
+        const double half_spacing = 0.5 * std::abs(left[1] - right[1]);
+        if (!up_[0] && !up_[1] && left[2] - start_[0] <= landed_m &&
+            right[2] - start_[1] <= landed_m && half_spacing > 0.0) {
+            const double mid_y = 0.5 * (left[1] + right[1]);
+            feet_.weight_over_foot_steps += std::min(1.0, std::abs(com_y() - mid_y) / half_spacing);
         }
     }
 

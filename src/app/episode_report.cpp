@@ -32,7 +32,8 @@ JsonObject episode_json_object(const control::EpisodeResult& r) {
         .add("fell", r.fell)
         .add("blew_up", r.blew_up)
         .add("state_hash", hash_text(r.state_hash))
-        .add_raw("first_step_ahead_s", json_number_or_null(r.first_step_ahead_s));
+        .add_raw("first_step_ahead_s", json_number_or_null(r.first_step_ahead_s))
+        .add("weight_over_foot_s", r.weight_over_foot_s);
 }
 
 std::string episode_text(const control::EpisodeResult& r) {

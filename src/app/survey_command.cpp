@@ -259,6 +259,7 @@ void run_survey_command(const SurveyOptions& opt) {
     std::vector<double> fitness, duration, fall_time, distance, energy, at_ic, lifts, lift_height;
     // Each lifting episode's first lift: where its weight was (sim::FootLifts).
     std::vector<double> first_shift;
+    std::vector<double> over_foot; // each episode's seconds with the weight over a foot
     std::size_t passed_ic = 0;
     std::size_t lifted = 0; // episodes with at least one foot lifted and set down
     // Episodes with a step forward (a lift set down ahead of the other foot), and those of
@@ -284,6 +285,7 @@ void run_survey_command(const SurveyOptions& opt) {
         if (!o.feet.weight_shifts_m.empty()) {
             first_shift.push_back(o.feet.weight_shifts_m.front());
         }
+        over_foot.push_back(r.weight_over_foot_s);
         if (o.feet.lifts_ahead > 0) {
             ++stepped_ahead;
             lasted_stepping_ahead += r.termination == sim::Termination::time_limit ? 1 : 0;
@@ -314,6 +316,7 @@ void run_survey_command(const SurveyOptions& opt) {
                 .add("foot_lifts_ahead", o.feet.lifts_ahead)
                 .add_raw("weight_shifts_m", json_array(o.feet.weight_shifts_m))
                 .add_raw("first_step_ahead_s", json_number_or_null(o.result.first_step_ahead_s))
+                .add("weight_over_foot_s", o.result.weight_over_foot_s)
                 .add("termination", sim::termination_name(o.result.termination));
             if (o.fitness_at_ic) {
                 row.add("fitness_at_ic", *o.fitness_at_ic);
@@ -348,6 +351,7 @@ void run_survey_command(const SurveyOptions& opt) {
                          .add_raw("foot_lifts", spread_json(spread_of(lifts)))
                          .add_raw("max_foot_lift", spread_json(spread_of(lift_height)))
                          .add_raw("first_weight_shift", spread_json(spread_of(first_shift)))
+                         .add_raw("weight_over_foot", spread_json(spread_of(over_foot)))
                          .add_raw("episodes", json_array_of(std::span<const std::string>(rows),
                                                             [](const std::string& s) { return s; }))
                          .str()
@@ -383,7 +387,8 @@ void run_survey_command(const SurveyOptions& opt) {
               << spread_line("energy at the end, J", spread_of(energy))
               << spread_line("foot lifts", spread_of(lifts))
               << spread_line("highest foot lift, m", spread_of(lift_height))
-              << spread_line("first lift's weight, m", spread_of(first_shift));
+              << spread_line("first lift's weight, m", spread_of(first_shift))
+              << spread_line("weight over a foot, s", spread_of(over_foot));
     if (!evodyn) {
         std::cout << spread_line("F(i_c)", spread_of(at_ic));
     }

@@ -41,6 +41,10 @@ struct EpisodeResult {
     // 5 cm in front of the other foot), s from the start; nothing without one before the
     // episode ended (the steps of fitness.fall_watch_s's watch do not count).
     std::optional<double> first_step_ahead_s;
+    // The seconds spent with the weight over a foot while both feet were down
+    // (sim::FootLifts::weight_over_foot_steps · dt), up to the episode's end (the watch's
+    // steps do not count): 0 for a robot that keeps its weight between its feet.
+    double weight_over_foot_s = 0.0;
     // Novelty search's descriptor (EpisodeConfig::behaviour_sample_s): x₁, y₁, x₂, y₂, …
     // of the centre of mass (or x_L, y_L, x_R, y_R of the feet) every sample period,
     // from where it started, for the whole of T: after an early end the last sample
@@ -49,12 +53,13 @@ struct EpisodeResult {
 };
 
 // The real-valued metrics of a result with their names (each must be finite to be stored).
-inline std::array<std::pair<const char*, double>, 5> real_metrics(const EpisodeResult& r) {
+inline std::array<std::pair<const char*, double>, 6> real_metrics(const EpisodeResult& r) {
     return {{{"fitness", r.fitness},
              {"duration_s", r.duration_s},
              {"distance_m", r.distance_m},
              {"mean_speed_mps", r.mean_speed_mps},
-             {"energy_j", r.energy_j}}};
+             {"energy_j", r.energy_j},
+             {"weight_over_foot_s", r.weight_over_foot_s}}};
 }
 
 struct EpisodeOptions {

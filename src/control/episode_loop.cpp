@@ -266,6 +266,7 @@ EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t step
     if (const std::int64_t at = s.feet.summary().first_ahead_step; at > 0) {
         result.first_step_ahead_s = static_cast<double>(at) * s.world.config().dt;
     }
+    result.weight_over_foot_s = s.feet.summary().weight_over_foot_steps * s.world.config().dt;
     // An episode that ended early stays where it ended for the rest of T (a robot that
     // never got to its first sample, where it started).
     result.behaviour = s.behaviour;

@@ -594,7 +594,9 @@ std::vector<ConfigKey> make_keys() {
         {"fitness_and_novelty", deme::Objectives::fitness_and_novelty},
         {"fitness_time_and_novelty", deme::Objectives::fitness_time_and_novelty},
         {"fitness_and_time_after_step", deme::Objectives::fitness_and_time_after_step},
-        {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time}};
+        {"fitness_and_step_weighted_time", deme::Objectives::fitness_and_step_weighted_time},
+        {"fitness_and_weight_shifted_time", deme::Objectives::fitness_and_weight_shifted_time},
+        {"fitness_and_weight_over_foot", deme::Objectives::fitness_and_weight_over_foot}};
     keys.push_back(choice<deme::Objectives>(
         "evolution.objectives", objectives,
         "what a tournament ranks its contestants by: \"fitness\" (§3.1.4), "
@@ -604,9 +606,13 @@ std::vector<ConfigKey> make_keys() {
         "(Pareto dominance on F and novelty, then F), \"fitness_time_and_novelty\" (on "
         "all three, then F), \"fitness_and_time_after_step\" (Pareto dominance on F and "
         "the time the episode lasted after its first touchdown more than 5 cm ahead of "
-        "the other foot, 0 without one or for a blow-up, then F) or "
+        "the other foot, 0 without one or for a blow-up, then F), "
         "\"fitness_and_step_weighted_time\" (on F and the time the episode lasted plus "
-        "the time after that touchdown, then F); the champion is always the fittest",
+        "the time after that touchdown, then F), \"fitness_and_weight_shifted_time\" "
+        "(on F and the time the episode lasted plus the seconds with the centre of mass "
+        "over a foot while both feet were down, then F) or "
+        "\"fitness_and_weight_over_foot\" (on F and those seconds alone, then F); the "
+        "champion is always the fittest",
         [](auto& c) -> auto& { return c.evolution.objectives; }));
     // Those without novelty: its behaviours and settings follow evolution.objectives alone.
     std::vector<std::pair<std::string, std::optional<deme::Objectives>>> odd_objectives = {

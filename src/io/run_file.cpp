@@ -45,7 +45,7 @@ static_assert(sizeof(deme::StatsRecord) == (19 + sim::termination_count) * sizeo
 static_assert(std::is_standard_layout_v<deme::StatsRecord>);
 // behaviour (novelty search's) is not a column: checkpoints keep it, and a replay makes it.
 static_assert(sizeof(control::EpisodeResult) ==
-                  64 + sizeof(std::optional<double>) + sizeof(std::vector<double>),
+                  72 + sizeof(std::optional<double>) + sizeof(std::vector<double>),
               "a new EpisodeResult member needs a column in /demes/<k>/champions");
 static_assert(sizeof(MigrationRecord) == 48,
               "a new MigrationRecord member needs a column in /migrations");
@@ -206,7 +206,8 @@ struct ChampionRow {
     std::uint8_t blew_up;
     std::uint64_t state_hash;
     double first_step_ahead_s; // no_step_ahead without one
-    const char* program;       // canonical program text
+    double weight_over_foot_s;
+    const char* program; // canonical program text
 };
 
 // first_step_ahead_s's value for an episode without a step forward: a run file stores
@@ -221,7 +222,7 @@ std::optional<double> step_ahead_of_column(double value) {
 }
 
 // The champions row of schema `schema`: versions 1–3 had no first_step_ahead_s (read as
-// no step forward: it was not measured).
+// no step forward: it was not measured), versions 1–4 no weight_over_foot_s (read as 0).
 hdf5::CompoundType champion_type(int schema = run_file_schema_version) {
     hdf5::CompoundType t(sizeof(ChampionRow));
     t.field<std::int64_t>("tournament", offsetof(ChampionRow, tournament))
@@ -242,6 +243,9 @@ hdf5::CompoundType champion_type(int schema = run_file_schema_version) {
         .field<std::uint64_t>("state_hash", offsetof(ChampionRow, state_hash));
     if (schema >= 4) {
         t.field<double>("first_step_ahead_s", offsetof(ChampionRow, first_step_ahead_s));
+    }
+    if (schema >= 5) {
+        t.field<double>("weight_over_foot_s", offsetof(ChampionRow, weight_over_foot_s));
     }
     t.string_field("program", offsetof(ChampionRow, program));
     return t;
@@ -344,6 +348,7 @@ ChampionRow champion_row_of(const ChampionRecord& record, const char* text) {
             static_cast<std::uint8_t>(r.blew_up),
             r.state_hash,
             step_ahead_column(r),
+            r.weight_over_foot_s,
             text};
 }
 
@@ -447,6 +452,7 @@ void write_champion_group(const hdf5::Group& root, const ChampionRecord& record,
     g.write_attribute("blew_up", std::int64_t{r.blew_up});
     g.write_attribute("state_hash", r.state_hash);
     g.write_attribute("first_step_ahead_s", step_ahead_column(r));
+    g.write_attribute("weight_over_foot_s", r.weight_over_foot_s);
     g.write_attribute("program", lgp::format_program_text(in.program, layout));
     write_instructions(g, "instructions", in.program, false);
     g.write_dataset<double>("reals", in.reals, {in.reals.size()});
@@ -573,6 +579,9 @@ std::vector<ChampionRecord> read_champions(const fs::path& path, const hdf5::Gro
         if (schema >= 4) {
             r.first_step_ahead_s = step_ahead_of_column(row.first_step_ahead_s);
         }
+        if (schema >= 5) {
+            r.weight_over_foot_s = row.weight_over_foot_s;
+        }
         records.push_back(std::move(record));
         texts.emplace_back(row.program != nullptr ? row.program : "");
     });
@@ -632,6 +641,9 @@ ChampionRecord read_champion_group(const fs::path& path, const hdf5::Group& root
     r.state_hash = g.read_attribute<std::uint64_t>("state_hash");
     if (schema >= 4) {
         r.first_step_ahead_s = step_ahead_of_column(g.read_attribute<double>("first_step_ahead_s"));
+    }
+    if (schema >= 5) {
+        r.weight_over_foot_s = g.read_attribute<double>("weight_over_foot_s");
     }
     in.program = read_instructions(path, g, "instructions");
     in.reals = read_reals(path, g, "reals");

@@ -36,7 +36,7 @@
 
 namespace strider::io {
 
-inline constexpr int run_file_schema_version = 4;
+inline constexpr int run_file_schema_version = 5;
 
 struct RunMetadata {
     std::string strider_version;

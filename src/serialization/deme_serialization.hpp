@@ -107,8 +107,8 @@ void flag(Archive& ar, bool& value, const char* name) {
 BOOST_CLASS_IMPLEMENTATION(strider::lgp::Instruction, boost::serialization::object_serializable)
 BOOST_CLASS_TRACKING(strider::lgp::Instruction, boost::serialization::track_never)
 
-// 1: behaviour. 2: first_step_ahead_s.
-BOOST_CLASS_VERSION(strider::control::EpisodeResult, 2)
+// 1: behaviour. 2: first_step_ahead_s. 3: weight_over_foot_s.
+BOOST_CLASS_VERSION(strider::control::EpisodeResult, 3)
 // 1: arrived_ancestors.
 BOOST_CLASS_VERSION(strider::deme::Individual, 1)
 // 1: generations.
@@ -156,6 +156,10 @@ void serialize(Archive& ar, strider::control::EpisodeResult& r, const unsigned i
         if constexpr (Archive::is_loading::value) {
             r.first_step_ahead_s = stepped ? std::optional<double>(at) : std::nullopt;
         }
+    }
+    // Versions 0–2 recorded no weight over a foot: a result loaded from them has 0 s.
+    if (version >= 3) {
+        ar& r.weight_over_foot_s;
     }
 }
 

@@ -14,8 +14,8 @@ import numpy as np
 STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
-        "termination", "fell", "blew_up", "state_hash", "first_step_ahead_s", "foot_lifts",
-        "max_foot_lift_m", "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s"]
+        "termination", "fell", "blew_up", "state_hash", "first_step_ahead_s",
+        "weight_over_foot_s", "foot_lifts", "max_foot_lift_m", "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s"]
 LIFT_M, LANDED_M, AHEAD_M = 0.02, 0.005, 0.05  # sim/foot_lifts.hpp
 
 
@@ -122,7 +122,7 @@ class ReplayTest(unittest.TestCase):
         # The lifts and the highest lift, recomputed from the recorded feet (every step;
         # the first sample, after one step, stands in for the start height).
         path = os.path.join(self.dir.name, "traj.h5")
-        found = False
+        found, leaned = False, 0.0
         for seed in range(11, 31):
             out = strider("program", "random", "--layout", "ode", "--seed", str(seed))
             with open(self.program, "w") as f:
@@ -133,9 +133,11 @@ class ReplayTest(unittest.TestCase):
                 com_y = f["observables/centre_of_mass/value"][:, 1]
             # touchdowns: (sample, side, step length, weight shift when the foot rose)
             lifts, highest, touchdowns = 0, 0.0, []
+            down = []  # per foot and sample: no lift in progress and within 5 mm
             for side, other in ((0, 1), (1, 0)):
                 z = feet[side][:, 2]
                 up, shift = False, None
+                down.append([])
                 for i, rise in enumerate(z - z[0]):
                     highest = max(highest, rise)
                     if not up and rise >= LIFT_M:
@@ -146,6 +148,7 @@ class ReplayTest(unittest.TestCase):
                     elif up and rise <= LANDED_M:
                         up, lifts = False, lifts + 1
                         touchdowns.append((i, side, feet[side][i, 0] - feet[other][i, 0], shift))
+                    down[side].append(not up and rise <= LANDED_M)
             self.assertEqual(r["foot_lifts"], lifts, seed)
             self.assertAlmostEqual(r["max_foot_lift_m"], highest, delta=1e-3)
             # In the order they happened (the left foot first within one step).
@@ -165,8 +168,21 @@ class ReplayTest(unittest.TestCase):
                 self.assertAlmostEqual(r["first_step_ahead_s"], (ahead[0] + 1) * 0.009, places=9)
             else:
                 self.assertIsNone(r["first_step_ahead_s"], seed)
+            # The weight over a foot: every step with both feet down, by how far the
+            # centre of mass had gone from their midpoint toward one, capped at 1.
+            over = 0.0
+            for i in range(len(com_y)):
+                half = abs(feet[0][i, 1] - feet[1][i, 1]) / 2
+                if down[0][i] and down[1][i] and half > 0:
+                    mid = (feet[0][i, 1] + feet[1][i, 1]) / 2
+                    over += min(1.0, abs(com_y[i] - mid) / half)
+            # (The first sample stands in for the start heights: a step may differ.)
+            self.assertAlmostEqual(r["weight_over_foot_s"], over * 0.009, delta=0.02, msg=seed)
+            self.assertLessEqual(r["weight_over_foot_s"], r["duration_s"] + 1e-9)
+            leaned = max(leaned, r["weight_over_foot_s"])
             found = found or lifts > 0
         self.assertTrue(found, "no random program of 20 lifted a foot: the test saw only zeros")
+        self.assertGreater(leaned, 0.1, "no random program leaned over a foot")
 
     def test_same_program_gives_the_same_result(self):
         self.assertEqual(self.replay(), self.replay())

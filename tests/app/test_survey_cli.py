@@ -74,6 +74,9 @@ class SurveyOfRandomPrograms(unittest.TestCase):
             if e["first_step_ahead_s"] is not None:
                 self.assertGreater(e["first_step_ahead_s"], 0.0)
                 self.assertLessEqual(e["first_step_ahead_s"], e["duration_s"])
+            # Seconds of double support, each counted by a share of at most 1.
+            self.assertGreaterEqual(e["weight_over_foot_s"], 0.0)
+            self.assertLessEqual(e["weight_over_foot_s"], e["duration_s"] + 1e-9)
         self.assertEqual(s["foot_lifts"]["max"], max(e["foot_lifts"] for e in kept))
         self.assertEqual(s["max_foot_lift"]["max"], max(e["max_foot_lift_m"] for e in kept))
         self.assertGreaterEqual(s["max_foot_lift"]["min"], 0.0)
@@ -85,6 +88,11 @@ class SurveyOfRandomPrograms(unittest.TestCase):
         if first:
             self.assertEqual(s["first_weight_shift"]["min"], min(first))
             self.assertEqual(s["first_weight_shift"]["max"], max(first))
+        # The weight over a foot, spread over every episode but the blow-ups.
+        over = [e["weight_over_foot_s"] for e in kept]
+        self.assertEqual(s["weight_over_foot"]["count"], len(over))
+        self.assertEqual(s["weight_over_foot"]["max"], max(over))
+        self.assertEqual(s["weight_over_foot"]["min"], min(over))
 
     def test_eq2_counts_f_at_step_ic_against_fc(self):
         s = self.s

@@ -571,6 +571,35 @@ TEST(EvoDynEpisode, TheFirstStepForwardIsTimedInEveryEpisode) {
     EXPECT_GT(not_stepped, 0);
 }
 
+// The weight over a foot (EpisodeResult::weight_over_foot_s) is the foot meter's sum
+// times dt, measured asked for or not. The statue that joint friction holds keeps its
+// weight between its feet (the start pose is symmetric), and some random controller at
+// screen E18's joints leans for seconds: the measure tells them apart.
+TEST(EvoDynEpisode, TheWeightOverAFootIsMeasuredInEveryEpisode) {
+    EpisodeConfig config = evodyn_config();
+    config.evodyn.joint_friction = 35.0;
+    config.humanoid.joint_range_scale = 0.25;
+    const EpisodeResult statue = evaluate_evodyn(lgp::Program{}, zero_reals(), config);
+    ASSERT_EQ(statue.termination, sim::Termination::time_limit);
+    EXPECT_LT(statue.weight_over_foot_s, 0.01 * statue.duration_s);
+    double most = 0.0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        sim::FootLifts feet;
+        EpisodeOptions options;
+        options.foot_lifts = &feet;
+        const EpisodeResult watched =
+            evaluate_evodyn(random_program(seed), random_reals(seed), config, options);
+        EXPECT_DOUBLE_EQ(watched.weight_over_foot_s, feet.weight_over_foot_steps * config.world.dt)
+            << seed;
+        EXPECT_LE(watched.weight_over_foot_s, watched.duration_s) << seed;
+        const EpisodeResult plain =
+            evaluate_evodyn(random_program(seed), random_reals(seed), config);
+        EXPECT_EQ(plain.weight_over_foot_s, watched.weight_over_foot_s) << seed;
+        most = std::max(most, watched.weight_over_foot_s);
+    }
+    EXPECT_GT(most, 1.0);
+}
+
 // evodyn.joint_friction: joints that resist being turned hold the start pose that
 // collapses in 0.91 s when they are free (above), and friction does no counted work.
 TEST(EvoDynEpisode, JointFrictionHoldsTheStartPoseForTheWholeEpisode) {

@@ -159,5 +159,48 @@ TEST(ContestantOrder, ARunUnderEitherIsOneRunPerSeed) {
     EXPECT_NE(run_hash(Objectives::fitness, 3), pareto); // the ranking changed the run
 }
 
+// An EvoDyn-length episode that spent `over_foot` s with its weight over a foot.
+Individual leaning(double fitness, double seconds, double over_foot, bool blew_up = false) {
+    Individual i = with(fitness, seconds, blew_up);
+    i.result.weight_over_foot_s = over_foot;
+    return i;
+}
+
+TEST(ContestantOrder, TheWeightOverAFootRanksALeanHeldAboveAStatueAndASideFall) {
+    EXPECT_EQ(time_with_weight_over_foot(leaning(0.0, 20.0, 4.0, true)), 0.0);
+    EXPECT_DOUBLE_EQ(time_with_weight_over_foot(leaning(0.0, 20.0, 4.0)), 4.0);
+    EXPECT_DOUBLE_EQ(
+        standing(Objectives::fitness_and_weight_shifted_time, leaning(0.0, 20.0, 12.5)).second,
+        32.5);
+    EXPECT_EQ(standing(Objectives::fitness_and_weight_shifted_time, leaning(0.0, 20.0, 12.5, true))
+                  .second,
+              0.0);
+    // All of F 0 (Eq. 8 with the slide charge: none lifts a foot): a statue, a robot that
+    // leans over a foot for 12 s of its 20, and one that leans and falls sideways at 9 s.
+    const std::vector<Individual> evodyn = {leaning(0.0, 20.0, 0.0), leaning(0.0, 9.0, 1.5),
+                                            leaning(0.0, 20.0, 12.0)};
+    std::array<std::size_t, 3> c{0, 1, 2};
+    order_contestants(Objectives::fitness_and_weight_shifted_time, evodyn, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 3>{2, 0, 1}));
+    // By time upright alone the lean and the statue are one: the first drawn first.
+    c = {0, 1, 2};
+    order_contestants(Objectives::fitness_and_time, evodyn, c);
+    EXPECT_EQ(c[2], 1u);
+    EXPECT_FALSE(ranks_before(Objectives::fitness_and_time, evodyn[2], evodyn[0]));
+    EXPECT_TRUE(ranks_before(Objectives::fitness_and_weight_shifted_time, evodyn[2], evodyn[0]));
+    // By the weight over a foot alone, the side fall's 1.5 s outranks the statue's 0.
+    c = {0, 1, 2};
+    order_contestants(Objectives::fitness_and_weight_over_foot, evodyn, c);
+    EXPECT_EQ(c, (std::array<std::size_t, 3>{2, 1, 0}));
+    EXPECT_DOUBLE_EQ(
+        standing(Objectives::fitness_and_weight_over_foot, leaning(0.0, 20.0, 12.5)).second, 12.5);
+    EXPECT_EQ(
+        standing(Objectives::fitness_and_weight_over_foot, leaning(0.0, 20.0, 12.5, true)).second,
+        0.0);
+    // A fitter lunge is not dominated by the lean: both stay on the front.
+    EXPECT_TRUE(ranks_before(Objectives::fitness_and_weight_shifted_time, leaning(30.0, 2.0, 0.5),
+                             evodyn[2]));
+}
+
 } // namespace
 } // namespace strider::deme

@@ -31,6 +31,7 @@ inline void check_same(const control::EpisodeResult& a, const control::EpisodeRe
     FUZZ_CHECK(a.state_hash == b.state_hash);
     FUZZ_CHECK(a.first_step_ahead_s.has_value() == b.first_step_ahead_s.has_value());
     FUZZ_CHECK(!a.first_step_ahead_s || same_bits(*a.first_step_ahead_s, *b.first_step_ahead_s));
+    FUZZ_CHECK(same_bits(a.weight_over_foot_s, b.weight_over_foot_s));
 }
 
 // Every field of two individuals equal, doubles bit for bit.

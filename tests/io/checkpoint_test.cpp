@@ -65,6 +65,7 @@ deme::Individual individual(int i) {
     if (i % 2 == 1) {
         r.first_step_ahead_s = 0.25 * i + 0.002;
     }
+    r.weight_over_foot_s = 0.5 * i + 0.125;
     // Novelty search's path of the centre of mass: none for every third.
     for (int j = 0; j < 2 * (i % 3); ++j) {
         r.behaviour.push_back(0.1 * j - 1e-300 * i);
@@ -278,6 +279,7 @@ TEST_F(CheckpointTest, AStateOfClassVersionZeroLoadsWithNoBehaviourAndAnEmptyArc
     for (const deme::Individual& in : c.state.population) {
         EXPECT_TRUE(in.result.behaviour.empty());
         EXPECT_FALSE(in.result.first_step_ahead_s.has_value());
+        EXPECT_EQ(in.result.weight_over_foot_s, 0.0);
         EXPECT_GT(in.result.steps, 0);
     }
     EXPECT_TRUE(c.state.novelty.behaviours.empty());
@@ -520,6 +522,9 @@ TEST_F(CheckpointTest, ValidFrameHoldingBadContentsIsRefused) {
         {[](Checkpoint& c) { c.state.population[1].result.first_step_ahead_s = INFINITY; },
          "population[1] (id " + std::to_string(individual(1).id) +
              "): first_step_ahead_s is not finite"},
+        {[](Checkpoint& c) { c.state.population[2].result.weight_over_foot_s = std::nan(""); },
+         "population[2] (id " + std::to_string(individual(2).id) +
+             "): weight_over_foot_s is not finite"},
         {[](Checkpoint& c) { c.state.novelty.behaviours[2].values[1] = -INFINITY; },
          "novelty archive[2]: a value is not finite"},
         {[](Checkpoint& c) { c.state.counters.cache_hits = -1; }, "a counter is negative"},

@@ -47,7 +47,8 @@ inline std::string text(const control::EpisodeResult& r) {
            " termination=" + std::to_string(static_cast<int>(r.termination)) +
            " fell=" + std::to_string(r.fell) + " blew_up=" + std::to_string(r.blew_up) +
            " state_hash=" + std::to_string(r.state_hash) + " behaviour=" + text(r.behaviour) +
-           " first_step_ahead_s=" + (r.first_step_ahead_s ? hex(*r.first_step_ahead_s) : "none");
+           " first_step_ahead_s=" + (r.first_step_ahead_s ? hex(*r.first_step_ahead_s) : "none") +
+           " weight_over_foot_s=" + hex(r.weight_over_foot_s);
 }
 
 inline std::string text(const deme::Individual& in) {

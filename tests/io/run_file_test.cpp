@@ -120,6 +120,7 @@ ChampionRecord champion_record(int k, std::int64_t t, double fitness) {
     if (k == 1) {
         r.first_step_ahead_s = 0.25 + static_cast<double>(t);
     }
+    r.weight_over_foot_s = 0.5 * k + 0.001 * static_cast<double>(t);
     return c;
 }
 
@@ -207,7 +208,8 @@ STATS = ["tournament", "generation", "evaluations", "simulated", "cache_hits", "
          "terminations_long_first_step", "blow_ups", "migrants_in", "migrants_out"]
 CHAMPIONS = ["tournament", "fitness", "id", "parent_1", "parent_2", "birth_tournament",
              "origin_deme", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
-             "termination", "fell", "blew_up", "state_hash", "first_step_ahead_s", "program"]
+             "termination", "fell", "blew_up", "state_hash", "first_step_ahead_s",
+             "weight_over_foot_s", "program"]
 NAMES = ["time_limit", "fall", "energy", "early_stop", "blow_up", "upper_body_below_waist",
          "lateral_deviation", "long_first_step"]
 
@@ -235,7 +237,7 @@ def table(ds, fields):
 with h5py.File(sys.argv[1], "r") as f:
     a = f.attrs
     assert a["format"] == "strider-run"
-    assert a["schema_version"] == 4 and a["schema_version"].dtype == np.int64
+    assert a["schema_version"] == 5 and a["schema_version"].dtype == np.int64
     assert a["strider_version"] == "0.1.0"
     assert a["git_hash"] == "0123456789abcdef0123456789abcdef01234567"
     assert a["created"] == "2026-03-01T12:34:56Z"
@@ -295,6 +297,7 @@ with h5py.File(sys.argv[1], "r") as f:
         assert np.array_equal(c["blew_up"], c["termination"] == 4)
         assert np.array_equal(c["state_hash"], np.uint64(0xfedcba9876543210) + np.array([0, 10], dtype=np.uint64))
         assert list(c["first_step_ahead_s"]) == ([-1.0, -1.0] if k == 0 else [0.25, 10.25])
+        assert list(c["weight_over_foot_s"]) == [0.5 * k, 0.5 * k + 0.001 * 10]
         ins = g["champion_instructions"][()]
         assert ins.dtype == np.uint8 and ins.shape == (6, 4), ins.shape
         assert list(g["champion_instructions"].attrs["columns"]) == ["src1", "src2", "op", "dst"]
@@ -321,6 +324,7 @@ with h5py.File(sys.argv[1], "r") as f:
     assert ch.attrs["fell"] == 0 and ch.attrs["blew_up"] == 0
     assert ch.attrs["state_hash"] == 0xfedcba9876543210 + 10
     assert ch.attrs["first_step_ahead_s"] == 10.25
+    assert ch.attrs["weight_over_foot_s"] == 0.5 + 0.001 * 10
     assert ch.attrs["steps"] == 3990 and ch.attrs["energy_j"] == 1234.5
     assert np.array_equal(parse_program(ch.attrs["program"]), ch["instructions"][()])
     assert ch["instructions"].shape == (3, 4) and ch["reals"].shape == (0,)
@@ -816,13 +820,13 @@ TEST_F(RunFileTest, NewerSchemaVersionIsRefused) {
     expect_python(R"(
 import sys, h5py, numpy as np
 with h5py.File(sys.argv[1], "r+") as f:
-    f.attrs["schema_version"] = np.int64(5)
+    f.attrs["schema_version"] = np.int64(6)
 print("ok")
 )",
                   {path_.string()});
     EXPECT_EQ(io_error_of([&] { read_run_file(path_); }),
               "cannot read " + path_.string() +
-                  ": schema version 5 is newer than this Strider reads (4); use a newer Strider");
+                  ": schema version 6 is newer than this Strider reads (5); use a newer Strider");
 }
 
 TEST_F(RunFileTest, SchemaOneFileReadsWithGenerationZeroAndResumesAsTheCurrentSchema) {
@@ -833,7 +837,8 @@ TEST_F(RunFileTest, SchemaOneFileReadsWithGenerationZeroAndResumesAsTheCurrentSc
         file.flush();
     }
     // What Strider wrote before generational replacement: no generation column (nor the
-    // reuse counts of schema 3, nor schema 4's first step forward).
+    // reuse counts of schema 3, nor schema 4's first step forward, nor schema 5's weight
+    // over a foot).
     expect_python(R"(
 import sys, h5py, numpy as np
 import numpy.lib.recfunctions as rf
@@ -841,7 +846,7 @@ with h5py.File(sys.argv[1], "r+") as f:
     f.attrs["schema_version"] = np.int64(1)
     for k in range(2):
         for name, dropped in (("stats", ["generation", "reused_episodes", "reused_steps"]),
-                              ("champions", ["first_step_ahead_s"])):
+                              ("champions", ["first_step_ahead_s", "weight_over_foot_s"])):
             ds = f["demes/%d/%s" % (k, name)]
             attrs = dict(ds.attrs)
             rows = rf.drop_fields(ds[()], dropped, usemask=False)
@@ -849,6 +854,7 @@ with h5py.File(sys.argv[1], "r+") as f:
             f.create_dataset("demes/%d/%s" % (k, name), data=rows, maxshape=(None,), chunks=True)
             f["demes/%d/%s" % (k, name)].attrs.update(attrs)
     del f["champion"].attrs["first_step_ahead_s"]
+    del f["champion"].attrs["weight_over_foot_s"]
 print("ok")
 )",
                   {path_.string()});
@@ -866,6 +872,8 @@ print("ok")
     ASSERT_EQ(old.champions[1].size(), 2u);
     EXPECT_FALSE(old.champions[1][1].individual.result.first_step_ahead_s.has_value());
     EXPECT_FALSE(old.champion.individual.result.first_step_ahead_s.has_value());
+    EXPECT_EQ(old.champions[1][1].individual.result.weight_over_foot_s, 0.0);
+    EXPECT_EQ(old.champion.individual.result.weight_over_foot_s, 0.0);
 
     RunFile resumed = RunFile::resume(path_);
     EXPECT_EQ(read_run_file(path_).schema_version, run_file_schema_version);

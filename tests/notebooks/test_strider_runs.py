@@ -62,7 +62,7 @@ class RunFileTest(unittest.TestCase):
     def test_metadata_are_the_root_attributes_as_python_values(self):
         md = sr.metadata(self.two)
         self.assertEqual(md["format"], "strider-run")
-        self.assertEqual(md["schema_version"], 4)
+        self.assertEqual(md["schema_version"], 5)
         self.assertEqual((md["mode"], md["seed"], md["ranks"], md["demes"]), ("ode", 5, 2, 2))
         self.assertEqual(md["status"], "complete")
         self.assertIsInstance(md["hosts"], list)
@@ -94,12 +94,12 @@ class RunFileTest(unittest.TestCase):
         newer = self.path("newer.h5")
         shutil.copy(self.one, newer)
         with h5py.File(newer, "a") as f:
-            f.attrs["schema_version"] = np.int64(5)
+            f.attrs["schema_version"] = np.int64(6)
         for read in (sr.metadata, sr.stats, sr.champions, sr.migrations):
             with self.assertRaises(ValueError) as e:
                 read(newer)
             self.assertIn(newer, str(e.exception))
-            self.assertIn("schema_version 5", str(e.exception))
+            self.assertIn("schema_version 6", str(e.exception))
 
     def test_older_files_read_with_the_columns_added_later_at_zero(self):
         older = self.path("older.h5")
@@ -110,14 +110,17 @@ class RunFileTest(unittest.TestCase):
             keep = [n for n in rows.dtype.names if n not in later]
             del f["demes/0/stats"]
             f["demes/0/stats"] = rows[keep]
-            # Schema 4's first step forward, in the champions and /champion.
+            # Schema 4's first step forward and schema 5's weight over a foot, in the
+            # champions and /champion.
             table = f["demes/0/champions"]
             rows, attrs = table[()], dict(table.attrs)
-            keep = [n for n in rows.dtype.names if n != "first_step_ahead_s"]
+            later = ("first_step_ahead_s", "weight_over_foot_s")
+            keep = [n for n in rows.dtype.names if n not in later]
             del f["demes/0/champions"]
             f["demes/0/champions"] = rows[keep]
             f["demes/0/champions"].attrs.update(attrs)
             del f["champion"].attrs["first_step_ahead_s"]
+            del f["champion"].attrs["weight_over_foot_s"]
             f.attrs["schema_version"] = np.int64(1)
         s = sr.stats(older)
         self.assertTrue((s["generation"] == 0).all())
@@ -127,6 +130,8 @@ class RunFileTest(unittest.TestCase):
         self.assertEqual(len(c), len(sr.champions(self.one)))
         self.assertTrue(c["first_step_ahead_s"].isna().all())
         self.assertIsNone(sr.champion(older)["first_step_ahead_s"])
+        self.assertTrue(c[c["deme"] == 0]["weight_over_foot_s"].isna().all())
+        self.assertIsNone(sr.champion(older)["weight_over_foot_s"])
 
     # -- stats and champions
 
@@ -163,6 +168,9 @@ class RunFileTest(unittest.TestCase):
                 at = rows["first_step_ahead_s"]
                 np.testing.assert_array_equal(mine["first_step_ahead_s"],
                                               np.where(at == -1.0, np.nan, at))
+                np.testing.assert_array_equal(mine["weight_over_foot_s"],
+                                              rows["weight_over_foot_s"])
+                self.assertTrue((rows["weight_over_foot_s"] >= 0).all())
             self.assertEqual(c["fitness"].max(), f["champion"].attrs["fitness"])
             best = sr.champion(self.two)
             self.assertEqual(best["id"], int(f["champion"].attrs["id"]))
@@ -170,6 +178,8 @@ class RunFileTest(unittest.TestCase):
             self.assertEqual(best["fitness"], c["fitness"].max())
             stored = float(f["champion"].attrs["first_step_ahead_s"])
             self.assertEqual(best["first_step_ahead_s"], None if stored == -1.0 else stored)
+            self.assertEqual(best["weight_over_foot_s"],
+                             float(f["champion"].attrs["weight_over_foot_s"]))
         self.assertTrue(c["program"].str.contains("\n# layout: ode\n").all())
         self.assertTrue(set(c["termination"]) <= {"time_limit", "fall", "energy", "early_stop",
                                                   "blow_up"})

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: MIT
 // Foot lifts: a foot that rises 2 cm and comes back within 5 mm counts once; rattling and
 // a foot left in the air do not. Each lift's step length is where it came down against
-// the other foot, and its weight shift where the centre of mass was when it rose.
+// the other foot, and its weight shift where the centre of mass was when it rose; the
+// weight over a foot counts the steps with both feet down by how far it had moved.
 
 #include "sim/foot_lifts.hpp"
 
@@ -134,6 +135,36 @@ TEST(FootLifts, EachLiftGivesTheWeightShiftTowardTheStanceFootWhenItRose) {
     line.step(at(0.0, 0.03), at(0.0, 0.03), 0.2);
     ASSERT_EQ(line.summary().weight_shifts_m.size(), 1u);
     EXPECT_EQ(line.summary().weight_shifts_m[0], 0.0);
+}
+
+TEST(FootLifts, TheWeightOverAFootCountsEachStepWithBothFeetDownByItsShare) {
+    FootLiftMeter feet(0.03, 0.03);
+    const double y = 0.08; // the left foot at +y, the right at −y: half the spacing 0.08
+    const Vec3 left{0.0, y, 0.03};
+    const Vec3 right{0.0, -y, 0.03};
+    feet.step(left, right, 0.0);   // between the feet: 0
+    feet.step(left, right, 0.02);  // a quarter of the way to the left foot
+    feet.step(left, right, -0.06); // three quarters of the way to the right foot
+    feet.step(left, right, 0.08);  // over the left foot: 1
+    feet.step(left, right, -0.2);  // beyond the right foot: still 1
+    EXPECT_NEAR(feet.summary().weight_over_foot_steps, 0.25 + 0.75 + 1.0 + 1.0, 1e-12);
+    // A foot in the air (or not yet back within 5 mm) adds nothing, however the weight.
+    feet.step({0.0, y, 0.06}, right, -0.08);
+    feet.step({0.0, y, 0.037}, right, -0.08);
+    EXPECT_NEAR(feet.summary().weight_over_foot_steps, 3.0, 1e-12);
+    feet.step(left, right, -0.04); // the touchdown, both feet down: half
+    EXPECT_NEAR(feet.summary().weight_over_foot_steps, 3.5, 1e-12);
+    feet.step({0.0, y, 0.042}, right, -0.08); // 12 mm up, never lifted 2 cm: no count
+    EXPECT_NEAR(feet.summary().weight_over_foot_steps, 3.5, 1e-12);
+    // The feet's midpoint and spacing are the feet's own, wherever they stand.
+    // Midpoint 0.1, half spacing 0.04: 2 cm toward the left foot is half the way.
+    feet.step({0.5, 0.14, 0.03}, {0.5, 0.06, 0.03}, 0.12);
+    EXPECT_NEAR(feet.summary().weight_over_foot_steps, 4.0, 1e-12);
+    EXPECT_EQ(feet.summary().lifts, 1);
+    // Feet on one line along x have no side to lean to: nothing.
+    FootLiftMeter line(0.03, 0.03);
+    line.step(at(0.0, 0.03), at(0.2, 0.03), 0.1);
+    EXPECT_EQ(line.summary().weight_over_foot_steps, 0.0);
 }
 
 } // namespace
