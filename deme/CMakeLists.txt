@@ -6,6 +6,7 @@ add_library(strider_deme
   deme_core.cpp
   evaluation_cache.cpp
   evaluator.cpp
+  elite_choice.cpp
   generational_deme.cpp
   individual.cpp
   novelty.cpp

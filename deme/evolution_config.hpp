@@ -26,6 +26,13 @@ enum class ReplacementScheme {
     generational, // §3.2.4: P − E children replace all but the E best (GenerationalDeme)
 };
 
+// Which individuals a generation keeps (deme/elite_choice.hpp): the fittest, or the
+// fittest of each niche of time upright and first step forward (not in the paper).
+enum class EliteNiches {
+    none,
+    time_and_step,
+};
+
 // What a tournament ranks its contestants by (deme/contestant_order.hpp).
 enum class Objectives {
     fitness,                  // higher F first (the paper, §3.1.4)
@@ -118,6 +125,8 @@ struct EvolutionConfig {
     // evolution.elitism: E, the best individuals a generation copies unchanged into the
     // next (generational only; the paper does not say whether it kept any).
     int elitism = 1;
+    // evolution.elite_niches: whether the E kept are the fittest or each niche's fittest.
+    EliteNiches elite_niches = EliteNiches::none;
     std::int64_t generations = 400;     // run.generations: generations of a generational run
     bool cache = true;                  // evolution.cache: reuse results of equal effective code
     std::size_t cache_capacity = 65536; // evolution.cache_capacity: entries kept

@@ -8,15 +8,15 @@
 // then bring_up()'s of its children (under novelty objectives, the archive's draw).
 // When P − E is odd, the last tournament's child 1 is dropped after its draws, before
 // it has an id or is evaluated, so that every tournament draws alike. The choice of
-// the elite (a stable sort by fitness: on equal fitness the lower index first), ids
-// and evaluation draw nothing.
+// the elite (deme/elite_choice.hpp), ids and evaluation draw nothing.
 
 #include "deme/generational_deme.hpp"
+
+#include "deme/elite_choice.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <iterator>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -80,15 +80,10 @@ GenerationOutcome GenerationalDeme::generation() {
         outcome.new_champion = consider_champion(child) || outcome.new_champion;
     }
 
-    // The elite: the E best of the previous population, best first (stable: on equal
-    // fitness the lower index first), then the children in order of birth.
+    // The elite of the previous population (deme/elite_choice.hpp), best first, then the
+    // children in order of birth.
     std::vector<Individual>& population = mutable_population();
-    std::vector<std::size_t> order(p);
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::ranges::stable_sort(order, [&](std::size_t a, std::size_t b) {
-        return population[a].fitness() > population[b].fitness();
-    });
-    outcome.elite.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(e));
+    outcome.elite = choose_elite(population, e, config().elite_niches);
     for (const std::size_t i : outcome.elite) {
         next.push_back(std::move(population[i]));
     }

@@ -373,6 +373,12 @@ void resolve(Config& config) {
             ": must be below population.size = " + std::to_string(evolution.population_size) +
             " (E best are kept, P − E children are made each generation)");
     }
+    if (evolution.elite_niches != deme::EliteNiches::none &&
+        evolution.replacement != deme::ReplacementScheme::generational) {
+        throw ConfigError("config: evolution.elite_niches = \"time_and_step\" needs "
+                          "evolution.replacement_scheme = \"generational\" (a steady-state "
+                          "deme keeps no elite)");
+    }
     // Each mode has its robot: the registers and the controller are made for it.
     const bool evodyn = config.run.mode == RunMode::evodyn;
     if (config.episode.model != (evodyn ? sim::Model::biped14 : sim::Model::humanoid26)) {

@@ -707,6 +707,14 @@ std::vector<ConfigKey> make_keys() {
         "E, the best individuals a generation copies unchanged into the next (generational "
         "only; below P; the paper does not say whether it kept any)",
         [](auto& c) -> auto& { return c.evolution.elitism; }));
+    keys.push_back(choice<deme::EliteNiches>(
+        "evolution.elite_niches",
+        {{"none", deme::EliteNiches::none}, {"time_and_step", deme::EliteNiches::time_and_step}},
+        "which E a generation keeps: \"none\" (the E fittest) or \"time_and_step\" (the "
+        "fittest of each niche of time upright, in 4 s bins up to 16 s and more, and "
+        "whether a foot was set down more than 5 cm ahead, up to E of them; any places "
+        "left to the fittest; generational only; not in the paper)",
+        [](auto& c) -> auto& { return c.evolution.elite_niches; }));
     keys.push_back(number(
         "evolution.real_mutation", closed(0.0, 1.0),
         "p_real, probability that each gene of the real chromosome (EvoDyn) gets Gaussian "

@@ -1,5 +1,6 @@
 add_executable(deme_test
   contestant_order_test.cpp
+  elite_choice_test.cpp
   prefix_reuse_test.cpp
   steady_state_deme_test.cpp
   support_annealing_test.cpp

@@ -158,6 +158,21 @@ TEST_F(ConfigTest, ElitismMustLeaveAChildPerGeneration) {
     EXPECT_NE(set_error({"evolution.elitism=20", "population.size=16"}), "");
 }
 
+TEST_F(ConfigTest, EliteNichesAreOffByDefaultAndNeedGenerationalReplacement) {
+    EXPECT_EQ(load_config(std::nullopt).evolution.elite_niches, deme::EliteNiches::none);
+    EXPECT_EQ(load_config(std::nullopt, {"evolution.replacement_scheme=generational",
+                                         "evolution.elite_niches=time_and_step"})
+                  .evolution.elite_niches,
+              deme::EliteNiches::time_and_step);
+    EXPECT_EQ(set_error({"evolution.elite_niches=time_and_step"}),
+              "config: evolution.elite_niches = \"time_and_step\" needs "
+              "evolution.replacement_scheme = \"generational\" (a steady-state deme keeps no "
+              "elite)");
+    EXPECT_EQ(set_error({"evolution.elite_niches=time"}),
+              "--set: evolution.elite_niches = \"time\": must be one of \"none\", "
+              "\"time_and_step\"");
+}
+
 TEST_F(ConfigTest, DottedKeysAndInlineTablesWorkLikeTables) {
     const Config c = load_config(file("world.dt = 0.004\nworld.contact = { max_points = 2 }\n"));
     EXPECT_EQ(c.episode.world.dt, 0.004);

@@ -5,6 +5,8 @@
 
 #include "island/deme_setup.hpp"
 
+#include "deme/elite_choice.hpp"
+#include "deme/generational_deme.hpp"
 #include "deme/real_variation.hpp"
 #include "deme/robust_evaluator.hpp"
 #include "lgp/effective.hpp"
@@ -101,6 +103,37 @@ TEST(DemeSetup, OddDemesGetTheirOwnRankingAndEvenDemesTheRunOne) {
             << deme;
         EXPECT_EQ(d->config().population_size, 4) << deme; // the rest as configured
     }
+}
+
+// evolution.elite_niches over real EvoDyn episodes at screen E18's joints, whose times
+// upright and first steps differ: each generation keeps each niche's fittest
+// (deme/elite_choice.hpp), unchanged and first, and some generation keeps one that the
+// E fittest would not have.
+TEST(DemeSetup, EliteNichesKeepEachNichesFittestOverRealEvoDynEpisodes) {
+    io::Config config = io::load_config(
+        std::nullopt,
+        {"run.mode=evodyn", "model.name=biped14", "evolution.replacement_scheme=generational",
+         "population.size=12", "evolution.elitism=4", "evolution.elite_niches=time_and_step",
+         "evodyn.joint_friction=35", "model.joint_range_scale=0.25"});
+    set_real_genes(config);
+    const std::unique_ptr<deme::Evaluator> evaluator = make_evaluator(config);
+    const std::unique_ptr<deme::DemeCore> core =
+        make_deme(config, lgp::evodyn_layout(), 0, *evaluator);
+    auto* d = dynamic_cast<deme::GenerationalDeme*>(core.get());
+    ASSERT_NE(d, nullptr);
+    d->initialise();
+    bool differed = false;
+    for (int g = 0; g < 3; ++g) {
+        const std::vector<deme::Individual> before = d->population();
+        const deme::GenerationOutcome out = d->generation();
+        ASSERT_EQ(out.elite, deme::choose_elite(before, 4, deme::EliteNiches::time_and_step));
+        for (std::size_t k = 0; k < 4; ++k) {
+            EXPECT_EQ(d->population()[k].id, before[out.elite[k]].id) << k;
+            EXPECT_EQ(d->population()[k].fitness(), before[out.elite[k]].fitness()) << k;
+        }
+        differed = differed || out.elite != deme::choose_elite(before, 4, deme::EliteNiches::none);
+    }
+    EXPECT_TRUE(differed);
 }
 
 TEST(DemeSetup, EvoDynGenesTakeTheRatesCrossingTime) {
