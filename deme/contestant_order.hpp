@@ -4,8 +4,8 @@
 // How a tournament ranks its contestants: by fitness (the paper, §3.1.4), by novelty,
 // or by two or three objectives at once: fitness and the time the episode lasted,
 // fitness and novelty, all three, fitness and the time the episode lasted after its
-// first step forward, or fitness and the time upright with the weight over a foot
-// counted twice (evolution.objectives).
+// first step forward, or fitness and the time with the weight over a foot, alone or
+// added to the time upright (evolution.objectives).
 
 #include "deme/evolution_config.hpp"
 #include "deme/individual.hpp"

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <iterator>
 #include <numeric>
 
 namespace strider::deme {
@@ -16,7 +15,7 @@ std::size_t time_and_step_niche(const Individual& individual) {
     const double upright = r.blew_up ? 0.0 : r.duration_s;
     const auto bin = static_cast<std::size_t>(std::clamp(upright / 4.0, 0.0, 4.0));
     const bool stepped = !r.blew_up && r.first_step_ahead_s.has_value();
-    return 2 * std::min<std::size_t>(bin, 4) + (stepped ? 1 : 0);
+    return 2 * bin + (stepped ? 1 : 0);
 }
 
 std::vector<std::size_t> choose_elite(std::span<const Individual> population, std::size_t e,
