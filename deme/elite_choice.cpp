@@ -4,6 +4,8 @@
 
 #include "deme/elite_choice.hpp"
 
+#include "deme/contestant_order.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <numeric>
@@ -11,10 +13,8 @@
 namespace strider::deme {
 
 std::size_t time_and_step_niche(const Individual& individual) {
-    const control::EpisodeResult& r = individual.result;
-    const double upright = r.blew_up ? 0.0 : r.duration_s;
-    const auto bin = static_cast<std::size_t>(std::clamp(upright / 4.0, 0.0, 4.0));
-    const bool stepped = !r.blew_up && r.first_step_ahead_s.has_value();
+    const auto bin = static_cast<std::size_t>(std::clamp(time_upright(individual) / 4.0, 0.0, 4.0));
+    const bool stepped = !individual.result.blew_up && individual.result.first_step_ahead_s;
     return 2 * bin + (stepped ? 1 : 0);
 }
 
