@@ -6,6 +6,7 @@ add_library(strider_control
   evodyn_controller.cpp
   evodyn_episode.cpp
   evodyn_genome.cpp
+  evodyn_mirror.cpp
   ode_controller.cpp
   sagittal_mirror.cpp
 )

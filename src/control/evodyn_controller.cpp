@@ -4,6 +4,7 @@
 
 #include "control/evodyn_controller.hpp"
 
+#include "control/evodyn_mirror.hpp"
 #include "sim/errors.hpp"
 
 #include <algorithm>
@@ -28,8 +29,9 @@ const lgp::RegisterLayout& evodyn_layout_for(const EpisodeConfig& config) {
 
 EvoDynController::EvoDynController(const lgp::DecodedProgram& program,
                                    const lgp::RegisterLayout& layout, std::span<const double> reals,
-                                   double interval_s, double max_torque)
+                                   double interval_s, double max_torque, Symmetry symmetry)
     : program_(program), layout_(layout), interval_s_(interval_s), max_torque_(max_torque),
+      mirrored_(symmetry == Symmetry::mirrored),
       registers_(static_cast<std::size_t>(layout_.count), 0.0) {
     check_evodyn_reals(reals);
     // The layout's outputs are exactly the 42 rate registers, in parameter order.
@@ -39,6 +41,9 @@ EvoDynController::EvoDynController(const lgp::DecodedProgram& program,
     }
     std::copy_n(reals.begin(), evodyn_reals::parameters, parameters_.begin());
     std::copy_n(reals.begin() + evodyn_reals::parameters, evodyn_reals::parameters, rates_.begin());
+    if (mirrored_) {
+        mirror_left_leg_sinusoids(parameters_);
+    }
 }
 
 void EvoDynController::update(sim::Robot& robot, std::span<const double> sensors, double t) {
@@ -63,6 +68,9 @@ void EvoDynController::update(sim::Robot& robot, std::span<const double> sensors
     const double* output = r + (layout_.outputs.first - 1);
     for (std::size_t p = 0; p < parameters_.size(); ++p) {
         parameters_[p] = parameter_step(parameters_[p], rates_[p], output[p], interval_s_);
+    }
+    if (mirrored_) {
+        mirror_left_leg_sinusoids(parameters_);
     }
 }
 

@@ -34,9 +34,13 @@ class EvoDynController {
 public:
     // `program` must be decoded for `layout` (evodyn_layout_for(config)); `reals` are
     // the 84 of evodyn_genome.hpp (checked: std::invalid_argument). Updates come every
-    // `interval_s` = K·dt seconds; torques are clamped to ±max_torque.
+    // `interval_s` = K·dt seconds; torques are clamped to ±max_torque. With `symmetry`
+    // mirrored the right leg's parameters follow the left leg's (evodyn_mirror.hpp),
+    // from the chromosome's initial values on: the right leg's own reals and rate
+    // registers (r15–r20, r29–r34, r43–r48) are not used.
     EvoDynController(const lgp::DecodedProgram& program, const lgp::RegisterLayout& layout,
-                     std::span<const double> reals, double interval_s, double max_torque);
+                     std::span<const double> reals, double interval_s, double max_torque,
+                     Symmetry symmetry = Symmetry::none);
 
     // One update at time t (s since the start), every K steps:
     //   (1) the 14 joint angles go to r1–r14, the filtered sensor readings (the 8 touch
@@ -47,7 +51,7 @@ public:
     //       are at t, clamped, and holds it until the next update;
     //   (4) each parameter z moves on by Eq. 7 over the coming interval K·dt with the
     //       rate c_z tanh r_z, r_z its output register: r15–r28 for A_i, r29–r42 for
-    //       k_i, r43–r56 for δ_i.
+    //       k_i, r43–r56 for δ_i; mirrored, the right leg's then follow the left's.
     // At t = 0 the torques are those of the chromosome's initial values.
     void update(sim::Robot& robot, std::span<const double> sensors, double t);
 
@@ -60,6 +64,7 @@ private:
     const lgp::RegisterLayout& layout_;
     double interval_s_;
     double max_torque_;
+    bool mirrored_;
     std::vector<double> registers_;
     std::array<double, evodyn_reals::parameters> parameters_{};
     std::array<double, evodyn_reals::parameters> rates_{}; // the c of each parameter

@@ -68,7 +68,8 @@ EpisodeResult evaluate_evodyn(const lgp::DecodedProgram& program, std::span<cons
     apply_joint_friction(robot, config.evodyn, start);
     const int interval = control_interval_steps(config);
     EvoDynController controller(program, evodyn_layout_for(config), reals,
-                                interval * config.world.dt, config.evodyn.max_torque);
+                                interval * config.world.dt, config.evodyn.max_torque,
+                                config.control.symmetry);
 
     detail::LoopSettings settings;
     // The 8 touch sensors (r63–r70), always on in this mode; tilt and the clock after

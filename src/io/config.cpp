@@ -395,15 +395,14 @@ void resolve(Config& config) {
                           " needs evodyn.joint_friction > 0: the joints return through their "
                           "friction's motors");
     }
-    // The mirrored controller's half-period shift is the clock's: without a clock a
-    // standing robot's mirror image is itself, and both legs would do the same.
-    if (config.episode.control.symmetry == control::Symmetry::mirrored &&
-        (evodyn || !config.episode.sensors.clock_period_s)) {
-        throw ConfigError(std::string("config: control.symmetry = \"mirrored\" ") +
-                          (evodyn ? "with run.mode = \"evodyn\": it mirrors humanoid26's "
-                                    "program in ODE mode"
-                                  : "needs sensors.clock_period_s (the right side runs the "
-                                    "program half a clock period on)"));
+    // ODE mode's mirrored controller takes its half-period shift from the clock: without
+    // one a standing robot's mirror image is itself, and both sides would do the same.
+    // EvoDyn mode's mirrored legs shift their own sinusoids (control/evodyn_mirror.hpp).
+    if (config.episode.control.symmetry == control::Symmetry::mirrored && !evodyn &&
+        !config.episode.sensors.clock_period_s) {
+        throw ConfigError("config: control.symmetry = \"mirrored\" needs "
+                          "sensors.clock_period_s in ODE mode (the right side runs the "
+                          "program half a clock period on)");
     }
     // Eq. 2's F_c and i_c are in the units of Eq. 5's sums (metres × steps); the gated
     // speed fitness is metres, and a stander earns nothing by it, so Eq. 2 would stop

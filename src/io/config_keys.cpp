@@ -369,10 +369,11 @@ std::vector<ConfigKey> make_keys() {
         [](auto& c) -> auto& { return c.episode.control.hold_torque; }));
     keys.push_back(choice<Symmetry>(
         "control.symmetry", {{"none", Symmetry::none}, {"mirrored", Symmetry::mirrored}},
-        "ODE mode: \"none\" (the paper: 26 outputs, 26 DOFs) or \"mirrored\" (one program "
-        "drives both sides: its left side's outputs drive the left, the same program on the "
-        "mirrored state, the clock half a period on, drives the right; needs "
-        "sensors.clock_period_s)",
+        "\"none\" (the paper: every DOF its own outputs) or \"mirrored\" (one program "
+        "drives both sides. ODE mode: its left side's outputs drive the left, the same "
+        "program on the mirrored state, the clock half a period on, drives the right; needs "
+        "sensors.clock_period_s. EvoDyn mode: the right leg's sinusoids are the left leg's, "
+        "mirrored and half a period on)",
         [](auto& c) -> auto& { return c.episode.control.symmetry; }));
 
     // [termination]: when an episode ends (§3.1.3).

@@ -1,6 +1,7 @@
 add_executable(control_test
   episode_recording_test.cpp
   episode_test.cpp
+  evodyn_mirror_test.cpp
   evodyn_sensor_extensions_test.cpp
   evodyn_test.cpp
   motor_signal_test.cpp

@@ -38,15 +38,8 @@ std::vector<double> zero_reals() {
     return std::vector<double>(count, 0.0);
 }
 
-std::vector<double> random_reals(std::uint64_t seed) {
-    lgp::Rng rng(seed);
-    return random_evodyn_reals(rng, 70.0, 0.5, 4.0);
-}
-
-lgp::Program random_program(std::uint64_t seed) {
-    lgp::Rng rng(seed);
-    return lgp::random_program(lgp::evodyn_layout(), 128, rng);
-}
+using test::random_program;
+using test::random_reals;
 
 TEST(EvoDynReals, AreAThenKThenDeltaThenTheirRatesInJointOrder) {
     EXPECT_EQ(amplitude, 0u);

@@ -1,9 +1,16 @@
 // SPDX-FileCopyrightText: 2026 Strider developers
 // SPDX-License-Identifier: MIT
 #pragma once
-// The EvoDyn-mode episode settings the control tests share.
+// The EvoDyn-mode episode settings and random individuals the control tests share.
 
 #include "control/episode_config.hpp"
+#include "control/evodyn_genome.hpp"
+#include "lgp/random.hpp"
+#include "lgp/register_layout.hpp"
+#include "lgp/variation.hpp"
+
+#include <cstdint>
+#include <vector>
 
 namespace strider::control::test {
 
@@ -17,6 +24,19 @@ inline EpisodeConfig evodyn_config() {
     c.sensors.moving_average = 25;
     c.fitness = sim::FitnessFunction::eq8;
     return c;
+}
+
+// The 84 reals of one random individual at the default ranges (τ_max 70 N·m, share 0.5,
+// crossing 4 s), drawn from `seed`.
+inline std::vector<double> random_reals(std::uint64_t seed) {
+    lgp::Rng rng(seed);
+    return random_evodyn_reals(rng, 70.0, 0.5, 4.0);
+}
+
+// A random program of 128 instructions for the evodyn layout, drawn from `seed`.
+inline lgp::Program random_program(std::uint64_t seed) {
+    lgp::Rng rng(seed);
+    return lgp::random_program(lgp::evodyn_layout(), 128, rng);
 }
 
 } // namespace strider::control::test

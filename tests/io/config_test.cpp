@@ -722,19 +722,21 @@ TEST_F(ConfigTest, RobustEvaluationIsOffUnlessTrialsAreAsked) {
     EXPECT_NE(set_error({"robust.first_trial=0"}), "");
 }
 
-TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockAndOdeMode) {
+TEST_F(ConfigTest, MirroredSymmetryNeedsTheClockInOdeModeOnly) {
     EXPECT_EQ(load_config(std::nullopt).episode.control.symmetry, control::Symmetry::none);
     EXPECT_EQ(set_error({"control.symmetry=mirrored"}),
-              "config: control.symmetry = \"mirrored\" needs sensors.clock_period_s (the right "
-              "side runs the program half a clock period on)");
-    EXPECT_EQ(set_error({"run.mode=evodyn", "control.symmetry=mirrored"}),
-              "config: control.symmetry = \"mirrored\" with run.mode = \"evodyn\": it mirrors "
-              "humanoid26's program in ODE mode");
+              "config: control.symmetry = \"mirrored\" needs sensors.clock_period_s in ODE "
+              "mode (the right side runs the program half a clock period on)");
     EXPECT_NE(set_error({"control.symmetry=left"}), "");
     const Config on =
         load_config(std::nullopt, {"control.symmetry=mirrored", "sensors.clock_period_s=1.2"});
     EXPECT_EQ(load_config(file(format_config(on))).episode.control.symmetry,
               control::Symmetry::mirrored);
+    // EvoDyn mode's mirrored legs shift their own sinusoids: no clock needed.
+    const Config legs = load_config(std::nullopt, {"run.mode=evodyn", "control.symmetry=mirrored"});
+    EXPECT_EQ(load_config(file(format_config(legs))).episode.control.symmetry,
+              control::Symmetry::mirrored);
+    EXPECT_FALSE(legs.episode.sensors.clock_period_s.has_value());
 }
 
 TEST_F(ConfigTest, PrefixReuseIsOffUnlessAsked) {
