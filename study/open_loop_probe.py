@@ -13,8 +13,11 @@ If the search finds held steps, a step exists under Eq. 6 at that reading and wh
 evolution lacks is elsewhere (the search, or an F that leads there); if it does not,
 a step is at least rare there. --objective fitness asks what F itself leads to.
 
-Usage (docs/results.md, screen E25):
+Usage (docs/results.md, screen E25; for a gait with mirrored legs, screen E46):
   study/open_loop_probe.py --seed 1 --evals 3200 --amplitude-bound 70 --out a70-s1 \\
+      --set evodyn.joint_friction=35 --set model.joint_range_scale=0.25
+  study/open_loop_probe.py --seed 1 --evals 3200 --amplitude-bound 70 --out walk-s1 \\
+      --objective walk --shared-frequency --set control.symmetry=mirrored \\
       --set evodyn.joint_friction=35 --set model.joint_range_scale=0.25
 """
 import argparse
@@ -37,22 +40,29 @@ MAX_STEP_M = 0.30  # longer steps earn no more
 MAX_LIFT_M = 0.05  # higher lifts earn no more
 F_SCALE = 2000.0  # step+fitness: F at which its term is worth a whole upright episode
 AMPLITUDE_UNIT = 35.0  # N·m of A per unit of x: the chromosome's range, τ_max/2 at 70
+LEFT_HIP_PITCH = 6  # r7, 0-based
+WALK_STEPS = 20  # walk: more steps ahead than this earn no more
+WALK_DISTANCE_M = 2.0  # walk: more distance than this earns no more
 
 
-def reals_from(x, bounded=True, amplitude_bound=35.0):
+def reals_from(x, bounded=True, amplitude_bound=35.0, shared_frequency=False):
     """The 84 reals of a point x of the search space (42 numbers, about unit scale).
 
     A_i = 35·x N·m (τ_max/2 at the paper's 70), k_i = 2π(1 + x) rad/s clipped at 0 and
     δ_i = π·x: at x in [−1, 1] these are the chromosome's random initial ranges
     (docs/episode.md), which evolution's real mutation keeps every gene in. Bounded,
     k and δ are clipped to them and A to ±amplitude_bound N·m. x = 0 is A = 0, 1 Hz,
-    phase 0. The 42 rates follow as zeros.
+    phase 0. The 42 rates follow as zeros. With shared_frequency every k_i is the left
+    hip pitch's (DOF 7, the leading leg's first under control.symmetry = "mirrored"):
+    one rhythm for the whole body.
     """
     if bounded:
         a = amplitude_bound / AMPLITUDE_UNIT
         x = np.concatenate([np.clip(x[:DOFS], -a, a), np.clip(x[DOFS:], -1.0, 1.0)])
     amplitude = AMPLITUDE_UNIT * x[:DOFS]
     frequency = np.maximum(0.0, 2.0 * math.pi * (1.0 + x[DOFS:2 * DOFS]))
+    if shared_frequency:
+        frequency = np.full(DOFS, frequency[LEFT_HIP_PITCH])
     phase = math.pi * x[2 * DOFS:]
     return np.concatenate([amplitude, frequency, phase, np.zeros(3 * DOFS)])
 
@@ -83,10 +93,27 @@ def score_of(episode, duration_s):
     return up + (lift + 3.0 * step_of(episode) + 2.0 * distance) * up ** 16
 
 
+def walk_of(episode, duration_s):
+    """Upright time as a share, times one plus steps and distance: a gait, not a step.
+
+    score = up·(1 + 0.1·min(n, 20) + 0.5·clip(d, −0.3, 2 m)), n the touchdowns at least
+    5 cm ahead of the other foot (a step of either foot), d the centre of mass's
+    distance along x. Weighted by up itself, not up¹⁶ as the step score is, so that
+    steps pay before they are held: ten steps and a fall at half time (about 1.0) rank
+    with standing still, and ten held steps and half a metre score 2.25.
+    """
+    up = up_of(episode, duration_s)
+    n = sum(1 for s in episode["step_lengths_m"] if s >= MIN_STEP_M)
+    distance = min(max(episode["distance_m"], -MAX_STEP_M), WALK_DISTANCE_M)
+    return up * (1.0 + 0.1 * min(n, WALK_STEPS) + 0.5 * distance)
+
+
 def objective(name, episode, duration_s):
     """The value CMA-ES maximises (--objective)."""
     if name == "fitness":
         return episode["fitness"]
+    if name == "walk":
+        return walk_of(episode, duration_s)
     score = score_of(episode, duration_s)
     if name == "step+fitness":
         f = min(max(episode["fitness"] / F_SCALE, -1.0), 1.0)
@@ -220,13 +247,16 @@ def main():
     parser.add_argument("--amplitude-bound", type=float, default=35.0,
                         help="bounded, A_i stays within ± this, N·m (default 35: the "
                         "chromosome's range at τ_max = 70, evodyn.amplitude_share 0.5)")
-    parser.add_argument("--objective", choices=["step", "fitness", "step+fitness"],
+    parser.add_argument("--objective", choices=["step", "fitness", "step+fitness", "walk"],
                         default="step",
                         help="what CMA-ES maximises: step, the score aimed at a held step "
                         "(score_of); fitness, the episode's own F (Eq. 8 under the --set "
                         "keys), as evolution ranks it; step+fitness, the score plus "
                         "clip(F / 2000, ±1) weighted by up¹⁶ as the step is, to ask for a "
-                        "held step that F values")
+                        "held step that F values; walk, upright time plus steps ahead and "
+                        "distance (walk_of), for a gait of many steps")
+    parser.add_argument("--shared-frequency", action="store_true",
+                        help="every k_i the left hip pitch's: one rhythm for all 14 DOFs")
     parser.add_argument("--replay-option", action="append", default=[],
                         help="an option passed to every replay, written with '=': "
                         "--replay-option=--stepper=world")
@@ -254,7 +284,8 @@ def main():
     with open(args.out + ".jsonl", "w") as log, open(args.out + ".held.jsonl", "w") as found:
         while episodes.count + es.lam <= args.evals:
             xs = es.ask()
-            reals = [reals_from(x, not args.unbounded, args.amplitude_bound) for x in xs]
+            reals = [reals_from(x, not args.unbounded, args.amplitude_bound, args.shared_frequency)
+                     for x in xs]
             results = episodes.many(reals)
             scores = [objective(args.objective, r, duration_s) for r in results]
             es.tell(scores)

@@ -60,6 +60,14 @@ class RealsFrom(unittest.TestCase):
         r = probe.reals_from(x, bounded=False)
         np.testing.assert_allclose(r[[0, 14, 15, 28]], [105.0, 0.0, 8 * math.pi, 3 * math.pi])
 
+    def test_a_shared_frequency_is_the_left_hip_pitchs_for_every_dof(self):
+        x = np.linspace(-0.9, 0.9, 42)
+        own, shared = probe.reals_from(x), probe.reals_from(x, shared_frequency=True)
+        np.testing.assert_allclose(shared[14:28], np.full(14, own[14 + 6]))
+        self.assertGreater(np.ptp(own[14:28]), 1.0)  # without it they differ
+        np.testing.assert_array_equal(shared[:14], own[:14])
+        np.testing.assert_array_equal(shared[28:], own[28:])
+
 
 class Score(unittest.TestCase):
     def test_standing_still_through_the_watch_scores_one(self):
@@ -103,6 +111,16 @@ class Objective(unittest.TestCase):
         fall = dict(episode(duration_s=11.0, termination="fall"), fitness=1000.0)
         self.assertAlmostEqual(probe.objective("step+fitness", fall, 20.0),
                                0.5 + 0.5 * 0.5 ** 16)
+
+    def test_walk_pays_each_step_ahead_and_the_distance_weighted_by_time_upright(self):
+        self.assertEqual(probe.objective("walk", episode(), 20.0), 1.0)
+        ten = episode(steps=[0.08] * 10 + [0.04, -0.1], distance=0.5)
+        self.assertAlmostEqual(probe.objective("walk", ten, 20.0), 1.0 + 1.0 + 0.25)
+        many = episode(steps=[0.1] * 30, distance=3.0)  # capped: 20 steps, 2 m
+        self.assertAlmostEqual(probe.objective("walk", many, 20.0), 1.0 + 2.0 + 1.0)
+        # Ten steps and a fall at half of T and the watch rank with standing still.
+        fall = episode(duration_s=11.0, termination="fall", steps=[0.08] * 10)
+        self.assertAlmostEqual(probe.objective("walk", fall, 20.0), 0.5 * 2.0)
 
 
 class Cmaes(unittest.TestCase):
