@@ -31,7 +31,8 @@ FitnessMeter::FitnessMeter(FitnessFunction function, const GatedSpeed& gate, con
                       ? static_cast<std::int64_t>(std::llround(gate.bank_after_s / dt))
                       : 0),
       min_foot_lift_m_(gate.min_foot_lift_m), graded_lift_(gate.graded_lift),
-      fall_forfeit_(gate.fall_forfeit), credit_on_touchdown_(gate.credit_on_touchdown) {
+      fall_forfeit_(gate.fall_forfeit), credit_on_touchdown_(gate.credit_on_touchdown),
+      cutoffs_forfeit_(gate.cutoffs_forfeit) {
     for (std::size_t side = 0; side < 2; ++side) {
         const dReal* p = dBodyGetPosition(side == 0 ? left_ : right_);
         last_feet_xy_[side] = {p[0], p[1]};

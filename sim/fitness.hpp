@@ -7,6 +7,7 @@
 // robot is upright.
 
 #include "sim/robot.hpp"
+#include "sim/termination.hpp"
 
 #include <ode/ode.h>
 
@@ -72,6 +73,11 @@ struct GatedSpeed {
     // begun just before T (a kick, a step that cannot be held) must then stand g seconds
     // as any other, since a fall after T is otherwise never seen. 0: none.
     double fall_watch_s = 0.0;
+    // Whether an episode cut off by §3.2.3's additional criteria (sim::is_cutoff: the
+    // lateral deviation, a long first step) forfeits as a fall does, before T or in the
+    // watch. Without it a cut-off keeps its F, and under a forfeit a runner that veers
+    // away and is stopped outranks every fall.
+    bool cutoffs_forfeit = false;
 };
 
 // Accumulates F from the robot's state after each step (world frame; the robot starts
@@ -94,6 +100,9 @@ public:
     double final_value(bool fell) const {
         return fell && value_ > 0.0 ? (1.0 - fall_forfeit_) * value_ : value_;
     }
+    // Whether an episode ended by `t` forfeits: a fall (sim::is_fall), or a cut-off
+    // (sim::is_cutoff) under GatedSpeed::cutoffs_forfeit.
+    bool forfeits(Termination t) const { return is_fall(t) || (cutoffs_forfeit_ && is_cutoff(t)); }
 
 private:
     bool upright() const;
@@ -147,6 +156,7 @@ private:
     bool graded_lift_;
     double fall_forfeit_; // s
     bool credit_on_touchdown_;
+    bool cutoffs_forfeit_;
     std::array<double, 2> start_z_{}; // left, right: the feet's start heights, m
     std::array<Flight, 2> flight_{};  // left, right
     double value_ = 0.0;

@@ -40,6 +40,12 @@ constexpr bool is_fall(Termination t) {
     return t == Termination::fall || t == Termination::upper_body_below_waist;
 }
 
+// §3.2.3's additional criteria, which cut an episode off: a strong sideways deviation
+// and a very long first step (fitness.cutoffs_forfeit lets them forfeit as a fall does).
+constexpr bool is_cutoff(Termination t) {
+    return t == Termination::lateral_deviation || t == Termination::long_first_step;
+}
+
 constexpr std::string_view termination_name(Termination t) {
     const auto code = static_cast<std::size_t>(t);
     return code < termination_names.size() ? termination_names[code] : "unknown";

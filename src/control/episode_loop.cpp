@@ -280,7 +280,7 @@ EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t step
         result.fitness = blow_up_fitness;
         return result;
     }
-    result.fitness = s.fitness.final_value(sim::is_fall(result.termination));
+    result.fitness = s.fitness.final_value(s.fitness.forfeits(result.termination));
     result.distance_m = s.robot.centre_of_mass()[0] - s.com_start[0];
     result.mean_speed_mps = result.duration_s > 0 ? result.distance_m / result.duration_s : 0.0;
     return result;

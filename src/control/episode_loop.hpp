@@ -128,7 +128,8 @@ bool advance(LoopState& s, const LoopSettings& settings, const EpisodeOptions& o
 
 // fitness.fall_watch_s: the watch_steps after an episode that reached its end, the
 // controller still on and nothing scored (only the sensors it reads are stepped). The
-// time of the first fall (sim::is_fall) or blow-up, s, or nothing when it stood.
+// time of the first fall or blow-up (or, under fitness.cutoffs_forfeit, cut-off: what
+// FitnessMeter::forfeits), s, or nothing when it stood.
 template <class Update, class Check>
 std::optional<double> watch_for_fall(LoopState& s, const LoopSettings& settings,
                                      const EpisodeOptions& options, Update& update, Check& check,
@@ -141,7 +142,7 @@ std::optional<double> watch_for_fall(LoopState& s, const LoopSettings& settings,
         s.sensors.step(s.robot, s.world);
         // Falls come first in both modes' checks, so a budget or limit cannot hide one.
         if (const std::optional<sim::Termination> reason = check(s, step);
-            reason && sim::is_fall(*reason)) {
+            reason && s.fitness.forfeits(*reason)) {
             return s.world.time();
         }
     }

@@ -494,6 +494,12 @@ std::vector<ConfigKey> make_keys() {
         "fitness.fall_forfeit of F as a fall before T does (a kick or step begun just before "
         "T must stand g s); 0: none",
         [](auto& c) -> auto& { return c.episode.gated_speed.fall_watch_s; }));
+    keys.push_back(boolean(
+        "fitness.cutoffs_forfeit",
+        "an episode cut off by evodyn.max_lateral_deviation or evodyn.max_first_step (§3.2.3's "
+        "additional criteria), before T or in the watch, forfeits fitness.fall_forfeit of F as "
+        "a fall does (false: a cut-off keeps its F)",
+        [](auto& c) -> auto& { return c.episode.gated_speed.cutoffs_forfeit; }));
 
     // [shaping]: help that is not in the paper.
     keys.push_back(number(

@@ -462,6 +462,67 @@ TEST(EvoDynEpisode, TheWatchAfterTLooksOnlyForAFall) {
     EXPECT_NEAR(*fell_after_t, unlimited.duration_s, 1e-9);
 }
 
+// fitness.cutoffs_forfeit: an episode cut off by the lateral deviation or a long first
+// step forfeits as a fall does, before T and in the watch; without it, it keeps its F.
+TEST(EvoDynEpisode, ACutOffForfeitsOnlyWhenAsked) {
+    EpisodeConfig config = evodyn_config();
+    // AFallForfeitsItsShareOfAPositiveFitness's forward drag, with the whole robot pushed
+    // sideways as well, so that the lateral limit stops it while F > 0.
+    const auto drag = [](std::int64_t step, sim::Robot& robot) {
+        if (step < 100) {
+            dBodyAddForce(body_named(robot, "left_foot").id, 200.0, 0.0, 0.0);
+            dBodyAddForce(robot.body(sim::Role::pelvis).id, 0.0, 40.0, 0.0);
+        }
+    };
+    config.evodyn.limits.max_lateral_deviation = 0.02;
+    config.gated_speed.fall_forfeit = 0.25;
+    const EpisodeResult kept = pushed(config, drag);
+    ASSERT_EQ(kept.termination, sim::Termination::lateral_deviation);
+    ASSERT_GT(kept.fitness, 0.0);
+    config.gated_speed.cutoffs_forfeit = true;
+    const EpisodeResult cut = pushed(config, drag);
+    EXPECT_EQ(cut.termination, sim::Termination::lateral_deviation);
+    EXPECT_EQ(cut.steps, kept.steps);
+    EXPECT_EQ(cut.state_hash, kept.state_hash);
+    EXPECT_DOUBLE_EQ(cut.fitness, 0.75 * kept.fitness);
+
+    // The same cut-off in the watch after T (T 0.1 s before it, the watch ending 10 ms
+    // after it, before the fall): forfeited only when asked.
+    const double cut_at = cut.duration_s;
+    config.evodyn.limits.max_lateral_deviation.reset();
+    const EpisodeResult fall = pushed(config, drag);
+    ASSERT_EQ(fall.termination, sim::Termination::fall);
+    ASSERT_GT(fall.duration_s, cut_at + 0.01);
+    config.evodyn.limits.max_lateral_deviation = 0.02;
+    config.termination.duration_s = cut_at - 0.1;
+    const EpisodeResult at_t = pushed(config, drag);
+    ASSERT_EQ(at_t.termination, sim::Termination::time_limit);
+    ASSERT_GT(at_t.fitness, 0.0);
+    config.gated_speed.fall_watch_s = 0.11;
+    std::optional<double> fell_after_t;
+    EpisodeOptions options;
+    options.before_step = drag;
+    options.fell_after_t_s = &fell_after_t;
+    const EpisodeResult watched = evaluate_evodyn(lgp::Program{}, zero_reals(), config, options);
+    EXPECT_EQ(watched.termination, sim::Termination::time_limit);
+    EXPECT_EQ(watched.state_hash, at_t.state_hash);
+    EXPECT_DOUBLE_EQ(watched.fitness, 0.75 * at_t.fitness);
+    ASSERT_TRUE(fell_after_t.has_value());
+    EXPECT_NEAR(*fell_after_t, cut_at, 1e-9); // the uninterrupted episode's cut-off
+    config.gated_speed.cutoffs_forfeit = false;
+    const EpisodeResult ignored = evaluate_evodyn(lgp::Program{}, zero_reals(), config, options);
+    EXPECT_FALSE(fell_after_t.has_value());
+    EXPECT_EQ(ignored.fitness, at_t.fitness);
+
+    // What counts as a cut-off: §3.2.3's additional criteria, nothing else.
+    for (int code = 0; code < sim::termination_count; ++code) {
+        const auto t = static_cast<sim::Termination>(code);
+        EXPECT_EQ(sim::is_cutoff(t), t == sim::Termination::lateral_deviation ||
+                                         t == sim::Termination::long_first_step)
+            << sim::termination_name(t);
+    }
+}
+
 TEST(EvoDynEpisode, ABlowUpGetsTheWorstFitnessAndItsFlag) {
     EpisodeConfig config = evodyn_config();
     config.evodyn.max_torque = 1e7;

@@ -360,6 +360,7 @@ TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
     EXPECT_FALSE(c.episode.gated_speed.credit_on_touchdown); // a flight pays in the air
     EXPECT_EQ(c.episode.gated_speed.fall_watch_s, 0.0);      // nothing after T unless asked
     EXPECT_NE(set_error({"fitness.fall_watch_s=-0.5"}), "");
+    EXPECT_FALSE(c.episode.gated_speed.cutoffs_forfeit); // a cut-off keeps its F
     // EvoDyn mode has no Eq. 2 to refuse.
     EXPECT_EQ(set_error({"run.mode=evodyn", "fitness.function=gated_speed"}), "");
     EXPECT_NE(set_error({"fitness.max_tilt_rad=1.6"}), ""); // past π/2
@@ -517,6 +518,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.fall_forfeit=0.5",
                                                       "fitness.credit_on_touchdown=true",
                                                       "fitness.fall_watch_s=1.5",
+                                                      "fitness.cutoffs_forfeit=true",
                                                       "control.hold_torque=2.5",
                                                       "shaping.torso_stiffness=300",
                                                       "shaping.torso_damping=12.5",
