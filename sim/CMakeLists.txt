@@ -9,6 +9,7 @@ add_library(strider_sim
   model_builder.cpp
   robot.cpp
   sensors.cpp
+  start_pose.cpp
   state_hash.cpp
   torso_support.cpp
   world.cpp

@@ -4,9 +4,11 @@
 
 #include "sim/biped14.hpp"
 
+#include "sim/start_pose.hpp"
 #include "sim/world.hpp"
 
 #include <array>
+#include <numbers>
 #include <string>
 
 namespace strider::sim {
@@ -64,6 +66,9 @@ Robot build_biped14(World& world, const Biped14Config& config) {
     add_leg_joints(b, config, pelvis, right, "right", -at.hip_y, true);
     add_leg_joints(b, config, pelvis, left, "left", at.hip_y, false);
     add_waist(b, config, pelvis, upper_body);
+    if (config.start_knee_deg != 0.0) {
+        bend_knees(robot, config.start_knee_deg * std::numbers::pi / 180.0);
+    }
     if (config.start_x != 0.0) {
         robot.move_along_x(config.start_x); // (0.0 leaves every coordinate's bits as built)
     }

@@ -36,6 +36,11 @@ struct HumanBodyConfig {
     // what standing still earns (2·start_x per step) against Eq. 2's bound
     // (docs/episode.md, "Readings of the paper").
     double start_x = 0.0;
+    // The start pose's knee flexion, degrees: 0 is upright with straight knees (Fig. 7,
+    // left, as docs/models.md reads it); above 0 the knees are bent by this much and the
+    // hips and ankles pitched by half of it, feet flat and upper body upright
+    // (sim/start_pose.hpp). The paper shows its start pose only in a figure.
+    double start_knee_deg = 0.0;
 };
 
 namespace human {

@@ -4,8 +4,10 @@
 
 #include "sim/humanoid26.hpp"
 
+#include "sim/start_pose.hpp"
 #include "sim/world.hpp"
 
+#include <numbers>
 #include <string>
 
 namespace strider::sim {
@@ -125,6 +127,9 @@ Robot build_humanoid26(World& world, const Humanoid26Config& config) {
                 {"neck_pitch", -50.0, 60.0}, {"neck_yaw", -70.0, 70.0});
     join_arm(p, torso, "right", right_arm, -at.shoulder_y, true);
     join_arm(p, torso, "left", left_arm, at.shoulder_y, false);
+    if (config.start_knee_deg != 0.0) {
+        bend_knees(robot, config.start_knee_deg * std::numbers::pi / 180.0);
+    }
     if (config.start_x != 0.0) {
         robot.move_along_x(config.start_x); // (0.0 leaves every coordinate's bits as built)
     }

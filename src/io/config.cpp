@@ -8,7 +8,10 @@
 #include "control/ode_controller.hpp"
 
 #include "io/config_keys.hpp"
+#include "sim/biped14.hpp"
 #include "sim/errors.hpp"
+#include "sim/humanoid26.hpp"
+#include "sim/world.hpp"
 #include "sim/world_config.hpp"
 
 #include <toml++/toml.h>
@@ -343,6 +346,21 @@ Assignment parse_override(const std::string& text, const Origin& origin) {
     return {key, check_value(*key, toml::value<std::string>(value), origin)};
 }
 
+// model.start_knee_deg against the DOFs' ranges (model.joint_range_scale): the model is
+// built once in a world of its own, so that the ranges are the model's and a bend that
+// does not fit is refused before any run file is opened.
+void check_start_pose(const control::EpisodeConfig& episode) {
+    if (episode.humanoid.start_knee_deg == 0.0) {
+        return;
+    }
+    sim::World world(episode.world);
+    if (episode.model == sim::Model::biped14) {
+        sim::build_biped14(world, episode.humanoid);
+    } else {
+        sim::build_humanoid26(world, episode.humanoid);
+    }
+}
+
 // Settings that depend on more than one key, once every source is applied.
 void resolve(Config& config) {
     auto& control = config.episode.control;
@@ -361,6 +379,7 @@ void resolve(Config& config) {
     }
     try {
         sim::validate(config.episode.world);
+        check_start_pose(config.episode);
     } catch (const sim::SettingError& e) {
         throw ConfigError(std::string("config: ") + e.what());
     }

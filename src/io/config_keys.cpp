@@ -254,6 +254,12 @@ std::vector<ConfigKey> make_keys() {
         "m, where the feet's centres start along x; Eq. 5 sums the feet's x, so standing "
         "still earns 2·start_x per step (docs/episode.md, Readings of the paper)",
         [](auto& c) -> auto& { return c.episode.humanoid.start_x; }));
+    keys.push_back(number(
+        "model.start_knee_deg", closed(0.0, 90.0),
+        "the start pose's knee flexion, degrees: 0 upright with straight knees; above 0 the knees "
+        "bent by this much, hips and ankles pitched by half of it (feet flat, upper body "
+        "upright); each angle must lie within its DOF's range (model.joint_range_scale)",
+        [](auto& c) -> auto& { return c.episode.humanoid.start_knee_deg; }));
 
     // [evodyn]: EvoDyn mode's torques and termination criteria (§3.2.2–3.2.3).
     keys.push_back(number(

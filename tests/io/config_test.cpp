@@ -361,6 +361,17 @@ TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
     EXPECT_EQ(c.episode.gated_speed.fall_watch_s, 0.0);      // nothing after T unless asked
     EXPECT_NE(set_error({"fitness.fall_watch_s=-0.5"}), "");
     EXPECT_FALSE(c.episode.gated_speed.cutoffs_forfeit); // a cut-off keeps its F
+    EXPECT_EQ(c.episode.humanoid.start_knee_deg, 0.0);   // upright, knees straight
+    EXPECT_NE(set_error({"model.start_knee_deg=-5"}), "");
+    EXPECT_NE(set_error({"model.start_knee_deg=120"}), "");
+    // A bend past a DOF's range is refused as the config is read (ankles: 5° at 0.25).
+    EXPECT_EQ(set_error({"run.mode=evodyn", "model.name=biped14", "model.joint_range_scale=0.25",
+                         "model.start_knee_deg=10"}),
+              "");
+    EXPECT_NE(set_error({"run.mode=evodyn", "model.name=biped14", "model.joint_range_scale=0.25",
+                         "model.start_knee_deg=12"})
+                  .find("right_ankle_pitch at -6°, outside its range -5 … 12.5°"),
+              std::string::npos);
     // EvoDyn mode has no Eq. 2 to refuse.
     EXPECT_EQ(set_error({"run.mode=evodyn", "fitness.function=gated_speed"}), "");
     EXPECT_NE(set_error({"fitness.max_tilt_rad=1.6"}), ""); // past π/2
@@ -519,6 +530,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.credit_on_touchdown=true",
                                                       "fitness.fall_watch_s=1.5",
                                                       "fitness.cutoffs_forfeit=true",
+                                                      "model.start_knee_deg=8",
                                                       "control.hold_torque=2.5",
                                                       "shaping.torso_stiffness=300",
                                                       "shaping.torso_damping=12.5",

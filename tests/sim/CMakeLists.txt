@@ -6,6 +6,7 @@ add_executable(sim_test
   foot_lifts_test.cpp
   humanoid26_test.cpp
   sensors_test.cpp
+  start_pose_test.cpp
   torso_support_test.cpp
   world_test.cpp
 )
