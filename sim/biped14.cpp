@@ -19,7 +19,7 @@ Robot build_biped14(World& world, const Biped14Config& config) {
     Robot robot;
     robot.model = "biped14";
     ModelBuilder b(world, robot, config.foot_inertia_scale, config.joint_range_scale);
-    const HumanLayout at(config.height, config.stance_width_scale);
+    const HumanLayout at(config);
     const double h = at.h;
     const double m = config.mass;
 

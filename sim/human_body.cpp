@@ -8,12 +8,12 @@ namespace strider::sim {
 
 using namespace human;
 
-HumanLayout::HumanLayout(double height, double stance_width_scale)
-    : h(height), hip_y((0.5 * hip_width * h - thigh_radius * h) * stance_width_scale),
+HumanLayout::HumanLayout(const HumanBodyConfig& config)
+    : h(config.height), hip_y((0.5 * hip_width * h - thigh_radius * h) * config.stance_width_scale),
       torso_w(shoulder_width * h - 4.0 * upper_arm_radius * h),
       shoulder_y(0.5 * torso_w + upper_arm_radius * h),
       elbow_z((shoulder_height - upper_arm_length) * h), foot_h(ankle_height * h),
-      foot_w(foot_width * h) {}
+      foot_w(foot_width * h * config.foot_width_scale) {}
 
 std::size_t add_pelvis(ModelBuilder& b, const HumanBodyConfig& config) {
     const double h = config.height;
@@ -26,7 +26,7 @@ LegBodies add_leg(ModelBuilder& b, const HumanBodyConfig& config, const std::str
                   Role foot_role, double foot_length, double foot_mass) {
     const double h = config.height;
     const double m = config.mass;
-    const HumanLayout at(h);
+    const HumanLayout at(config);
     LegBodies leg;
     leg.thigh =
         b.capsule(side + "_thigh", thigh_mass * m, thigh_radius * h, (hip_height - knee_height) * h,

@@ -30,6 +30,12 @@ struct HumanBodyConfig {
     // less a narrower stance. The pelvis keeps its width; legs do not collide with each
     // other (only with the ground). The paper gives neither robot's stance.
     double stance_width_scale = 1.0;
+    // The feet's width (and the toes') times this: 1 is Winter's foot width (0.055 H,
+    // 0.0825 m at H = 1.5 m). Wider feet put the sole nearer the middle, so that less
+    // of a sideways shift of the weight is needed before one foot can carry it alone;
+    // at 2 the feet's inner edges meet at the middle (the feet do not collide with each
+    // other). The paper gives neither robot's foot.
+    double foot_width_scale = 1.0;
     // Where the model stands along x: its feet's centres (x_L, x_R of Eqs. 5 and 8) start
     // at x = start_x, m. The ground is an endless plane, so the physics is the same
     // anywhere; what changes is Eq. 5, which sums the feet's x as printed, and with it
@@ -69,8 +75,8 @@ inline constexpr double upper_arm_radius = 0.025, forearm_radius = 0.020;
 
 // Where the shared parts go, in metres, for a body of height h.
 struct HumanLayout {
-    // `stance_width_scale`: HumanBodyConfig's, applied to hip_y.
-    explicit HumanLayout(double h, double stance_width_scale = 1.0);
+    // HumanBodyConfig's stance_width_scale applies to hip_y, foot_width_scale to foot_w.
+    explicit HumanLayout(const HumanBodyConfig& config);
     double h;
     double hip_y;      // ± y of the hip joints and legs: (hip width / 2 − thigh radius) × scale
     double torso_w;    // torso width: shoulder width less two arm diameters

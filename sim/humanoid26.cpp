@@ -94,7 +94,7 @@ Robot build_humanoid26(World& world, const Humanoid26Config& config) {
     Robot robot;
     robot.model = "humanoid26";
     ModelBuilder b(world, robot, config.foot_inertia_scale, config.joint_range_scale);
-    const HumanLayout at(h, config.stance_width_scale);
+    const HumanLayout at(config);
     // Feet: the foot box (heel to the toe joint) carries the ankle above its centre, so
     // that the foot centres (x_L, x_R of Eq. 5) start at x = 0 under the centre of mass.
     const Parts p{b,

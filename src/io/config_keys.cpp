@@ -250,6 +250,12 @@ std::vector<ConfigKey> make_keys() {
         "below 1 a narrower stance, with less for the weight to shift before a foot lifts",
         [](auto& c) -> auto& { return c.episode.humanoid.stance_width_scale; }));
     keys.push_back(number(
+        "model.foot_width_scale", left_open(0.0, 2.0),
+        "the feet's width (and the toes') times this: 1 is Winter's (0.055 H); wider soles "
+        "reach nearer the middle, so a foot can carry the weight after a smaller sideways "
+        "shift (at 2 the inner edges meet)",
+        [](auto& c) -> auto& { return c.episode.humanoid.foot_width_scale; }));
+    keys.push_back(number(
         "model.start_x", closed(-100.0, 100.0),
         "m, where the feet's centres start along x; Eq. 5 sums the feet's x, so standing "
         "still earns 2·start_x per step (docs/episode.md, Readings of the paper)",

@@ -360,8 +360,10 @@ TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
     EXPECT_FALSE(c.episode.gated_speed.credit_on_touchdown); // a flight pays in the air
     EXPECT_EQ(c.episode.gated_speed.fall_watch_s, 0.0);      // nothing after T unless asked
     EXPECT_NE(set_error({"fitness.fall_watch_s=-0.5"}), "");
-    EXPECT_FALSE(c.episode.gated_speed.cutoffs_forfeit); // a cut-off keeps its F
-    EXPECT_EQ(c.episode.humanoid.start_knee_deg, 0.0);   // upright, knees straight
+    EXPECT_FALSE(c.episode.gated_speed.cutoffs_forfeit);      // a cut-off keeps its F
+    EXPECT_EQ(c.episode.humanoid.start_knee_deg, 0.0);        // upright, knees straight
+    EXPECT_EQ(c.episode.humanoid.foot_width_scale, 1.0);      // Winter's feet
+    EXPECT_NE(set_error({"model.foot_width_scale=2.5"}), ""); // the feet would overlap
     EXPECT_NE(set_error({"model.start_knee_deg=-5"}), "");
     EXPECT_NE(set_error({"model.start_knee_deg=120"}), "");
     // A bend past a DOF's range is refused as the config is read (ankles: 5° at 0.25).
@@ -500,6 +502,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "model.mass=70",
                                                       "model.joint_range_scale=0.25",
                                                       "model.stance_width_scale=0.5",
+                                                      "model.foot_width_scale=1.5",
                                                       "evodyn.roll_friction=12.5",
                                                       "sensors.moving_average=25",
                                                       "sensors.touch=true",

@@ -185,6 +185,37 @@ TEST(Biped14, StanceWidthScaleBringsTheLegsTowardTheMiddle) {
     EXPECT_NEAR(anchor[1], foot_y, 1e-9);
 }
 
+// model.foot_width_scale: each foot's sole wider about its own centre line, its mass
+// Winter's still, so that it reaches nearer the middle; nothing else moves.
+TEST(Biped14, FootWidthScaleWidensTheSolesTowardTheMiddle) {
+    World narrow_world(evodyn_world());
+    const Robot narrow = build_biped14(narrow_world);
+    Biped14Config config;
+    config.foot_width_scale = 1.8;
+    World world(evodyn_world());
+    const Robot wide = build_biped14(world, config);
+    const auto width = [](const Robot& r, const char* foot) {
+        dVector3 lengths;
+        dGeomBoxGetLengths(body_named(r, foot).geoms.front(), lengths);
+        return lengths[1];
+    };
+    EXPECT_NEAR(width(narrow, "left_foot"), 0.055 * 1.5, 1e-12); // Winter's
+    EXPECT_NEAR(width(wide, "left_foot"), 1.8 * 0.055 * 1.5, 1e-12);
+    EXPECT_NEAR(width(wide, "right_foot"), 1.8 * 0.055 * 1.5, 1e-12);
+    for (std::size_t i = 0; i < narrow.bodies.size(); ++i) {
+        const dReal* n = dBodyGetPosition(narrow.bodies[i].id);
+        const dReal* w = dBodyGetPosition(wide.bodies[i].id);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(w[k], n[k]) << narrow.bodies[i].name;
+        }
+        EXPECT_EQ(wide.bodies[i].mass, narrow.bodies[i].mass) << narrow.bodies[i].name;
+    }
+    // The left sole's inner edge 9 mm from the middle, where Winter's is 42 mm from it.
+    const double foot_y = dBodyGetPosition(wide.body(Role::left_foot).id)[1];
+    EXPECT_NEAR(foot_y - 0.5 * width(wide, "left_foot"), 0.0089, 0.0001);
+    EXPECT_NEAR(foot_y - 0.5 * width(narrow, "left_foot"), 0.0420, 0.0001);
+}
+
 TEST(Biped14, JointRangeScaleNarrowsEveryRangeAboutTheStartPose) {
     World full_world(evodyn_world());
     const Robot full = build_biped14(full_world);
