@@ -95,8 +95,9 @@ void bend_knees(Robot& robot, double knee_rad) {
         const std::size_t foot = robot.joints[ankle].body2;
         const dReal* built = dBodyGetPosition(robot.bodies[foot].id);
         const Vec3 foot_built(built[0], built[1], built[2]);
-        // A positive angle turns the child right-handedly about +y: the thigh forward
-        // (hip flexion), the shank back (knee flexion), the foot's toes up.
+        // The DOFs' signs (a positive angle turns the child right-handedly about +y):
+        // −θ/2 swings the thigh forward (hip flexion), +θ the shank back (knee flexion),
+        // −θ/2 the foot's toes up, which leaves the sole flat again.
         pitch_about(robot, chain_below(robot, robot.joints[hip].body2), robot.anchor(hip),
                     -0.5 * knee_rad);
         pitch_about(robot, chain_below(robot, robot.joints[knee].body2), robot.anchor(knee),
