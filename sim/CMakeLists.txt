@@ -1,6 +1,7 @@
 # strider_sim: ODE worlds, robot models, sensors, energy, termination, fitness (no LGP).
 add_library(strider_sim
   biped14.cpp
+  build_model.cpp
   energy.cpp
   evodyn_termination.cpp
   fitness.cpp

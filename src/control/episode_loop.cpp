@@ -4,9 +4,8 @@
 
 #include "control/episode_loop.hpp"
 
-#include "sim/biped14.hpp"
+#include "sim/build_model.hpp"
 #include "sim/errors.hpp"
-#include "sim/humanoid26.hpp"
 #include "sim/state_hash.hpp"
 
 #include <algorithm>
@@ -129,8 +128,7 @@ sim::Robot build_robot(sim::World& world, const EpisodeConfig& config, const std
                                 "\": " + mode + " has the model " +
                                 std::string(sim::model_name(model)));
     }
-    return model == sim::Model::biped14 ? sim::build_biped14(world, config.humanoid)
-                                        : sim::build_humanoid26(world, config.humanoid);
+    return sim::build_model(world, model, config.humanoid);
 }
 
 LoopState::LoopState(sim::World& world_, sim::Robot& robot_, const LoopSettings& settings)

@@ -8,9 +8,8 @@
 #include "control/ode_controller.hpp"
 
 #include "io/config_keys.hpp"
-#include "sim/biped14.hpp"
+#include "sim/build_model.hpp"
 #include "sim/errors.hpp"
-#include "sim/humanoid26.hpp"
 #include "sim/world.hpp"
 #include "sim/world_config.hpp"
 
@@ -354,11 +353,7 @@ void check_start_pose(const control::EpisodeConfig& episode) {
         return;
     }
     sim::World world(episode.world);
-    if (episode.model == sim::Model::biped14) {
-        sim::build_biped14(world, episode.humanoid);
-    } else {
-        sim::build_humanoid26(world, episode.humanoid);
-    }
+    sim::build_model(world, episode.model, episode.humanoid);
 }
 
 // Settings that depend on more than one key, once every source is applied.
