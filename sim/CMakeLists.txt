@@ -1,5 +1,6 @@
 # strider_sim: ODE worlds, robot models, sensors, energy, termination, fitness (no LGP).
 add_library(strider_sim
+  balance.cpp
   biped14.cpp
   build_model.cpp
   energy.cpp

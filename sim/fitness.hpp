@@ -78,6 +78,12 @@ struct GatedSpeed {
     // watch. Without it a cut-off keeps its F, and under a forfeit a runner that veers
     // away and is stopped outranks every fall.
     bool cutoffs_forfeit = false;
+    // Whether an episode that reaches its end (T, and the watch when fall_watch_s > 0)
+    // forfeits as a fall unless it could stop there: unless its extrapolated centre of
+    // mass lies inside the support polygon of its feet's ground contacts (sim/balance.hpp).
+    // A move that will fall just after the last step watched (a kick at T, a step that
+    // cannot be held) has its XCoM outside by then; a robot standing on its feet inside.
+    bool balanced_end = false;
 };
 
 // Accumulates F from the robot's state after each step (world frame; the robot starts

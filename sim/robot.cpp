@@ -265,6 +265,14 @@ Vec3 Robot::centre_of_mass() const {
     return sum / total_mass();
 }
 
+Vec3 Robot::centre_of_mass_velocity() const {
+    Vec3 sum = Vec3::Zero();
+    for (const Body& b : bodies) {
+        sum += b.mass * to_vec3(dBodyGetLinearVel(b.id));
+    }
+    return sum / total_mass();
+}
+
 Vec3 Robot::anchor(std::size_t joint) const {
     const Joint& j = joints.at(joint);
     dVector3 a = {0.0, 0.0, 0.0, 0.0};

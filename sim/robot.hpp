@@ -162,6 +162,8 @@ public:
     void move_along_x(double dx);
     // Centre of mass of all bodies, world frame.
     Vec3 centre_of_mass() const;
+    // Its velocity: the bodies' linear velocities weighted by their masses, m/s.
+    Vec3 centre_of_mass_velocity() const;
     // Where joint `joint` (index into joints) is, world frame: its anchor as ODE keeps it
     // on the parent (dJointGetHingeAnchor, …Universal…, …Ball…); the child's copy differs
     // by the joint's constraint error. Throws std::out_of_range.

@@ -129,6 +129,8 @@ void run_replay(const ReplayOptions& opt) {
     options.foot_lifts = &feet;
     std::optional<double> fell_after_t;
     options.fell_after_t_s = &fell_after_t;
+    std::optional<double> xcom_margin;
+    options.xcom_margin_at_end_m = &xcom_margin;
     sim::Trajectory trajectory;
     if (!opt.record.empty()) {
         options.record = &trajectory;
@@ -144,7 +146,8 @@ void run_replay(const ReplayOptions& opt) {
                           .add("foot_lifts_ahead", feet.lifts_ahead)
                           .add_raw("step_lengths_m", json_array(feet.step_lengths_m))
                           .add_raw("weight_shifts_m", json_array(feet.weight_shifts_m))
-                          .add_raw("fell_after_t_s", json_number_or_null(fell_after_t));
+                          .add_raw("fell_after_t_s", json_number_or_null(fell_after_t))
+                          .add_raw("xcom_margin_at_end_m", json_number_or_null(xcom_margin));
     char feet_line[128];
     std::snprintf(feet_line, sizeof feet_line,
                   "feet         %lld lifts (highest %.4f m), %lld set down ahead of the other "
@@ -171,6 +174,13 @@ void run_replay(const ReplayOptions& opt) {
         std::snprintf(line, sizeof line,
                       "after T      fell at %.3f s (fitness.fall_watch_s: F as for a fall)\n",
                       *fell_after_t);
+        text += line;
+    }
+    if (xcom_margin) {
+        char line[128];
+        std::snprintf(line, sizeof line, "at the end   XCoM %.3f m %s the feet's support%s\n",
+                      std::abs(*xcom_margin), *xcom_margin > 0.0 ? "inside" : "outside",
+                      *xcom_margin > 0.0 ? "" : " (fitness.balanced_end: F as for a fall)");
         text += line;
     }
     if (subject.recorded_fitness) {
@@ -266,7 +276,10 @@ void add_replay_command(CLI::App& app) {
                   "foot's), weight_shifts_m (each lift's centre of mass, when the foot rose, "
                   "along y from the feet's midpoint toward the other foot) and fell_after_t_s "
                   "(with fitness.fall_watch_s, when the robot fell "
-                  "in the seconds watched after T; else null)");
+                  "in the seconds watched after T; else null) and xcom_margin_at_end_m (how "
+                  "far inside its feet's support the extrapolated centre of mass was at the "
+                  "end, m, negative outside, what fitness.balanced_end reads; null after an "
+                  "early end or a fall in the watch)");
     sub->callback([opt] { run_replay(*opt); });
 }
 

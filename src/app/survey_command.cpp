@@ -146,6 +146,7 @@ struct Outcome {
     control::EpisodeResult result;
     std::optional<double> fitness_at_ic;
     sim::FootLifts feet;
+    std::optional<double> xcom_margin; // EpisodeOptions::xcom_margin_at_end_m
 };
 
 // Quartiles and extremes of `values` (linear interpolation between order statistics).
@@ -238,6 +239,7 @@ void run_survey_command(const SurveyOptions& opt) {
         options.fitness_trace = &trace;
         Outcome outcome;
         options.foot_lifts = &outcome.feet;
+        options.xcom_margin_at_end_m = &outcome.xcom_margin;
         outcome.result =
             evodyn ? control::evaluate_evodyn(subject.program, subject.reals, staged, options)
                    : control::evaluate(subject.program, staged, options);
@@ -317,6 +319,7 @@ void run_survey_command(const SurveyOptions& opt) {
                 .add_raw("weight_shifts_m", json_array(o.feet.weight_shifts_m))
                 .add_raw("first_step_ahead_s", json_number_or_null(o.result.first_step_ahead_s))
                 .add("weight_over_foot_s", o.result.weight_over_foot_s)
+                .add_raw("xcom_margin_at_end_m", json_number_or_null(o.xcom_margin))
                 .add("termination", sim::termination_name(o.result.termination));
             if (o.fitness_at_ic) {
                 row.add("fitness_at_ic", *o.fitness_at_ic);

@@ -77,6 +77,11 @@ struct EpisodeOptions {
     // seconds watched after T, s, or nothing (no fall, no watch, or the episode ended
     // before T). The result is the episode's at T, its F less fitness.fall_forfeit.
     std::optional<double>* fell_after_t_s = nullptr;
+    // When set, how far inside its feet's support the robot's extrapolated centre of mass
+    // was at the episode's end (T, or the watch's end), m (sim::support_margin: negative
+    // outside), what fitness.balanced_end reads; nothing when the episode ended before T
+    // or fell in the watch.
+    std::optional<double>* xcom_margin_at_end_m = nullptr;
     // Called before each step with the step number; tests push the robot with it.
     std::function<void(std::int64_t step, sim::Robot& robot)> before_step;
 };

@@ -4,6 +4,7 @@
 
 #include "control/episode_loop.hpp"
 
+#include "sim/balance.hpp"
 #include "sim/build_model.hpp"
 #include "sim/errors.hpp"
 #include "sim/state_hash.hpp"
@@ -250,6 +251,20 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
     if (options.record != nullptr && step % options.record_every == 0) {
         options.record->samples.push_back(sample(s));
     }
+}
+
+double xcom_margin(const LoopState& s) {
+    std::vector<sim::PlanePoint> support;
+    for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
+        const std::size_t b = s.robot.body_of(contact.geom);
+        if (b < s.robot.bodies.size() && s.robot.bodies[b].touches_ground_allowed &&
+            foot_side(s.robot, b, s.left, s.right) >= 0) {
+            support.emplace_back(contact.position[0], contact.position[1]);
+        }
+    }
+    const sim::PlanePoint xcom = sim::extrapolated_com(
+        s.robot.centre_of_mass(), s.robot.centre_of_mass_velocity(), s.world.config().gravity);
+    return sim::support_margin(std::move(support), xcom);
 }
 
 std::uint64_t final_hash(const sim::Robot& robot) {

@@ -101,6 +101,10 @@ std::uint64_t final_hash(const sim::Robot& robot);
 // blow-up's).
 EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t steps);
 
+// fitness.balanced_end's reading now: sim::support_margin of the extrapolated centre of
+// mass in the hull of the feet's (and toes') ground contacts, m.
+double xcom_margin(const LoopState& s);
+
 // One step of the loop: `update(LoopState&)` when `step` is a multiple of K, the
 // support, the pushes and the world step; `step` is then the steps taken. Whether the
 // physics blew up, before the step (non-finite torques) or in it.
@@ -181,13 +185,29 @@ EpisodeResult run_loop(LoopState& s, const LoopSettings& settings, const Episode
     if (options.fell_after_t_s != nullptr) {
         options.fell_after_t_s->reset();
     }
-    if (!ended_early && settings.watch_steps > 0) {
+    if (options.xcom_margin_at_end_m != nullptr) {
+        options.xcom_margin_at_end_m->reset();
+    }
+    if (ended_early) {
+        return result;
+    }
+    if (settings.watch_steps > 0) {
         if (const std::optional<double> fell_at =
                 watch_for_fall(s, settings, options, update, check, step)) {
             result.fitness = s.fitness.final_value(true);
             if (options.fell_after_t_s != nullptr) {
                 *options.fell_after_t_s = fell_at;
             }
+            return result;
+        }
+    }
+    if (settings.gate.balanced_end || options.xcom_margin_at_end_m != nullptr) {
+        const double margin = xcom_margin(s);
+        if (options.xcom_margin_at_end_m != nullptr) {
+            *options.xcom_margin_at_end_m = margin;
+        }
+        if (settings.gate.balanced_end && !(margin > 0.0)) {
+            result.fitness = s.fitness.final_value(true);
         }
     }
     return result;

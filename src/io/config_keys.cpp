@@ -512,6 +512,13 @@ std::vector<ConfigKey> make_keys() {
         "additional criteria), before T or in the watch, forfeits fitness.fall_forfeit of F as "
         "a fall does (false: a cut-off keeps its F)",
         [](auto& c) -> auto& { return c.episode.gated_speed.cutoffs_forfeit; }));
+    keys.push_back(boolean(
+        "fitness.balanced_end",
+        "an episode that reaches its end (T, and the watch of fitness.fall_watch_s) forfeits "
+        "fitness.fall_forfeit of F as a fall does unless it could stop there: unless its "
+        "extrapolated centre of mass (Hof 2005) lies inside its feet's support (false: "
+        "not read)",
+        [](auto& c) -> auto& { return c.episode.gated_speed.balanced_end; }));
 
     // [shaping]: help that is not in the paper.
     keys.push_back(number(

@@ -15,7 +15,8 @@ STRIDER = os.environ["STRIDER_BIN"]
 CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "configs")
 KEYS = ["fitness", "steps", "duration_s", "distance_m", "mean_speed_mps", "energy_j",
         "termination", "fell", "blew_up", "state_hash", "first_step_ahead_s",
-        "weight_over_foot_s", "foot_lifts", "max_foot_lift_m", "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s"]
+        "weight_over_foot_s", "foot_lifts", "max_foot_lift_m", "foot_lifts_ahead", "step_lengths_m", "weight_shifts_m", "fell_after_t_s",
+        "xcom_margin_at_end_m"]
 LIFT_M, LANDED_M, AHEAD_M = 0.02, 0.005, 0.05  # sim/foot_lifts.hpp
 
 
@@ -350,6 +351,27 @@ class EvoDynReplayTest(unittest.TestCase):
         self.assertEqual(watched["steps"], 250)
         self.assertEqual(watched["state_hash"], at_t["state_hash"])
         self.assertAlmostEqual(watched["fitness"], 0.5 * at_t["fitness"], places=12)
+
+    def test_an_end_that_could_not_stop_is_reported_and_forfeits_when_asked(self):
+        # The torque-free collapse stopped by T: at 0.3 s it stands on its soles, at
+        # 0.85 s (0.06 s before the fall) its XCoM is past them.
+        start = ("--set", "model.start_x=0.5", "--set", "fitness.fall_forfeit=0.5")
+        early = self.replay(self.zeros, *start, "--set", "termination.duration_s=0.3")
+        self.assertGreater(early["xcom_margin_at_end_m"], 0.05)
+        late = ("--set", "termination.duration_s=0.85", *start)
+        tipping = self.replay(self.zeros, *late)
+        self.assertEqual(tipping["termination"], "time_limit")
+        self.assertLess(tipping["xcom_margin_at_end_m"], 0.0)
+        self.assertGreater(tipping["fitness"], 0.0)
+        asked = self.replay(self.zeros, *late, "--set", "fitness.balanced_end=true")
+        self.assertEqual(asked["state_hash"], tipping["state_hash"])
+        self.assertAlmostEqual(asked["fitness"], 0.5 * tipping["fitness"], places=12)
+        out = strider("replay", "--program", self.program, "--reals", self.zeros, "--config",
+                      os.path.join(CONFIGS, "paper-evodyn.toml"), *late)
+        self.assertIn("at the end   XCoM", out.stdout)
+        self.assertIn("outside the feet's support", out.stdout)
+        # A fall has no end to read.
+        self.assertIsNone(self.replay(self.zeros)["xcom_margin_at_end_m"])
 
     def test_torques_use_energy_and_the_episode_repeats_exactly(self):
         r = self.replay(self.some)

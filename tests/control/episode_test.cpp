@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace strider::control {
@@ -91,6 +92,26 @@ TEST(Episode, APushInTheConfigActsForATenthOfASecondFromItsTime) {
     EXPECT_FALSE(late.fell);
     config.pushes.clear();
     EXPECT_EQ(evaluate(idle, config).state_hash, late.state_hash);
+}
+
+// fitness.balanced_end's reading in ODE mode (the humanoid's feet and toes): inside the
+// support while it stands, well outside 0.1 s after APushInTheConfig…'s push, before the
+// fall.
+TEST(Episode, TheXcomMarginAtTheEndReadsTheHumanoidsFeet) {
+    EpisodeConfig config;
+    config.termination.early_stop = false;
+    config.pushes = {{0.5, 400.0, 0.0}};
+    std::optional<double> margin;
+    EpisodeOptions options;
+    options.xcom_margin_at_end_m = &margin;
+    config.termination.duration_s = 0.45;
+    ASSERT_EQ(evaluate(idle, config, options).termination, sim::Termination::time_limit);
+    ASSERT_TRUE(margin.has_value());
+    EXPECT_GT(*margin, 0.05);
+    config.termination.duration_s = 0.6;
+    ASSERT_EQ(evaluate(idle, config, options).termination, sim::Termination::time_limit);
+    ASSERT_TRUE(margin.has_value());
+    EXPECT_LT(*margin, -0.1);
 }
 
 TEST(Episode, EnergyGrowsWithMotion) {

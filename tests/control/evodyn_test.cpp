@@ -437,6 +437,97 @@ TEST(EvoDynEpisode, AFallJustAfterTForfeitsAsAFallBeforeIt) {
     EXPECT_DOUBLE_EQ(fell_first.fitness, 0.75 * whole.fitness);
 }
 
+// fitness.balanced_end: an episode that reaches its end forfeits as a fall unless its
+// extrapolated centre of mass lies inside its feet's support then (after the watch, when
+// there is one); the reading is EpisodeOptions::xcom_margin_at_end_m.
+TEST(EvoDynEpisode, AnEndThatCouldNotStopForfeitsWhenAsked) {
+    EpisodeConfig config = evodyn_config();
+    // AFallForfeitsItsShareOfAPositiveFitness's dragged collapse (F > 0 from the first
+    // step, a fall after 0.5 s), stopped by T.
+    const auto drag = [](std::int64_t step, sim::Robot& robot) {
+        if (step < 100) {
+            dBodyAddForce(body_named(robot, "left_foot").id, 200.0, 0.0, 0.0);
+        }
+    };
+    const auto run = [&](const EpisodeConfig& c, std::optional<double>* margin,
+                         std::optional<double>* fell_after_t = nullptr) {
+        EpisodeOptions options;
+        options.before_step = drag;
+        options.xcom_margin_at_end_m = margin;
+        options.fell_after_t_s = fell_after_t;
+        return evaluate_evodyn(lgp::Program{}, zero_reals(), c, options);
+    };
+    config.gated_speed.fall_forfeit = 0.25;
+
+    // At 0.3 s it stands square on both soles, barely moving: the XCoM is the centre of
+    // mass over the soles' middle, half a sole's length from the toes and heels.
+    config.termination.duration_s = 0.3;
+    std::optional<double> margin = -1.0; // the episode must set it
+    const EpisodeResult standing = run(config, &margin);
+    ASSERT_EQ(standing.termination, sim::Termination::time_limit);
+    ASSERT_GT(standing.fitness, 0.0);
+    ASSERT_TRUE(margin.has_value());
+    sim::World world(config.world);
+    const sim::Robot robot = sim::build_biped14(world, {});
+    dVector3 sole;
+    dGeomBoxGetLengths(body_named(robot, "left_foot").geoms.front(), sole);
+    EXPECT_NEAR(*margin, sole[0] / 2.0, 0.003);
+    config.gated_speed.balanced_end = true;
+    const EpisodeResult kept = run(config, nullptr);
+    EXPECT_EQ(kept.fitness, standing.fitness);
+    EXPECT_EQ(kept.state_hash, standing.state_hash);
+
+    // At 0.5 s it is tipping over the dragged foot, still up: the XCoM is past the
+    // support and the end forfeits as a fall would, the episode otherwise the same.
+    config.termination.duration_s = 0.5;
+    config.gated_speed.balanced_end = false;
+    const EpisodeResult tipping = run(config, &margin);
+    ASSERT_EQ(tipping.termination, sim::Termination::time_limit);
+    ASSERT_GT(tipping.fitness, 0.0);
+    ASSERT_TRUE(margin.has_value());
+    EXPECT_LT(*margin, -0.02);
+    const double margin_at_half_second = *margin;
+    config.gated_speed.balanced_end = true;
+    const EpisodeResult forfeited = run(config, &margin);
+    EXPECT_EQ(forfeited.termination, sim::Termination::time_limit);
+    EXPECT_EQ(forfeited.steps, tipping.steps);
+    EXPECT_EQ(forfeited.state_hash, tipping.state_hash);
+    EXPECT_DOUBLE_EQ(forfeited.fitness, 0.75 * tipping.fitness);
+    EXPECT_EQ(*margin, margin_at_half_second); // the reading does not depend on the key
+
+    // With a watch, the end is the watch's: T at 0.3 s and 0.2 s watched see no fall,
+    // but the robot tipping at 0.5 s, so the balanced 0.3 s forfeits.
+    config.termination.duration_s = 0.3;
+    config.gated_speed.fall_watch_s = 0.2;
+    std::optional<double> fell_after_t;
+    const EpisodeResult watched = run(config, &margin, &fell_after_t);
+    EXPECT_FALSE(fell_after_t.has_value());
+    EXPECT_EQ(watched.state_hash, standing.state_hash); // the result is the one at T
+    EXPECT_DOUBLE_EQ(watched.fitness, 0.75 * standing.fitness);
+    ASSERT_TRUE(margin.has_value());
+    EXPECT_EQ(*margin, margin_at_half_second);
+    config.gated_speed.balanced_end = false;
+    EXPECT_EQ(run(config, &margin).fitness, standing.fitness);
+
+    // An episode that falls (before T, or in the watch) has no end to read: it forfeits
+    // as the fall it is, once.
+    config.gated_speed.balanced_end = true;
+    config.gated_speed.fall_watch_s = 0.0;
+    config.termination.duration_s = 20.0;
+    const EpisodeResult fell = run(config, &margin);
+    ASSERT_EQ(fell.termination, sim::Termination::fall);
+    EXPECT_FALSE(margin.has_value());
+    config.gated_speed.balanced_end = false;
+    EXPECT_EQ(run(config, nullptr).fitness, fell.fitness);
+    config.gated_speed.balanced_end = true;
+    config.termination.duration_s = 0.3;
+    config.gated_speed.fall_watch_s = 5.0;
+    const EpisodeResult fell_in_watch = run(config, &margin, &fell_after_t);
+    ASSERT_TRUE(fell_after_t.has_value());
+    EXPECT_FALSE(margin.has_value());
+    EXPECT_DOUBLE_EQ(fell_in_watch.fitness, 0.75 * standing.fitness);
+}
+
 // In the watch only a fall counts: a limit that would have ended the episode (here the
 // lateral deviation, checked after the fall rules) neither ends the watch nor hides the
 // fall that follows.

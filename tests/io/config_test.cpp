@@ -360,7 +360,10 @@ TEST_F(ConfigTest, GatedSpeedFitnessRefusesEquation2AndTakesItsGate) {
     EXPECT_FALSE(c.episode.gated_speed.credit_on_touchdown); // a flight pays in the air
     EXPECT_EQ(c.episode.gated_speed.fall_watch_s, 0.0);      // nothing after T unless asked
     EXPECT_NE(set_error({"fitness.fall_watch_s=-0.5"}), "");
-    EXPECT_FALSE(c.episode.gated_speed.cutoffs_forfeit);      // a cut-off keeps its F
+    EXPECT_FALSE(c.episode.gated_speed.cutoffs_forfeit); // a cut-off keeps its F
+    EXPECT_FALSE(c.episode.gated_speed.balanced_end);    // the end is not read
+    EXPECT_TRUE(
+        load_config(std::nullopt, {"fitness.balanced_end=true"}).episode.gated_speed.balanced_end);
     EXPECT_EQ(c.episode.humanoid.start_knee_deg, 0.0);        // upright, knees straight
     EXPECT_EQ(c.episode.humanoid.foot_width_scale, 1.0);      // Winter's feet
     EXPECT_NE(set_error({"model.foot_width_scale=2.5"}), ""); // the feet would overlap
@@ -533,6 +536,7 @@ TEST_F(ConfigTest, RoundTripOfManyChangedKeys) {
                                                       "fitness.credit_on_touchdown=true",
                                                       "fitness.fall_watch_s=1.5",
                                                       "fitness.cutoffs_forfeit=true",
+                                                      "fitness.balanced_end=true",
                                                       "model.start_knee_deg=8",
                                                       "control.hold_torque=2.5",
                                                       "shaping.torso_stiffness=300",

@@ -1,4 +1,5 @@
 add_executable(sim_test
+  balance_test.cpp
   biped14_test.cpp
   energy_test.cpp
   evodyn_termination_test.cpp
