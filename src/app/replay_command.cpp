@@ -180,7 +180,9 @@ void run_replay(const ReplayOptions& opt) {
         char line[128];
         std::snprintf(line, sizeof line, "at the end   XCoM %.3f m %s the feet's support%s\n",
                       std::abs(*xcom_margin), *xcom_margin > 0.0 ? "inside" : "outside",
-                      *xcom_margin > 0.0 ? "" : " (fitness.balanced_end: F as for a fall)");
+                      *xcom_margin > 0.0 || !subject.config.episode.gated_speed.balanced_end
+                          ? ""
+                          : " (fitness.balanced_end: F as for a fall)");
         text += line;
     }
     if (subject.recorded_fitness) {

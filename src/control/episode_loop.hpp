@@ -102,7 +102,8 @@ std::uint64_t final_hash(const sim::Robot& robot);
 EpisodeResult finish(const LoopState& s, EpisodeResult result, std::int64_t steps);
 
 // fitness.balanced_end's reading now: sim::support_margin of the extrapolated centre of
-// mass in the hull of the feet's (and toes') ground contacts, m.
+// mass in the hull of the feet's (and toes') ground contacts, m (the contacts ODE found
+// for the last step, one step older than the state: 2 ms at EvoDyn's dt).
 double xcom_margin(const LoopState& s);
 
 // One step of the loop: `update(LoopState&)` when `step` is a multiple of K, the

@@ -369,7 +369,12 @@ class EvoDynReplayTest(unittest.TestCase):
         out = strider("replay", "--program", self.program, "--reals", self.zeros, "--config",
                       os.path.join(CONFIGS, "paper-evodyn.toml"), *late)
         self.assertIn("at the end   XCoM", out.stdout)
-        self.assertIn("outside the feet's support", out.stdout)
+        self.assertIn("outside the feet's support\n", out.stdout)  # the key is off
+        out = strider("replay", "--program", self.program, "--reals", self.zeros, "--config",
+                      os.path.join(CONFIGS, "paper-evodyn.toml"), *late, "--set",
+                      "fitness.balanced_end=true")
+        self.assertIn("outside the feet's support (fitness.balanced_end: F as for a fall)",
+                      out.stdout)
         # A fall has no end to read.
         self.assertIsNone(self.replay(self.zeros)["xcom_margin_at_end_m"])
 
