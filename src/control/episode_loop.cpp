@@ -37,18 +37,26 @@ int foot_side(const sim::Robot& robot, std::size_t b, dBodyID left, dBodyID righ
     return -1;
 }
 
-// Whether the left and the right foot (or a toe of it) touch the ground in this step.
-std::array<bool, 2> feet_on_ground(const LoopState& s) {
-    std::array<bool, 2> down{};
+// `visit(side, contact)` for each of this step's ground contacts of a foot or a toe of
+// it (side 0: left, 1: right).
+template <class Visit>
+void for_each_foot_contact(const LoopState& s, Visit&& visit) {
     for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
         const std::size_t b = s.robot.body_of(contact.geom);
         if (b < s.robot.bodies.size() && s.robot.bodies[b].touches_ground_allowed) {
             const int side = foot_side(s.robot, b, s.left, s.right);
             if (side >= 0) {
-                down[static_cast<std::size_t>(side)] = true;
+                visit(static_cast<std::size_t>(side), contact);
             }
         }
     }
+}
+
+// Whether the left and the right foot (or a toe of it) touch the ground in this step.
+std::array<bool, 2> feet_on_ground(const LoopState& s) {
+    std::array<bool, 2> down{};
+    for_each_foot_contact(
+        s, [&down](std::size_t side, const sim::World::GroundContact&) { down[side] = true; });
     return down;
 }
 
@@ -255,13 +263,9 @@ void measure(LoopState& s, const EpisodeOptions& options, std::int64_t step) {
 
 double xcom_margin(const LoopState& s) {
     std::vector<sim::PlanePoint> support;
-    for (const sim::World::GroundContact& contact : s.world.ground_contacts()) {
-        const std::size_t b = s.robot.body_of(contact.geom);
-        if (b < s.robot.bodies.size() && s.robot.bodies[b].touches_ground_allowed &&
-            foot_side(s.robot, b, s.left, s.right) >= 0) {
-            support.emplace_back(contact.position[0], contact.position[1]);
-        }
-    }
+    for_each_foot_contact(s, [&support](std::size_t, const sim::World::GroundContact& contact) {
+        support.emplace_back(contact.position[0], contact.position[1]);
+    });
     const sim::PlanePoint xcom = sim::extrapolated_com(
         s.robot.centre_of_mass(), s.robot.centre_of_mass_velocity(), s.world.config().gravity);
     return sim::support_margin(std::move(support), xcom);
